@@ -1,0 +1,396 @@
+//! A simulation case in SI units: everything MODEL.md needs to run one
+//! bearing, as plain data. The user-facing case file (user units, TOML)
+//! lives in the `bearing-case` crate and converts into this.
+
+use crate::defect::{Defect, DefectError};
+use crate::geometry::{BearingGeometry, GeometryError};
+use serde::{Deserialize, Serialize};
+
+/// Which equations of motion to integrate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum ModelKind {
+    /// MODEL.md: rigid rings, massless balls, 6 degrees of freedom.
+    #[default]
+    RigidRing6Dof,
+}
+
+impl ModelKind {
+    pub fn name(&self) -> &'static str {
+        match self {
+            ModelKind::RigidRing6Dof => "rigid-ring-6dof",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "rigid-ring-6dof" => Some(ModelKind::RigidRing6Dof),
+            _ => None,
+        }
+    }
+
+    pub const NAMES: &'static [&'static str] = &["rigid-ring-6dof"];
+}
+
+/// Shaft, pedestal and resonator: masses (kg), stiffnesses (N/m), damping
+/// (N s/m) of MODEL.md section 5.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Support {
+    pub shaft_mass: f64,
+    pub shaft_stiffness: f64,
+    pub shaft_damping: f64,
+    pub pedestal_mass: f64,
+    pub pedestal_stiffness: f64,
+    pub pedestal_damping: f64,
+    pub resonator_mass: f64,
+    pub resonator_stiffness: f64,
+    pub resonator_damping: f64,
+}
+
+impl Default for Support {
+    /// The Sawalhi-Randall style rig of MODEL.md section 7.
+    fn default() -> Self {
+        Self {
+            shaft_mass: 1.0,
+            shaft_stiffness: 0.0,
+            shaft_damping: 1400.0,
+            pedestal_mass: 6.0,
+            pedestal_stiffness: 1.5e7,
+            pedestal_damping: 2200.0,
+            resonator_mass: 1.0,
+            resonator_stiffness: 8.9e8,
+            resonator_damping: 9400.0,
+        }
+    }
+}
+
+impl Support {
+    /// Natural frequency of the resonator on a fixed pedestal (Hz).
+    pub fn resonator_frequency(&self) -> f64 {
+        (self.resonator_stiffness / self.resonator_mass).sqrt() / (2.0 * std::f64::consts::PI)
+    }
+}
+
+/// Shaft speed (rad/s) and loads (N).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Operating {
+    /// Inner-ring speed `omega_s` (rad/s).
+    pub shaft_speed: f64,
+    /// Radial load `F_r` (N), pointing -y.
+    pub radial_load: f64,
+    /// Axial load `F_a` (N), pointing +z.
+    pub axial_load: f64,
+}
+
+/// What is recorded: MODEL.md section 6.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Recording {
+    /// Time integrated before recording starts (s).
+    pub settle_time: f64,
+    /// Recorded duration (s).
+    pub record_time: f64,
+    /// Sample rate (Hz).
+    pub sample_rate: f64,
+}
+
+impl Default for Recording {
+    fn default() -> Self {
+        Self {
+            settle_time: 0.05,
+            record_time: 0.5,
+            sample_rate: 50_000.0,
+        }
+    }
+}
+
+impl Recording {
+    /// `N = t_record f_sample`, rounded to the nearest whole sample.
+    pub fn sample_count(&self) -> usize {
+        (self.record_time * self.sample_rate).round() as usize
+    }
+
+    /// `t_k = t_settle + k / f_sample`.
+    pub fn sample_time(&self, k: usize) -> f64 {
+        self.settle_time + k as f64 / self.sample_rate
+    }
+}
+
+/// Error control of the adaptive integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SolverOptions {
+    /// Relative tolerance on each state component.
+    pub relative_tolerance: f64,
+    /// Absolute tolerance on displacements (m), measured from the static
+    /// equilibrium.
+    pub displacement_tolerance: f64,
+    /// Absolute tolerance on velocities (m/s).
+    pub velocity_tolerance: f64,
+    /// Largest step (s); `None` lets the integrator choose from the defects'
+    /// passage times.
+    pub max_step: Option<f64>,
+    /// Steps after which the run is abandoned as diverged or too stiff.
+    pub max_steps: usize,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        Self {
+            relative_tolerance: 1e-6,
+            displacement_tolerance: 1e-12,
+            velocity_tolerance: 1e-9,
+            max_step: None,
+            max_steps: 5_000_000,
+        }
+    }
+}
+
+impl SolverOptions {
+    /// The same options with every tolerance divided by `factor`.
+    pub fn tightened(&self, factor: f64) -> Self {
+        Self {
+            relative_tolerance: self.relative_tolerance / factor,
+            displacement_tolerance: self.displacement_tolerance / factor,
+            velocity_tolerance: self.velocity_tolerance / factor,
+            ..*self
+        }
+    }
+}
+
+/// The band-pass of the envelope analysis (Hz). `None` ends are placed
+/// around the resonator's natural frequency.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct EnvelopeOptions {
+    pub band_low: Option<f64>,
+    pub band_high: Option<f64>,
+}
+
+/// One simulation case, SI units throughout.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Case {
+    pub model: ModelKind,
+    pub geometry: BearingGeometry,
+    pub support: Support,
+    pub operating: Operating,
+    /// Localized defects; empty for a healthy bearing.
+    pub defects: Vec<Defect>,
+    /// Angle `theta_0` of ball 0 at `t = 0` (rad).
+    pub cage_angle: f64,
+    pub recording: Recording,
+    pub solver: SolverOptions,
+    pub envelope: EnvelopeOptions,
+}
+
+/// What is wrong with a case. `field` is a path into [`Case`] such as
+/// `operating.radial_load` or `defects[1].width`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{field}: {message}")]
+pub struct CaseError {
+    pub field: String,
+    pub message: String,
+}
+
+impl From<GeometryError> for CaseError {
+    fn from(e: GeometryError) -> Self {
+        CaseError {
+            field: format!("geometry.{}", e.field),
+            message: e.message,
+        }
+    }
+}
+
+fn defect_error(index: usize, e: DefectError) -> CaseError {
+    CaseError {
+        field: format!("defects[{index}].{}", e.field),
+        message: e.message,
+    }
+}
+
+fn case_error(field: &str, message: impl Into<String>) -> CaseError {
+    CaseError {
+        field: field.to_string(),
+        message: message.into(),
+    }
+}
+
+fn check(field: &str, value: f64, ok: bool, rule: &str) -> Result<(), CaseError> {
+    if value.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(case_error(field, format!("{rule}, got {value}")))
+    }
+}
+
+impl Case {
+    /// Checks every field and every cross-field rule; the first problem found
+    /// is returned.
+    pub fn validate(&self) -> Result<(), CaseError> {
+        self.geometry.validate()?;
+        let s = &self.support;
+        for (field, value) in [
+            ("support.shaft_mass", s.shaft_mass),
+            ("support.pedestal_mass", s.pedestal_mass),
+            ("support.resonator_mass", s.resonator_mass),
+            ("support.pedestal_stiffness", s.pedestal_stiffness),
+            ("support.resonator_stiffness", s.resonator_stiffness),
+        ] {
+            check(field, value, value > 0.0, "must be positive")?;
+        }
+        for (field, value) in [
+            ("support.shaft_stiffness", s.shaft_stiffness),
+            ("support.shaft_damping", s.shaft_damping),
+            ("support.pedestal_damping", s.pedestal_damping),
+            ("support.resonator_damping", s.resonator_damping),
+        ] {
+            check(field, value, value >= 0.0, "must be zero or positive")?;
+        }
+        let o = &self.operating;
+        check("operating.shaft_speed", o.shaft_speed, o.shaft_speed >= 0.0, "must be zero or positive")?;
+        check("operating.radial_load", o.radial_load, o.radial_load >= 0.0, "a load must be zero or positive")?;
+        check("operating.axial_load", o.axial_load, o.axial_load >= 0.0, "a load must be zero or positive")?;
+        let r = &self.recording;
+        check("recording.settle_time", r.settle_time, r.settle_time >= 0.0, "must be zero or positive")?;
+        check("recording.record_time", r.record_time, r.record_time > 0.0, "must be positive")?;
+        check("recording.sample_rate", r.sample_rate, r.sample_rate > 0.0, "must be positive")?;
+        if r.sample_count() < 16 {
+            return Err(case_error(
+                "recording.record_time",
+                format!(
+                    "records only {} samples at {} Hz; at least 16 are needed",
+                    r.sample_count(),
+                    r.sample_rate
+                ),
+            ));
+        }
+        check("cage_angle", self.cage_angle, true, "must be finite")?;
+        let v = &self.solver;
+        check(
+            "solver.relative_tolerance",
+            v.relative_tolerance,
+            v.relative_tolerance > 0.0 && v.relative_tolerance < 1.0,
+            "must be in (0, 1)",
+        )?;
+        check(
+            "solver.displacement_tolerance",
+            v.displacement_tolerance,
+            v.displacement_tolerance > 0.0,
+            "must be positive",
+        )?;
+        check(
+            "solver.velocity_tolerance",
+            v.velocity_tolerance,
+            v.velocity_tolerance > 0.0,
+            "must be positive",
+        )?;
+        if let Some(h) = v.max_step {
+            check("solver.max_step", h, h > 0.0, "must be positive")?;
+        }
+        if v.max_steps == 0 {
+            return Err(case_error("solver.max_steps", "must be positive"));
+        }
+        let nyquist = r.sample_rate / 2.0;
+        let (low, high) = self.envelope_band();
+        if let Some(l) = self.envelope.band_low {
+            check("envelope.band_low", l, l >= 0.0 && l < nyquist, "must be in [0, sample_rate / 2)")?;
+        }
+        if let Some(h) = self.envelope.band_high {
+            check("envelope.band_high", h, h > 0.0 && h <= nyquist, "must be in (0, sample_rate / 2]")?;
+        }
+        if low >= high {
+            return Err(case_error(
+                "envelope.band_high",
+                format!("the envelope band [{low}, {high}] Hz is empty"),
+            ));
+        }
+        for (index, defect) in self.defects.iter().enumerate() {
+            defect
+                .validate(&self.geometry)
+                .map_err(|e| defect_error(index, e))?;
+        }
+        Ok(())
+    }
+
+    /// The envelope band-pass (Hz): the configured ends, or 0.6 to 1.4 times
+    /// the resonator's natural frequency, kept below 0.95 of the Nyquist
+    /// frequency.
+    pub fn envelope_band(&self) -> (f64, f64) {
+        let resonance = self.support.resonator_frequency();
+        let nyquist = self.recording.sample_rate / 2.0;
+        let low = self.envelope.band_low.unwrap_or((0.6 * resonance).min(0.5 * nyquist));
+        let high = self.envelope.band_high.unwrap_or((1.4 * resonance).min(0.95 * nyquist));
+        (low, high)
+    }
+
+    /// The MODEL.md section 7 case `cwru-6205-outer`.
+    pub fn cwru_6205_outer() -> Self {
+        use crate::defect::{DefectLocation, DefectProfile};
+        Case {
+            model: ModelKind::RigidRing6Dof,
+            geometry: BearingGeometry {
+                ball_count: 9,
+                ball_diameter: 7.94e-3,
+                pitch_diameter: 39.04e-3,
+                inner_groove_ratio: 0.52,
+                outer_groove_ratio: 0.52,
+                diametral_clearance: 10e-6,
+                contact_angle: 0.0,
+                elastic_modulus: 2.0e11,
+                poisson_ratio: 0.3,
+            },
+            support: Support::default(),
+            operating: Operating {
+                shaft_speed: 1797.0 * 2.0 * std::f64::consts::PI / 60.0,
+                radial_load: 500.0,
+                axial_load: 0.0,
+            },
+            defects: vec![Defect {
+                location: DefectLocation::Outer {
+                    angle: -std::f64::consts::FRAC_PI_2,
+                },
+                width: 0.5e-3,
+                depth: 0.1e-3,
+                profile: DefectProfile::Pivot,
+            }],
+            cage_angle: 0.0,
+            recording: Recording::default(),
+            solver: SolverOptions::default(),
+            envelope: EnvelopeOptions::default(),
+        }
+    }
+
+    /// The MODEL.md section 7 case `paper-6307-ball`.
+    pub fn paper_6307_ball() -> Self {
+        use crate::defect::{DefectLocation, DefectProfile};
+        Case {
+            model: ModelKind::RigidRing6Dof,
+            geometry: BearingGeometry {
+                ball_count: 8,
+                ball_diameter: 13.494e-3,
+                pitch_diameter: 57.5e-3,
+                inner_groove_ratio: 0.52,
+                outer_groove_ratio: 0.52,
+                diametral_clearance: 10e-6,
+                contact_angle: 0.0,
+                elastic_modulus: 2.0e11,
+                poisson_ratio: 0.3,
+            },
+            support: Support::default(),
+            operating: Operating {
+                shaft_speed: 3000.0 * 2.0 * std::f64::consts::PI / 60.0,
+                radial_load: 2000.0,
+                axial_load: 3000.0,
+            },
+            defects: vec![Defect {
+                location: DefectLocation::Ball {
+                    ball: 0,
+                    spin_phase: std::f64::consts::FRAC_PI_2,
+                },
+                width: 0.8e-3,
+                depth: 0.1e-3,
+                profile: DefectProfile::Pivot,
+            }],
+            cage_angle: 0.0,
+            recording: Recording::default(),
+            solver: SolverOptions::default(),
+            envelope: EnvelopeOptions::default(),
+        }
+    }
+}

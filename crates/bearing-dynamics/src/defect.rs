@@ -1,0 +1,269 @@
+//! Localized defects (MODEL.md section 4): the extra clearance `lambda` a
+//! ball meets when its contact crosses a pit.
+//!
+//! A ball cannot reach the bottom of a pit narrower than itself, so every
+//! profile is capped by the relative sag of the ball's path; the `pivot`
+//! profile follows the ball centre rocking over the pit's edges.
+
+use crate::geometry::BearingGeometry;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// Where a defect sits.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum DefectLocation {
+    /// On the fixed outer raceway, centred at `angle` (rad).
+    Outer { angle: f64 },
+    /// On the turning inner raceway, centred at `angle` (rad) at `t = 0`.
+    Inner { angle: f64 },
+    /// On ball `ball`, at spin phase `spin_phase` (rad) at `t = 0`; phase 0
+    /// faces the outer raceway, `pi` the inner one.
+    Ball { ball: usize, spin_phase: f64 },
+}
+
+impl DefectLocation {
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            DefectLocation::Outer { .. } => "outer",
+            DefectLocation::Inner { .. } => "inner",
+            DefectLocation::Ball { .. } => "ball",
+        }
+    }
+}
+
+/// The shape of the clearance across the defect.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DefectProfile {
+    /// Constant depth: the force jumps at the edges.
+    Rectangular,
+    /// A half sine wave across the width.
+    HalfSine,
+    /// The ball centre's path rocking over the edges (default).
+    #[default]
+    Pivot,
+}
+
+impl DefectProfile {
+    pub fn name(&self) -> &'static str {
+        match self {
+            DefectProfile::Rectangular => "rectangular",
+            DefectProfile::HalfSine => "half_sine",
+            DefectProfile::Pivot => "pivot",
+        }
+    }
+}
+
+/// One localized defect, SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Defect {
+    pub location: DefectLocation,
+    /// Width `w` along the rolling direction (m); a round pit of radius `a`
+    /// has `w = 2a`.
+    pub width: f64,
+    /// Depth `H` (m).
+    pub depth: f64,
+    pub profile: DefectProfile,
+}
+
+/// What is wrong with a defect; `field` names the defect's field.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{field}: {message}")]
+pub struct DefectError {
+    pub field: &'static str,
+    pub message: String,
+}
+
+/// Relative curvature of the ball's path against the outer raceway,
+/// `rho_rel = 2/D - 1/R_o`.
+pub fn outer_relative_curvature(geometry: &BearingGeometry) -> f64 {
+    2.0 / geometry.ball_diameter - 1.0 / geometry.outer_race_radius()
+}
+
+/// Relative curvature against the inner raceway, `rho_rel = 2/D + 1/R_i`.
+pub fn inner_relative_curvature(geometry: &BearingGeometry) -> f64 {
+    2.0 / geometry.ball_diameter + 1.0 / geometry.inner_race_radius()
+}
+
+/// `wrap` of MODEL.md: an angle mapped to `(-pi, pi]`.
+#[inline]
+pub fn wrap_angle(angle: f64) -> f64 {
+    let wrapped = angle - 2.0 * PI * (angle / (2.0 * PI)).round();
+    // `round` leaves [-pi, pi]; move -pi to +pi so the interval is half-open.
+    if wrapped <= -PI { wrapped + 2.0 * PI } else { wrapped }
+}
+
+/// The clearance of one profile at arc length `u` from the defect centre,
+/// with relative curvature `rho_rel` of the surface the ball rolls on.
+#[inline]
+pub fn profile_clearance(
+    profile: DefectProfile,
+    width: f64,
+    depth: f64,
+    rho_rel: f64,
+    u: f64,
+) -> f64 {
+    let half_width = 0.5 * width;
+    let xi = u / half_width;
+    if xi.abs() > 1.0 {
+        return 0.0;
+    }
+    match profile {
+        DefectProfile::Rectangular => depth.min(width * width / 8.0 * rho_rel),
+        DefectProfile::HalfSine => depth.min(width * width / 8.0 * rho_rel) * (FRAC_PI_2 * xi).cos(),
+        DefectProfile::Pivot => {
+            let from_edge = half_width * (1.0 - xi.abs());
+            depth.min(0.5 * rho_rel * from_edge * from_edge)
+        }
+    }
+}
+
+/// A defect with its geometry-dependent constants resolved once, so the
+/// right-hand side only evaluates the profile.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ResolvedDefect {
+    pub defect: Defect,
+    /// `rho_rel` against the outer raceway.
+    outer_rho: f64,
+    /// `rho_rel` against the inner raceway.
+    inner_rho: f64,
+    outer_radius: f64,
+    inner_radius: f64,
+    ball_radius: f64,
+    /// `2 pi BSF` (rad/s), the spin rate of a ball relative to the cage.
+    spin_rate: f64,
+}
+
+impl ResolvedDefect {
+    /// `spin_rate` is `2 pi BSF` in rad/s.
+    pub fn new(defect: Defect, geometry: &BearingGeometry, spin_rate: f64) -> Self {
+        Self {
+            defect,
+            outer_rho: outer_relative_curvature(geometry),
+            inner_rho: inner_relative_curvature(geometry),
+            outer_radius: geometry.outer_race_radius(),
+            inner_radius: geometry.inner_race_radius(),
+            ball_radius: geometry.ball_diameter / 2.0,
+            spin_rate,
+        }
+    }
+
+    /// The deepest clearance the ball's path can reach (`min(H, h_max)` on
+    /// the raceway it meets), used to bound step sizes and for reports.
+    pub fn effective_depth(&self) -> f64 {
+        let rho = match self.defect.location {
+            DefectLocation::Outer { .. } => self.outer_rho,
+            DefectLocation::Inner { .. } => self.inner_rho,
+            DefectLocation::Ball { .. } => self.outer_rho.max(self.inner_rho),
+        };
+        self.defect.depth.min(self.defect.width * self.defect.width / 8.0 * rho)
+    }
+
+    /// Time a contact takes to cross the defect, for a shaft turning at
+    /// `shaft_speed` with the cage at `cage_speed` (rad/s).
+    pub fn passage_time(&self, shaft_speed: f64, cage_speed: f64) -> f64 {
+        let w = self.defect.width;
+        let relative_speed = match self.defect.location {
+            DefectLocation::Outer { .. } => self.outer_radius * cage_speed.abs(),
+            DefectLocation::Inner { .. } => self.inner_radius * (shaft_speed - cage_speed).abs(),
+            DefectLocation::Ball { .. } => self.ball_radius * self.spin_rate.abs(),
+        };
+        if relative_speed > 0.0 { w / relative_speed } else { f64::INFINITY }
+    }
+
+    /// Clearance `lambda` added to ball `ball` at orbital angle `theta` (rad)
+    /// and time `t` (s), with the shaft at speed `shaft_speed` (rad/s).
+    #[inline]
+    pub fn clearance(&self, ball: usize, theta: f64, t: f64, shaft_speed: f64) -> f64 {
+        let Defect {
+            width,
+            depth,
+            profile,
+            location,
+        } = self.defect;
+        match location {
+            DefectLocation::Outer { angle } => {
+                let u = self.outer_radius * wrap_angle(theta - angle);
+                profile_clearance(profile, width, depth, self.outer_rho, u)
+            }
+            DefectLocation::Inner { angle } => {
+                let u = self.inner_radius * wrap_angle(theta - angle - shaft_speed * t);
+                profile_clearance(profile, width, depth, self.inner_rho, u)
+            }
+            DefectLocation::Ball {
+                ball: defect_ball,
+                spin_phase,
+            } => {
+                if ball != defect_ball {
+                    return 0.0;
+                }
+                let phase = spin_phase + self.spin_rate * t;
+                let u_outer = self.ball_radius * wrap_angle(phase);
+                let u_inner = self.ball_radius * wrap_angle(phase - PI);
+                profile_clearance(profile, width, depth, self.outer_rho, u_outer)
+                    + profile_clearance(profile, width, depth, self.inner_rho, u_inner)
+            }
+        }
+    }
+}
+
+impl Defect {
+    /// Checks a defect against the bearing it sits in.
+    pub fn validate(&self, geometry: &BearingGeometry) -> Result<(), DefectError> {
+        let err = |field: &'static str, message: String| DefectError { field, message };
+        if !(self.width.is_finite() && self.width > 0.0) {
+            return Err(err("width", format!("must be positive, got {} m", self.width)));
+        }
+        if !(self.depth.is_finite() && self.depth > 0.0) {
+            return Err(err("depth", format!("must be positive, got {} m", self.depth)));
+        }
+        match self.location {
+            DefectLocation::Outer { angle } | DefectLocation::Inner { angle } => {
+                if !angle.is_finite() {
+                    return Err(err("angle", "must be finite".into()));
+                }
+                let (raceway, radius) = match self.location {
+                    DefectLocation::Outer { .. } => ("outer", geometry.outer_race_radius()),
+                    _ => ("inner", geometry.inner_race_radius()),
+                };
+                let pitch = geometry.ball_pitch_arc(radius);
+                if self.width >= pitch {
+                    return Err(err(
+                        "width",
+                        format!(
+                            "{} m is wider than the gap between two balls on the {raceway} raceway ({} m = 2 pi R / Z): more than one ball would sit in the defect",
+                            self.width, pitch
+                        ),
+                    ));
+                }
+            }
+            DefectLocation::Ball { ball, spin_phase } => {
+                if ball >= geometry.ball_count {
+                    return Err(err(
+                        "ball",
+                        format!(
+                            "ball index {ball} does not exist: the bearing has balls 0 to {}",
+                            geometry.ball_count - 1
+                        ),
+                    ));
+                }
+                if !spin_phase.is_finite() {
+                    return Err(err("spin_phase", "must be finite".into()));
+                }
+                // The outer and inner contact zones sit half a turn apart on
+                // the ball; a wider defect would be in both at once.
+                let limit = PI * geometry.ball_diameter / 2.0;
+                if self.width >= limit {
+                    return Err(err(
+                        "width",
+                        format!(
+                            "{} m is too wide for a ball defect: it must stay below a quarter of the ball's circumference ({} m)",
+                            self.width, limit
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}

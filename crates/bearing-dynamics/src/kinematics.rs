@@ -1,0 +1,42 @@
+//! Kinematic (fault) frequencies, MODEL.md section 1: outer ring fixed, inner
+//! ring turning, pure rolling at the nominal contact angle.
+
+use crate::geometry::BearingGeometry;
+use serde::{Deserialize, Serialize};
+
+/// Characteristic frequencies (Hz) of a bearing at one shaft speed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FaultFrequencies {
+    /// Shaft rotation `f_s`.
+    pub shaft: f64,
+    /// Fundamental train (cage) frequency.
+    pub ftf: f64,
+    /// Ball pass frequency, outer race.
+    pub bpfo: f64,
+    /// Ball pass frequency, inner race.
+    pub bpfi: f64,
+    /// Ball spin frequency relative to the cage.
+    pub bsf: f64,
+}
+
+impl FaultFrequencies {
+    /// Frequencies at shaft speed `shaft_speed` (rad/s).
+    pub fn new(geometry: &BearingGeometry, shaft_speed: f64) -> Self {
+        let gamma = geometry.gamma();
+        let shaft = shaft_speed / (2.0 * std::f64::consts::PI);
+        let z = geometry.ball_count as f64;
+        Self {
+            shaft,
+            ftf: shaft * (1.0 - gamma) / 2.0,
+            bpfo: z * shaft * (1.0 - gamma) / 2.0,
+            bpfi: z * shaft * (1.0 + gamma) / 2.0,
+            bsf: shaft * geometry.pitch_diameter / (2.0 * geometry.ball_diameter)
+                * (1.0 - gamma * gamma),
+        }
+    }
+}
+
+/// Cage angular speed `omega_c = omega_s (1 - gamma) / 2` (rad/s).
+pub fn cage_speed(geometry: &BearingGeometry, shaft_speed: f64) -> f64 {
+    shaft_speed * (1.0 - geometry.gamma()) / 2.0
+}

@@ -1,0 +1,476 @@
+//! An adaptive explicit Runge-Kutta integrator with error control and dense
+//! output: Dormand-Prince 5(4) (Dormand & Prince 1980; step control and
+//! continuous extension as in Hairer, Norsett & Wanner, "Solving Ordinary
+//! Differential Equations I", 2nd ed., section II.5 and II.6, code DOPRI5).
+//!
+//! Why this method: defect impacts are short events between long smooth
+//! stretches, so a fixed step wastes most of its work; an embedded error
+//! estimate shrinks the step at an impact and grows it between, and the
+//! continuous extension delivers the state at every sample time without
+//! tying the step to the sample rate. The state size is a const generic so
+//! a step allocates nothing and the compiler can unroll the stages.
+
+/// A first-order system `y' = f(t, y)` of `N` components.
+pub trait OdeSystem<const N: usize> {
+    fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]);
+}
+
+/// Error control: a step is accepted when the RMS over components of
+/// `err_i / (absolute_i + relative max(|y_old_i|, |y_new_i|))` is at most 1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerances<const N: usize> {
+    pub relative: f64,
+    pub absolute: [f64; N],
+}
+
+/// Step limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepLimits {
+    /// Largest step (s).
+    pub max_step: f64,
+    /// Accepted plus rejected steps after which integration gives up.
+    pub max_steps: usize,
+}
+
+/// Work done, for reports and benchmarks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub struct OdeStats {
+    pub accepted_steps: usize,
+    pub rejected_steps: usize,
+    pub rhs_evals: usize,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum OdeError {
+    #[error("step size too small at time = {time:.6e} s (step {step:.3e} s): the solution is not smooth enough to integrate")]
+    StepSizeTooSmall { time: f64, step: f64 },
+    #[error("the solution became non-finite (NaN or infinite) at time = {time:.6e} s")]
+    NonFinite { time: f64 },
+    #[error("gave up after {steps} steps at time = {time:.6e} s")]
+    TooManySteps { time: f64, steps: usize },
+}
+
+/// The Dormand-Prince 5(4) coefficients.
+mod dopri5 {
+    pub const C2: f64 = 1.0 / 5.0;
+    pub const C3: f64 = 3.0 / 10.0;
+    pub const C4: f64 = 4.0 / 5.0;
+    pub const C5: f64 = 8.0 / 9.0;
+    pub const A21: f64 = 1.0 / 5.0;
+    pub const A31: f64 = 3.0 / 40.0;
+    pub const A32: f64 = 9.0 / 40.0;
+    pub const A41: f64 = 44.0 / 45.0;
+    pub const A42: f64 = -56.0 / 15.0;
+    pub const A43: f64 = 32.0 / 9.0;
+    pub const A51: f64 = 19372.0 / 6561.0;
+    pub const A52: f64 = -25360.0 / 2187.0;
+    pub const A53: f64 = 64448.0 / 6561.0;
+    pub const A54: f64 = -212.0 / 729.0;
+    pub const A61: f64 = 9017.0 / 3168.0;
+    pub const A62: f64 = -355.0 / 33.0;
+    pub const A63: f64 = 46732.0 / 5247.0;
+    pub const A64: f64 = 49.0 / 176.0;
+    pub const A65: f64 = -5103.0 / 18656.0;
+    pub const A71: f64 = 35.0 / 384.0;
+    pub const A73: f64 = 500.0 / 1113.0;
+    pub const A74: f64 = 125.0 / 192.0;
+    pub const A75: f64 = -2187.0 / 6784.0;
+    pub const A76: f64 = 11.0 / 84.0;
+    pub const E1: f64 = 71.0 / 57600.0;
+    pub const E3: f64 = -71.0 / 16695.0;
+    pub const E4: f64 = 71.0 / 1920.0;
+    pub const E5: f64 = -17253.0 / 339200.0;
+    pub const E6: f64 = 22.0 / 525.0;
+    pub const E7: f64 = -1.0 / 40.0;
+    pub const D1: f64 = -12715105075.0 / 11282082432.0;
+    pub const D3: f64 = 87487479700.0 / 32700410799.0;
+    pub const D4: f64 = -10690763975.0 / 1880347072.0;
+    pub const D5: f64 = 701980252875.0 / 199316789632.0;
+    pub const D6: f64 = -1453857185.0 / 822651844.0;
+    pub const D7: f64 = 69997945.0 / 29380423.0;
+    /// Step-size controller (Hairer's DOPRI5 defaults).
+    pub const SAFETY: f64 = 0.9;
+    pub const BETA: f64 = 0.04;
+    pub const EXPONENT: f64 = 0.2 - BETA * 0.75;
+    pub const MAX_GROWTH: f64 = 10.0;
+    pub const MAX_SHRINK: f64 = 0.2;
+}
+
+/// Dormand-Prince 5(4) with its fourth-order continuous extension.
+#[derive(Debug, Clone)]
+pub struct Dopri5<const N: usize> {
+    t: f64,
+    y: [f64; N],
+    /// `f(t, y)`, kept from the last stage of the previous step (FSAL).
+    dydt: [f64; N],
+    h: f64,
+    tolerances: Tolerances<N>,
+    limits: StepLimits,
+    previous_error: f64,
+    rejected_last: bool,
+    /// Start of the last accepted step and the dense-output coefficients.
+    t_old: f64,
+    h_old: f64,
+    dense: [[f64; N]; 5],
+    has_dense: bool,
+    stats: OdeStats,
+}
+
+fn error_norm<const N: usize>(
+    error: &[f64; N],
+    y_old: &[f64; N],
+    y_new: &[f64; N],
+    tol: &Tolerances<N>,
+) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..N {
+        let scale = tol.absolute[i] + tol.relative * y_old[i].abs().max(y_new[i].abs());
+        let ratio = error[i] / scale;
+        sum += ratio * ratio;
+    }
+    (sum / N as f64).sqrt()
+}
+
+impl<const N: usize> Dopri5<N> {
+    /// Starts at `(t0, y0)`; the first step size is chosen by Hairer's
+    /// starting-step heuristic.
+    pub fn new<S: OdeSystem<N>>(
+        system: &S,
+        t0: f64,
+        y0: [f64; N],
+        tolerances: Tolerances<N>,
+        limits: StepLimits,
+    ) -> Self {
+        let mut dydt = [0.0; N];
+        system.rhs(t0, &y0, &mut dydt);
+        let mut stepper = Self {
+            t: t0,
+            y: y0,
+            dydt,
+            h: 0.0,
+            tolerances,
+            limits,
+            previous_error: 1e-4,
+            rejected_last: false,
+            t_old: t0,
+            h_old: 0.0,
+            dense: [[0.0; N]; 5],
+            has_dense: false,
+            stats: OdeStats {
+                rhs_evals: 1,
+                ..OdeStats::default()
+            },
+        };
+        stepper.h = stepper.initial_step(system);
+        stepper
+    }
+
+    fn scaled_norm(&self, v: &[f64; N]) -> f64 {
+        let mut sum = 0.0;
+        for i in 0..N {
+            let scale = self.tolerances.absolute[i] + self.tolerances.relative * self.y[i].abs();
+            sum += (v[i] / scale).powi(2);
+        }
+        (sum / N as f64).sqrt()
+    }
+
+    /// Hairer's `hinit`: a step whose Euler error is about the tolerance.
+    fn initial_step<S: OdeSystem<N>>(&mut self, system: &S) -> f64 {
+        let d0 = self.scaled_norm(&self.y);
+        let d1 = self.scaled_norm(&self.dydt);
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        h0 = h0.min(self.limits.max_step);
+        let y1: [f64; N] = std::array::from_fn(|i| self.y[i] + h0 * self.dydt[i]);
+        let mut f1 = [0.0; N];
+        system.rhs(self.t + h0, &y1, &mut f1);
+        self.stats.rhs_evals += 1;
+        let df: [f64; N] = std::array::from_fn(|i| f1[i] - self.dydt[i]);
+        let d2 = self.scaled_norm(&df) / h0;
+        let h1 = if d1.max(d2) <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(0.2)
+        };
+        (100.0 * h0).min(h1).min(self.limits.max_step)
+    }
+
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    pub fn state(&self) -> &[f64; N] {
+        &self.y
+    }
+
+    pub fn stats(&self) -> OdeStats {
+        self.stats
+    }
+
+    /// Takes one accepted step, never past `t_end`. Afterwards
+    /// [`Self::interpolate`] covers the step just taken.
+    pub fn step<S: OdeSystem<N>>(&mut self, system: &S, t_end: f64) -> Result<(), OdeError> {
+        use dopri5::*;
+        let mut k2 = [0.0; N];
+        let mut k3 = [0.0; N];
+        let mut k4 = [0.0; N];
+        let mut k5 = [0.0; N];
+        let mut k6 = [0.0; N];
+        let mut k7 = [0.0; N];
+        let mut stage = [0.0; N];
+        let mut y_new = [0.0; N];
+        let k1 = self.dydt;
+        loop {
+            let steps = self.stats.accepted_steps + self.stats.rejected_steps;
+            if steps >= self.limits.max_steps {
+                return Err(OdeError::TooManySteps {
+                    time: self.t,
+                    steps,
+                });
+            }
+            let mut h = self.h.min(self.limits.max_step);
+            let last = self.t + h >= t_end;
+            if last {
+                h = t_end - self.t;
+            }
+            if h <= 1e-14 * self.t.abs().max(1e-3) {
+                return Err(OdeError::StepSizeTooSmall {
+                    time: self.t,
+                    step: h,
+                });
+            }
+            let t = self.t;
+            let y = &self.y;
+            for i in 0..N {
+                stage[i] = y[i] + h * A21 * k1[i];
+            }
+            system.rhs(t + C2 * h, &stage, &mut k2);
+            for i in 0..N {
+                stage[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+            }
+            system.rhs(t + C3 * h, &stage, &mut k3);
+            for i in 0..N {
+                stage[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            }
+            system.rhs(t + C4 * h, &stage, &mut k4);
+            for i in 0..N {
+                stage[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            }
+            system.rhs(t + C5 * h, &stage, &mut k5);
+            for i in 0..N {
+                stage[i] = y[i]
+                    + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            }
+            let t_new = if last { t_end } else { t + h };
+            system.rhs(t_new, &stage, &mut k6);
+            for i in 0..N {
+                y_new[i] = y[i]
+                    + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            }
+            system.rhs(t_new, &y_new, &mut k7);
+            self.stats.rhs_evals += 6;
+            let mut error = [0.0; N];
+            for i in 0..N {
+                error[i] = h
+                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            }
+            let err = error_norm(&error, y, &y_new, &self.tolerances);
+            if !err.is_finite() {
+                if y_new.iter().any(|v| !v.is_finite()) && h < 1e-12 {
+                    return Err(OdeError::NonFinite { time: t });
+                }
+                // Treat as a failed step far outside the tolerance.
+                self.stats.rejected_steps += 1;
+                self.h = h * MAX_SHRINK;
+                self.rejected_last = true;
+                continue;
+            }
+            let growth_error = err.powf(EXPONENT);
+            if err <= 1.0 {
+                // Accepted: PI control of the next step.
+                let factor = (growth_error / self.previous_error.powf(BETA) / SAFETY)
+                    .clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
+                let mut h_next = h / factor;
+                if self.rejected_last {
+                    h_next = h_next.min(h);
+                }
+                self.previous_error = err.max(1e-4);
+                self.rejected_last = false;
+                for i in 0..N {
+                    let difference = y_new[i] - y[i];
+                    let bspl = h * k1[i] - difference;
+                    self.dense[0][i] = y[i];
+                    self.dense[1][i] = difference;
+                    self.dense[2][i] = bspl;
+                    self.dense[3][i] = difference - h * k7[i] - bspl;
+                    self.dense[4][i] = h
+                        * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+                }
+                self.has_dense = true;
+                self.t_old = t;
+                self.h_old = h;
+                self.t = t_new;
+                self.y = y_new;
+                self.dydt = k7;
+                self.h = h_next;
+                self.stats.accepted_steps += 1;
+                return Ok(());
+            }
+            // Rejected: shrink and retry from the same point.
+            self.stats.rejected_steps += 1;
+            self.h = h / (growth_error / SAFETY).min(1.0 / MAX_SHRINK);
+            self.rejected_last = true;
+        }
+    }
+
+    /// The state at `t` inside the last accepted step (fourth-order
+    /// continuous extension); before any step, the current state.
+    #[inline]
+    pub fn interpolate(&self, t: f64, out: &mut [f64; N]) {
+        if !self.has_dense {
+            *out = self.y;
+            return;
+        }
+        let theta = (t - self.t_old) / self.h_old;
+        let theta1 = 1.0 - theta;
+        let d = &self.dense;
+        for i in 0..N {
+            out[i] = d[0][i] + theta * (d[1][i] + theta1 * (d[2][i] + theta * (d[3][i] + theta1 * d[4][i])));
+        }
+    }
+}
+
+/// The classical fourth-order Runge-Kutta method with a fixed step: slow and
+/// obviously correct, the reference the adaptive path is held to in tests.
+pub fn rk4_step<const N: usize, S: OdeSystem<N>>(system: &S, t: f64, y: &mut [f64; N], h: f64) {
+    let mut k1 = [0.0; N];
+    let mut k2 = [0.0; N];
+    let mut k3 = [0.0; N];
+    let mut k4 = [0.0; N];
+    let mut stage = [0.0; N];
+    system.rhs(t, y, &mut k1);
+    for i in 0..N {
+        stage[i] = y[i] + 0.5 * h * k1[i];
+    }
+    system.rhs(t + 0.5 * h, &stage, &mut k2);
+    for i in 0..N {
+        stage[i] = y[i] + 0.5 * h * k2[i];
+    }
+    system.rhs(t + 0.5 * h, &stage, &mut k3);
+    for i in 0..N {
+        stage[i] = y[i] + h * k3[i];
+    }
+    system.rhs(t + h, &stage, &mut k4);
+    for i in 0..N {
+        y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A damped oscillator `x'' + 2 zeta w x' + w^2 x = 0` with a known
+    /// solution.
+    struct Oscillator {
+        omega: f64,
+        zeta: f64,
+    }
+
+    impl OdeSystem<2> for Oscillator {
+        fn rhs(&self, _t: f64, y: &[f64; 2], dydt: &mut [f64; 2]) {
+            dydt[0] = y[1];
+            dydt[1] = -2.0 * self.zeta * self.omega * y[1] - self.omega * self.omega * y[0];
+        }
+    }
+
+    impl Oscillator {
+        fn exact(&self, t: f64) -> f64 {
+            // x(0) = 1, x'(0) = 0.
+            let wd = self.omega * (1.0 - self.zeta * self.zeta).sqrt();
+            let decay = (-self.zeta * self.omega * t).exp();
+            decay * ((wd * t).cos() + self.zeta * self.omega / wd * (wd * t).sin())
+        }
+    }
+
+    fn run(tol: f64) -> (f64, OdeStats) {
+        let system = Oscillator {
+            omega: 2.0 * std::f64::consts::PI * 50.0,
+            zeta: 0.02,
+        };
+        let mut stepper = Dopri5::new(
+            &system,
+            0.0,
+            [1.0, 0.0],
+            Tolerances {
+                relative: tol,
+                absolute: [tol, tol * system.omega],
+            },
+            StepLimits {
+                max_step: 1.0,
+                max_steps: 1_000_000,
+            },
+        );
+        // Compare the dense output on a grid that does not follow the steps.
+        let mut worst: f64 = 0.0;
+        let mut out = [0.0; 2];
+        for k in 1..=2000 {
+            let t = k as f64 * 1.0e-4 * 1.37;
+            while stepper.time() < t {
+                stepper.step(&system, 0.274).unwrap();
+            }
+            stepper.interpolate(t, &mut out);
+            worst = worst.max((out[0] - system.exact(t)).abs());
+        }
+        (worst, stepper.stats())
+    }
+
+    #[test]
+    fn dopri5_matches_the_damped_oscillator_and_converges_at_fifth_order() {
+        let (coarse, coarse_stats) = run(1e-6);
+        let (fine, fine_stats) = run(1e-9);
+        assert!(coarse < 2e-5, "coarse error {coarse}");
+        assert!(fine < 2e-8, "fine error {fine}");
+        // A thousandfold tighter tolerance costs about 1000^(1/5) ~ 4 times
+        // the steps for a fifth-order method.
+        let ratio = fine_stats.accepted_steps as f64 / coarse_stats.accepted_steps as f64;
+        assert!((2.5..6.5).contains(&ratio), "step ratio {ratio}");
+    }
+
+    #[test]
+    fn rk4_is_fourth_order_on_the_oscillator() {
+        let system = Oscillator { omega: 10.0, zeta: 0.1 };
+        let error = |h: f64| {
+            let mut y = [1.0, 0.0];
+            let steps = (1.0 / h).round() as usize;
+            for k in 0..steps {
+                rk4_step(&system, k as f64 * h, &mut y, h);
+            }
+            (y[0] - system.exact(1.0)).abs()
+        };
+        let ratio = error(1e-2) / error(5e-3);
+        assert!((14.0..18.0).contains(&ratio), "halving the step divided the error by {ratio}");
+    }
+
+    #[test]
+    fn dopri5_stops_exactly_at_the_end_time() {
+        let system = Oscillator { omega: 1.0, zeta: 0.0 };
+        let mut stepper = Dopri5::new(
+            &system,
+            0.0,
+            [1.0, 0.0],
+            Tolerances {
+                relative: 1e-8,
+                absolute: [1e-10; 2],
+            },
+            StepLimits {
+                max_step: 0.5,
+                max_steps: 10_000,
+            },
+        );
+        while stepper.time() < 3.0 {
+            stepper.step(&system, 3.0).unwrap();
+        }
+        assert_eq!(stepper.time(), 3.0);
+        assert!((stepper.state()[0] - 3.0f64.cos()).abs() < 1e-7);
+    }
+}

@@ -1,0 +1,368 @@
+//! One simulation, end to end: static start, integration, sampling,
+//! statistics and envelope spectrum (MODEL.md section 6).
+//!
+//! The integrator works on the deviation from the static equilibrium, not
+//! on absolute positions: the vibration is many orders of magnitude smaller
+//! than the static deflection, and a relative tolerance on the deviation is
+//! a tolerance on the vibration itself. Samples are produced one at a time
+//! from the dense output and pushed to the statistics and to the caller's
+//! [`SampleSink`]; only the one channel that the envelope spectrum needs is
+//! kept, in a buffer of the reusable [`Workspace`].
+
+use crate::case::{Case, CaseError, ModelKind};
+use crate::contact::ContactStiffness;
+use crate::kinematics::FaultFrequencies;
+use crate::model::{DOF, RigidRingModel, STATE_LEN};
+use crate::ode::{Dopri5, OdeError, OdeStats, OdeSystem, StepLimits, Tolerances};
+use crate::signal::{ChannelStats, EnvelopeAnalyzer, EnvelopeSummary, RunningStats, summarize};
+use crate::statics::{StaticError, StaticSolution, solve_static};
+use serde::{Deserialize, Serialize};
+
+/// A recorded body coordinate; the order is the model's state order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Channel {
+    ShaftX,
+    ShaftY,
+    ShaftZ,
+    PedestalX,
+    PedestalY,
+    ResonatorY,
+}
+
+impl Channel {
+    pub const ALL: [Channel; DOF] = [
+        Channel::ShaftX,
+        Channel::ShaftY,
+        Channel::ShaftZ,
+        Channel::PedestalX,
+        Channel::PedestalY,
+        Channel::ResonatorY,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Channel::ShaftX => "shaft_x",
+            Channel::ShaftY => "shaft_y",
+            Channel::ShaftZ => "shaft_z",
+            Channel::PedestalX => "pedestal_x",
+            Channel::PedestalY => "pedestal_y",
+            Channel::ResonatorY => "resonator_y",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Channel> {
+        Channel::ALL.into_iter().find(|c| c.name() == name)
+    }
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// What is recorded of a channel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Quantity {
+    /// Deviation from the static equilibrium (m).
+    Displacement,
+    /// m/s
+    Velocity,
+    /// m/s^2, from the equations of motion.
+    Acceleration,
+}
+
+impl Quantity {
+    pub const ALL: [Quantity; 3] = [Quantity::Displacement, Quantity::Velocity, Quantity::Acceleration];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Displacement => "displacement",
+            Quantity::Velocity => "velocity",
+            Quantity::Acceleration => "acceleration",
+        }
+    }
+
+    /// SI unit, for column names and plots.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Quantity::Displacement => "m",
+            Quantity::Velocity => "m_per_s",
+            Quantity::Acceleration => "m_per_s2",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Quantity> {
+        Quantity::ALL.into_iter().find(|q| q.name() == name)
+    }
+}
+
+/// Number of recorded series: every channel times every quantity.
+pub const SERIES_COUNT: usize = DOF * 3;
+
+fn series_index(channel: Channel, quantity: Quantity) -> usize {
+    channel.index() * 3 + quantity as usize
+}
+
+/// One sample of every recorded series.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    pub values: [f64; SERIES_COUNT],
+}
+
+impl Sample {
+    pub fn get(&self, channel: Channel, quantity: Quantity) -> f64 {
+        self.values[series_index(channel, quantity)]
+    }
+}
+
+/// Receives the recorded samples in time order.
+pub trait SampleSink {
+    /// Sample `index` at time `t` (s).
+    fn record(&mut self, index: usize, t: f64, sample: &Sample);
+}
+
+/// A sink that keeps nothing.
+pub struct NoSink;
+
+impl SampleSink for NoSink {
+    fn record(&mut self, _index: usize, _t: f64, _sample: &Sample) {}
+}
+
+/// Statistics of every recorded series.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ChannelTable {
+    pub stats: [ChannelStats; SERIES_COUNT],
+}
+
+impl ChannelTable {
+    pub fn get(&self, channel: Channel, quantity: Quantity) -> &ChannelStats {
+        &self.stats[series_index(channel, quantity)]
+    }
+
+    /// Every series with its statistics, channel-major.
+    pub fn iter(&self) -> impl Iterator<Item = (Channel, Quantity, &ChannelStats)> {
+        Channel::ALL.into_iter().flat_map(move |c| {
+            Quantity::ALL
+                .into_iter()
+                .map(move |q| (c, q, self.get(c, q)))
+        })
+    }
+}
+
+/// The integrator's work.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct SolverStats {
+    /// Accepted steps.
+    pub steps: usize,
+    pub rejected_steps: usize,
+    /// Right-hand-side evaluations, the sampling ones included.
+    pub rhs_evals: usize,
+}
+
+/// Everything one simulation reports.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimulationReport {
+    pub model: ModelKind,
+    pub frequencies: FaultFrequencies,
+    pub stiffness: ContactStiffness,
+    pub statics: StaticSolution,
+    pub channels: ChannelTable,
+    /// Squared envelope spectrum of the resonator's acceleration.
+    pub envelope: EnvelopeSummary,
+    /// The band-pass used for the envelope (Hz).
+    pub envelope_band: (f64, f64),
+    pub sample_count: usize,
+    pub solver: SolverStats,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimulationError {
+    #[error("invalid case: {0}")]
+    InvalidCase(#[from] CaseError),
+    #[error(transparent)]
+    Static(#[from] StaticError),
+    #[error("integration failed: {0}")]
+    Integration(#[from] OdeError),
+    #[error(
+        "diverged at t = {time:.6e} s: {coordinate} moved {displacement:.3e} m from equilibrium"
+    )]
+    Diverged {
+        time: f64,
+        coordinate: &'static str,
+        displacement: f64,
+    },
+}
+
+/// Buffers reused from one simulation to the next by a worker.
+#[derive(Default)]
+pub struct Workspace {
+    envelope: Option<EnvelopeAnalyzer>,
+    envelope_signal: Vec<f64>,
+}
+
+impl Workspace {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    fn analyzer(&mut self, len: usize, sample_rate: f64) -> &mut EnvelopeAnalyzer {
+        let reusable = self
+            .envelope
+            .as_ref()
+            .is_some_and(|a| a.len() == len && a.bin_width_hz() == sample_rate / len as f64);
+        if !reusable {
+            self.envelope = Some(EnvelopeAnalyzer::new(len, sample_rate));
+        }
+        self.envelope.as_mut().expect("analyzer just set")
+    }
+}
+
+/// The model as a first-order system in the deviation from equilibrium.
+pub struct DeviationSystem<'a> {
+    pub model: &'a RigidRingModel,
+    pub equilibrium: [f64; DOF],
+}
+
+impl DeviationSystem<'_> {
+    /// Absolute positions, velocities and accelerations of a deviation state.
+    #[inline]
+    pub fn evaluate(&self, t: f64, y: &[f64; STATE_LEN]) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
+        let q: [f64; DOF] = std::array::from_fn(|i| self.equilibrium[i] + y[i]);
+        let v: [f64; DOF] = std::array::from_fn(|i| y[DOF + i]);
+        let a = self.model.accelerations(t, &q, &v);
+        (q, v, a)
+    }
+}
+
+impl OdeSystem<STATE_LEN> for DeviationSystem<'_> {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
+        let (_, v, a) = self.evaluate(t, y);
+        dydt[..DOF].copy_from_slice(&v);
+        dydt[DOF..].copy_from_slice(&a);
+    }
+}
+
+/// A deviation beyond this (m) means the case diverged: bearing clearances
+/// and deflections are micrometres.
+const DIVERGENCE_DISPLACEMENT: f64 = 1e-2;
+
+/// Largest step: a defect must not fit between two steps unseen.
+fn max_step(case: &Case, model: &RigidRingModel) -> f64 {
+    let passage = model
+        .defects()
+        .iter()
+        .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
+        .fold(f64::INFINITY, f64::min);
+    let automatic = (passage / 4.0).min(1e-3);
+    case.solver.max_step.map_or(automatic, |h| h.min(automatic))
+}
+
+/// The integrator's tolerances for a case.
+pub fn tolerances(case: &Case) -> Tolerances<STATE_LEN> {
+    let mut absolute = [case.solver.displacement_tolerance; STATE_LEN];
+    for a in &mut absolute[DOF..] {
+        *a = case.solver.velocity_tolerance;
+    }
+    Tolerances {
+        relative: case.solver.relative_tolerance,
+        absolute,
+    }
+}
+
+/// Runs one case: validates it, finds the static equilibrium, integrates,
+/// and returns the statistics; every sample also goes to `sink`.
+pub fn simulate(
+    case: &Case,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
+    case.validate()?;
+    let model = RigidRingModel::new(case);
+    let statics = solve_static(&model)?;
+    let system = DeviationSystem {
+        model: &model,
+        equilibrium: statics.positions,
+    };
+    let recording = case.recording;
+    let sample_count = recording.sample_count();
+    let t_last = recording.sample_time(sample_count - 1);
+    let mut stepper = Dopri5::new(
+        &system,
+        0.0,
+        [0.0; STATE_LEN],
+        tolerances(case),
+        StepLimits {
+            max_step: max_step(case, &model),
+            max_steps: case.solver.max_steps,
+        },
+    );
+
+    let mut stats: [RunningStats; SERIES_COUNT] = std::array::from_fn(|_| RunningStats::new());
+    workspace.envelope_signal.clear();
+    workspace.envelope_signal.reserve(sample_count);
+    let envelope_series = series_index(crate::simulate::Channel::ResonatorY, Quantity::Acceleration);
+    let mut y = [0.0; STATE_LEN];
+    let mut sample = Sample {
+        values: [0.0; SERIES_COUNT],
+    };
+    for k in 0..sample_count {
+        let t = recording.sample_time(k);
+        while stepper.time() < t {
+            stepper.step(&system, t_last)?;
+            check_divergence(stepper.time(), stepper.state())?;
+        }
+        stepper.interpolate(t, &mut y);
+        let (_, v, a) = system.evaluate(t, &y);
+        for c in 0..DOF {
+            sample.values[3 * c] = y[c];
+            sample.values[3 * c + 1] = v[c];
+            sample.values[3 * c + 2] = a[c];
+        }
+        for (s, value) in stats.iter_mut().zip(sample.values) {
+            s.push(value);
+        }
+        workspace.envelope_signal.push(sample.values[envelope_series]);
+        sink.record(k, t, &sample);
+    }
+    let ode: OdeStats = stepper.stats();
+
+    let frequencies = FaultFrequencies::new(&case.geometry, case.operating.shaft_speed);
+    let envelope_band = case.envelope_band();
+    let signal = std::mem::take(&mut workspace.envelope_signal);
+    let analyzer = workspace.analyzer(sample_count, recording.sample_rate);
+    let bin_width = analyzer.bin_width_hz();
+    let spectrum = analyzer.squared_envelope_spectrum(&signal, envelope_band);
+    let envelope = summarize(spectrum, bin_width, &frequencies);
+    workspace.envelope_signal = signal;
+
+    Ok(SimulationReport {
+        model: case.model,
+        frequencies,
+        stiffness: ContactStiffness::new(&case.geometry),
+        statics,
+        channels: ChannelTable {
+            stats: std::array::from_fn(|i| stats[i].summary()),
+        },
+        envelope,
+        envelope_band,
+        sample_count,
+        solver: SolverStats {
+            steps: ode.accepted_steps,
+            rejected_steps: ode.rejected_steps,
+            rhs_evals: ode.rhs_evals + sample_count,
+        },
+    })
+}
+
+fn check_divergence(time: f64, y: &[f64; STATE_LEN]) -> Result<(), SimulationError> {
+    for (c, channel) in Channel::ALL.iter().enumerate() {
+        if !y[c].is_finite() || y[c].abs() > DIVERGENCE_DISPLACEMENT {
+            return Err(SimulationError::Diverged {
+                time,
+                coordinate: channel.name(),
+                displacement: y[c],
+            });
+        }
+    }
+    Ok(())
+}

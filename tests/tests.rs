@@ -1,0 +1,3 @@
+//! The workspace's integration tests, one binary with a module per area.
+
+mod check_values;
