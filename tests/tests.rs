@@ -1,3 +1,4 @@
 //! The workspace's integration tests, one binary with a module per area.
 
 mod check_values;
+mod dynamics;

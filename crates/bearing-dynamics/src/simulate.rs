@@ -197,11 +197,19 @@ pub enum SimulationError {
 pub struct Workspace {
     envelope: Option<EnvelopeAnalyzer>,
     envelope_signal: Vec<f64>,
+    envelope_spectrum: Vec<f64>,
+    envelope_bin_width: f64,
 }
 
 impl Workspace {
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The squared envelope spectrum of the last simulation (amplitude per
+    /// bin, bin `k` at `k * bin_width` Hz) and its bin width (Hz).
+    pub fn envelope_spectrum(&self) -> (&[f64], f64) {
+        (&self.envelope_spectrum, self.envelope_bin_width)
     }
 
     fn analyzer(&mut self, len: usize, sample_rate: f64) -> &mut EnvelopeAnalyzer {
@@ -246,16 +254,46 @@ impl OdeSystem<STATE_LEN> for DeviationSystem<'_> {
 /// and deflections are micrometres.
 const DIVERGENCE_DISPLACEMENT: f64 = 1e-2;
 
-/// Largest step: a defect must not fit between two steps unseen.
-fn max_step(case: &Case, model: &RigidRingModel) -> f64 {
+/// An upper bound (rad/s) on the highest natural frequency about the static
+/// equilibrium: Gershgorin's bound on the eigenvalues of `M^-1 K`, with the
+/// contact stiffness of the static solution.
+pub fn natural_frequency_bound(model: &RigidRingModel, statics: &StaticSolution) -> f64 {
+    let s = model.support();
+    let (_, jacobian) = model.healthy_forces_and_jacobian(0.0, statics.relative);
+    // |dF/d(relative)| rows; shaft and pedestal x, y share them.
+    let row = |i: usize| jacobian[i].iter().map(|v| v.abs()).sum::<f64>();
+    let shaft = (0..3)
+        .map(|i| row(i) + jacobian[i][0].abs() + jacobian[i][1].abs() + s.shaft_stiffness)
+        .fold(0.0, f64::max)
+        / s.shaft_mass;
+    let pedestal_x = (row(0) + jacobian[0][0].abs() + jacobian[0][1].abs() + s.pedestal_stiffness)
+        / s.pedestal_mass;
+    let pedestal_y = (row(1) + jacobian[1][0].abs() + jacobian[1][1].abs() + s.pedestal_stiffness
+        + 2.0 * s.resonator_stiffness)
+        / s.pedestal_mass;
+    let resonator = 2.0 * s.resonator_stiffness / s.resonator_mass;
+    shaft.max(pedestal_x).max(pedestal_y).max(resonator).sqrt()
+}
+
+/// Largest step. A defect must not fit between two steps unseen, and a step
+/// must stay inside the method's stability region for the stiffest mode:
+/// beyond it, a quiescent healthy bearing would be integrated into noise at
+/// the tolerance level instead of resting at round-off.
+fn max_step(case: &Case, model: &RigidRingModel, statics: &StaticSolution) -> f64 {
     let passage = model
         .defects()
         .iter()
         .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
         .fold(f64::INFINITY, f64::min);
-    let automatic = (passage / 4.0).min(1e-3);
+    let stability = STABLE_STEP_PER_RADIAN / natural_frequency_bound(model, statics);
+    let automatic = (passage / 4.0).min(stability).min(1e-3);
     case.solver.max_step.map_or(automatic, |h| h.min(automatic))
 }
+
+/// `h omega` kept inside Dormand-Prince 5(4)'s stability region (which
+/// reaches about 3.3 along the negative real axis and covers the lightly
+/// damped eigenvalues of this model up to about 3).
+const STABLE_STEP_PER_RADIAN: f64 = 2.0;
 
 /// The integrator's tolerances for a case.
 pub fn tolerances(case: &Case) -> Tolerances<STATE_LEN> {
@@ -292,7 +330,7 @@ pub fn simulate(
         [0.0; STATE_LEN],
         tolerances(case),
         StepLimits {
-            max_step: max_step(case, &model),
+            max_step: max_step(case, &model, &statics),
             max_steps: case.solver.max_steps,
         },
     );
@@ -329,10 +367,15 @@ pub fn simulate(
     let frequencies = FaultFrequencies::new(&case.geometry, case.operating.shaft_speed);
     let envelope_band = case.envelope_band();
     let signal = std::mem::take(&mut workspace.envelope_signal);
+    let mut kept = std::mem::take(&mut workspace.envelope_spectrum);
     let analyzer = workspace.analyzer(sample_count, recording.sample_rate);
     let bin_width = analyzer.bin_width_hz();
     let spectrum = analyzer.squared_envelope_spectrum(&signal, envelope_band);
     let envelope = summarize(spectrum, bin_width, &frequencies);
+    kept.clear();
+    kept.extend_from_slice(spectrum);
+    workspace.envelope_spectrum = kept;
+    workspace.envelope_bin_width = bin_width;
     workspace.envelope_signal = signal;
 
     Ok(SimulationReport {

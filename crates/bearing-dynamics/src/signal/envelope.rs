@@ -39,6 +39,18 @@ pub struct EnvelopeAnalyzer {
     scratch: Vec<Complex<f64>>,
     /// One-sided amplitude spectrum handed out by reference.
     spectrum: Vec<f64>,
+    /// Hann window for the envelope's spectrum, pre-divided by its coherent
+    /// gain so that a line keeps its amplitude.
+    window: Vec<f64>,
+}
+
+/// The periodic Hann window divided by its mean (the coherent gain, 1/2).
+fn hann_window(len: usize) -> Vec<f64> {
+    let raw: Vec<f64> = (0..len)
+        .map(|k| 0.5 * (1.0 - (2.0 * std::f64::consts::PI * k as f64 / len as f64).cos()))
+        .collect();
+    let gain = raw.iter().sum::<f64>() / len as f64;
+    raw.into_iter().map(|w| w / gain).collect()
 }
 
 impl fmt::Debug for EnvelopeAnalyzer {
@@ -74,6 +86,7 @@ impl EnvelopeAnalyzer {
             buffer: vec![Complex::default(); len],
             scratch: vec![Complex::default(); scratch_len],
             spectrum: vec![0.0; len / 2 + 1],
+            window: hann_window(len),
         }
     }
 
@@ -143,9 +156,13 @@ impl EnvelopeAnalyzer {
         }
         // The envelope's mean is the band power, large next to the
         // modulation we want; removing it keeps its leakage off the low bins.
+        // The Hann window keeps a line's leakage off the bins between the
+        // lines: defect spectra are dense combs (harmonics and cage-rate
+        // sidebands), and a rectangular window's slowly decaying sidelobes
+        // would fill the gaps and raise the median the lines are judged by.
         let envelope_mean = sum * inv_n;
-        for z in &mut self.buffer {
-            z.re -= envelope_mean;
+        for (z, w) in self.buffer.iter_mut().zip(&self.window) {
+            z.re = (z.re - envelope_mean) * w;
         }
         self.forward
             .process_with_scratch(&mut self.buffer, &mut self.scratch);
