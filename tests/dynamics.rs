@@ -29,14 +29,24 @@ fn pedestal_change(a: &SimulationReport, b: &SimulationReport) -> (f64, String) 
     let mut worst = (0.0, String::new());
     for channel in [Channel::PedestalX, Channel::PedestalY] {
         for quantity in Quantity::ALL {
-            let (sa, sb) = (a.channels.get(channel, quantity), b.channels.get(channel, quantity));
+            let (sa, sb) = (
+                a.channels.get(channel, quantity),
+                b.channels.get(channel, quantity),
+            );
             for (stat, va, vb) in [("peak", sa.peak, sb.peak), ("rms", sa.rms, sb.rms)] {
                 if va.abs() < floor(quantity) && vb.abs() < floor(quantity) {
                     continue;
                 }
                 let change = (va - vb).abs() / vb.abs();
                 if change > worst.0 {
-                    worst = (change, format!("{} {} {stat}: {va:.6e} vs {vb:.6e}", channel.name(), quantity.name()));
+                    worst = (
+                        change,
+                        format!(
+                            "{} {} {stat}: {va:.6e} vs {vb:.6e}",
+                            channel.name(),
+                            quantity.name()
+                        ),
+                    );
                 }
             }
         }
@@ -58,7 +68,11 @@ fn stribeck_max_ball_load_under_pure_radial_load() {
     let solution = solve_static(&RigidRingModel::new(&case)).unwrap();
     let stribeck = 4.37 * case.operating.radial_load / case.geometry.ball_count as f64;
     let ratio = solution.max_ball_load / stribeck;
-    assert!((ratio - 1.0).abs() < 0.03, "max ball load {} N is {ratio:.4} of Stribeck's {stribeck} N", solution.max_ball_load);
+    assert!(
+        (ratio - 1.0).abs() < 0.03,
+        "max ball load {} N is {ratio:.4} of Stribeck's {stribeck} N",
+        solution.max_ball_load
+    );
     // The ball at the bottom carries it.
     let bottom = solution.ball_loads[0];
     assert_eq!(bottom, solution.max_ball_load);
@@ -77,26 +91,41 @@ fn dynamic_run_settles_onto_the_static_solution() {
         equilibrium: statics.positions,
     };
     let mut y0 = [0.0; STATE_LEN];
-    for i in 0..6 {
-        y0[i] = -statics.positions[i];
+    for (deviation, position) in y0.iter_mut().zip(statics.positions) {
+        *deviation = -position;
     }
     let mut stepper = Dopri5::new(
         &system,
         0.0,
         y0,
         tolerances(&case),
-        StepLimits { max_step: 1e-4, max_steps: 10_000_000 },
+        StepLimits {
+            max_step: 1e-4,
+            max_steps: 10_000_000,
+        },
     );
     while stepper.time() < 0.3 {
         stepper.step(&system, 0.3).unwrap();
     }
     let y = stepper.state();
-    let static_scale = statics.positions.iter().map(|p| p.abs()).fold(0.0, f64::max);
+    let static_scale = statics
+        .positions
+        .iter()
+        .map(|p| p.abs())
+        .fold(0.0, f64::max);
     for i in 0..6 {
-        assert!(y[i].abs() < 1e-6 * static_scale, "coordinate {i} is {:.3e} m from the static solution", y[i]);
+        assert!(
+            y[i].abs() < 1e-6 * static_scale,
+            "coordinate {i} is {:.3e} m from the static solution",
+            y[i]
+        );
         // Released at about 0.5 m/s of impact speed; the velocity tolerance
         // is 1e-9 m/s per step.
-        assert!(y[6 + i].abs() < 1e-7, "velocity {i} is {:.3e} m/s", y[6 + i]);
+        assert!(
+            y[6 + i].abs() < 1e-7,
+            "velocity {i} is {:.3e} m/s",
+            y[6 + i]
+        );
     }
     // And started at the static solution, a full run stays there.
     let report = run(&case);
@@ -112,7 +141,11 @@ fn assert_converged(case: &Case, label: &str) {
     tight.solver = case.solver.tightened(10.0);
     let tight = run(&tight);
     let (change, what) = pedestal_change(&base, &tight);
-    assert!(change <= 0.005, "{label}: tightening the tolerance tenfold changed {what} by {:.3} %", 100.0 * change);
+    assert!(
+        change <= 0.005,
+        "{label}: tightening the tolerance tenfold changed {what} by {:.3} %",
+        100.0 * change
+    );
 }
 
 #[test]
@@ -127,17 +160,29 @@ fn paper_6307_ball_is_converged_by_the_half_percent_rule() {
 
 #[test]
 fn every_profile_and_defect_kind_is_converged() {
-    for profile in [DefectProfile::Rectangular, DefectProfile::HalfSine, DefectProfile::Pivot] {
+    for profile in [
+        DefectProfile::Rectangular,
+        DefectProfile::HalfSine,
+        DefectProfile::Pivot,
+    ] {
         for location in [
-            DefectLocation::Outer { angle: -std::f64::consts::FRAC_PI_2 },
+            DefectLocation::Outer {
+                angle: -std::f64::consts::FRAC_PI_2,
+            },
             DefectLocation::Inner { angle: 0.3 },
-            DefectLocation::Ball { ball: 0, spin_phase: std::f64::consts::FRAC_PI_2 },
+            DefectLocation::Ball {
+                ball: 0,
+                spin_phase: std::f64::consts::FRAC_PI_2,
+            },
         ] {
             let mut case = Case::cwru_6205_outer();
             case.recording.record_time = 0.2;
             case.defects[0].profile = profile;
             case.defects[0].location = location;
-            assert_converged(&case, &format!("{} {}", location.kind_name(), profile.name()));
+            assert_converged(
+                &case,
+                &format!("{} {}", location.kind_name(), profile.name()),
+            );
         }
     }
 }
@@ -162,7 +207,9 @@ fn envelope_run(location: DefectLocation) -> (SimulationReport, Vec<f64>, f64) {
 
 #[test]
 fn envelope_of_an_outer_defect_shows_bpfo() {
-    let (report, _, bin) = envelope_run(DefectLocation::Outer { angle: -std::f64::consts::FRAC_PI_2 });
+    let (report, _, bin) = envelope_run(DefectLocation::Outer {
+        angle: -std::f64::consts::FRAC_PI_2,
+    });
     let e = report.envelope;
     assert!(
         harmonic_order(e.peak_frequency_hz, report.frequencies.bpfo, bin).is_some(),
@@ -170,13 +217,20 @@ fn envelope_of_an_outer_defect_shows_bpfo() {
         e.peak_frequency_hz,
         report.frequencies.bpfo
     );
-    assert!(e.bpfo >= 10.0 * e.median, "BPFO line {} vs median {}", e.bpfo, e.median);
+    assert!(
+        e.bpfo >= 10.0 * e.median,
+        "BPFO line {} vs median {}",
+        e.bpfo,
+        e.median
+    );
 }
 
 #[test]
 fn envelope_of_a_ball_defect_shows_twice_bsf() {
-    let (report, _, bin) =
-        envelope_run(DefectLocation::Ball { ball: 0, spin_phase: std::f64::consts::FRAC_PI_2 });
+    let (report, _, bin) = envelope_run(DefectLocation::Ball {
+        ball: 0,
+        spin_phase: std::f64::consts::FRAC_PI_2,
+    });
     let e = report.envelope;
     assert!(
         harmonic_order(e.peak_frequency_hz, 2.0 * report.frequencies.bsf, bin).is_some(),
@@ -184,7 +238,12 @@ fn envelope_of_a_ball_defect_shows_twice_bsf() {
         e.peak_frequency_hz,
         2.0 * report.frequencies.bsf
     );
-    assert!(e.bsf2 >= 10.0 * e.median, "2xBSF line {} vs median {}", e.bsf2, e.median);
+    assert!(
+        e.bsf2 >= 10.0 * e.median,
+        "2xBSF line {} vs median {}",
+        e.bsf2,
+        e.median
+    );
 }
 
 #[test]
@@ -192,9 +251,18 @@ fn envelope_of_an_inner_defect_shows_bpfi_with_shaft_sidebands() {
     let (report, spectrum, bin) = envelope_run(DefectLocation::Inner { angle: 0.0 });
     let e = report.envelope;
     let f = report.frequencies;
-    assert!(e.bpfi >= 10.0 * e.median, "BPFI line {} vs median {} ({e:?})", e.bpfi, e.median);
+    assert!(
+        e.bpfi >= 10.0 * e.median,
+        "BPFI line {} vs median {} ({e:?})",
+        e.bpfi,
+        e.median
+    );
     for sideband in [f.bpfi - f.shaft, f.bpfi + f.shaft] {
         let line = bearing_dynamics::signal::amplitude_at(&spectrum, bin, sideband);
-        assert!(line >= 5.0 * e.median, "sideband at {sideband:.2} Hz is {line} vs median {}", e.median);
+        assert!(
+            line >= 5.0 * e.median,
+            "sideband at {sideband:.2} Hz is {line} vs median {}",
+            e.median
+        );
     }
 }

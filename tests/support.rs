@@ -55,7 +55,8 @@ pub fn exact_hertz_stiffness(inv_rx: f64, inv_ry: f64, reduced_modulus: f64) -> 
     // delta = F_cal * (9/(2 R)) ^(1/3) * (Q / (pi k E'))^(2/3)
     // with R = 1/sum.
     let r = 1.0 / sum;
-    let deflection_per_load = kk * (9.0 / (2.0 * ee * r)).powf(1.0 / 3.0)
+    let deflection_per_load = kk
+        * (9.0 / (2.0 * ee * r)).powf(1.0 / 3.0)
         * (1.0 / (std::f64::consts::PI * k * reduced_modulus)).powf(2.0 / 3.0);
     // delta = c Q^(2/3) => Q = c^(-3/2) delta^(3/2)
     deflection_per_load.powf(-1.5)

@@ -243,13 +243,43 @@ impl Case {
             check(field, value, value >= 0.0, "must be zero or positive")?;
         }
         let o = &self.operating;
-        check("operating.shaft_speed", o.shaft_speed, o.shaft_speed >= 0.0, "must be zero or positive")?;
-        check("operating.radial_load", o.radial_load, o.radial_load >= 0.0, "a load must be zero or positive")?;
-        check("operating.axial_load", o.axial_load, o.axial_load >= 0.0, "a load must be zero or positive")?;
+        check(
+            "operating.shaft_speed",
+            o.shaft_speed,
+            o.shaft_speed >= 0.0,
+            "must be zero or positive",
+        )?;
+        check(
+            "operating.radial_load",
+            o.radial_load,
+            o.radial_load >= 0.0,
+            "a load must be zero or positive",
+        )?;
+        check(
+            "operating.axial_load",
+            o.axial_load,
+            o.axial_load >= 0.0,
+            "a load must be zero or positive",
+        )?;
         let r = &self.recording;
-        check("recording.settle_time", r.settle_time, r.settle_time >= 0.0, "must be zero or positive")?;
-        check("recording.record_time", r.record_time, r.record_time > 0.0, "must be positive")?;
-        check("recording.sample_rate", r.sample_rate, r.sample_rate > 0.0, "must be positive")?;
+        check(
+            "recording.settle_time",
+            r.settle_time,
+            r.settle_time >= 0.0,
+            "must be zero or positive",
+        )?;
+        check(
+            "recording.record_time",
+            r.record_time,
+            r.record_time > 0.0,
+            "must be positive",
+        )?;
+        check(
+            "recording.sample_rate",
+            r.sample_rate,
+            r.sample_rate > 0.0,
+            "must be positive",
+        )?;
         if r.sample_count() < 16 {
             return Err(case_error(
                 "recording.record_time",
@@ -289,10 +319,20 @@ impl Case {
         let nyquist = r.sample_rate / 2.0;
         let (low, high) = self.envelope_band();
         if let Some(l) = self.envelope.band_low {
-            check("envelope.band_low", l, l >= 0.0 && l < nyquist, "must be in [0, sample_rate / 2)")?;
+            check(
+                "envelope.band_low",
+                l,
+                l >= 0.0 && l < nyquist,
+                "must be in [0, sample_rate / 2)",
+            )?;
         }
         if let Some(h) = self.envelope.band_high {
-            check("envelope.band_high", h, h > 0.0 && h <= nyquist, "must be in (0, sample_rate / 2]")?;
+            check(
+                "envelope.band_high",
+                h,
+                h > 0.0 && h <= nyquist,
+                "must be in (0, sample_rate / 2]",
+            )?;
         }
         if low >= high {
             return Err(case_error(
@@ -314,8 +354,14 @@ impl Case {
     pub fn envelope_band(&self) -> (f64, f64) {
         let resonance = self.support.resonator_frequency();
         let nyquist = self.recording.sample_rate / 2.0;
-        let low = self.envelope.band_low.unwrap_or((0.6 * resonance).min(0.5 * nyquist));
-        let high = self.envelope.band_high.unwrap_or((1.4 * resonance).min(0.95 * nyquist));
+        let low = self
+            .envelope
+            .band_low
+            .unwrap_or((0.6 * resonance).min(0.5 * nyquist));
+        let high = self
+            .envelope
+            .band_high
+            .unwrap_or((1.4 * resonance).min(0.95 * nyquist));
         (low, high)
     }
 

@@ -90,7 +90,11 @@ pub fn inner_relative_curvature(geometry: &BearingGeometry) -> f64 {
 pub fn wrap_angle(angle: f64) -> f64 {
     let wrapped = angle - 2.0 * PI * (angle / (2.0 * PI)).round();
     // `round` leaves [-pi, pi]; move -pi to +pi so the interval is half-open.
-    if wrapped <= -PI { wrapped + 2.0 * PI } else { wrapped }
+    if wrapped <= -PI {
+        wrapped + 2.0 * PI
+    } else {
+        wrapped
+    }
 }
 
 /// The clearance of one profile at arc length `u` from the defect centre,
@@ -110,7 +114,9 @@ pub fn profile_clearance(
     }
     match profile {
         DefectProfile::Rectangular => depth.min(width * width / 8.0 * rho_rel),
-        DefectProfile::HalfSine => depth.min(width * width / 8.0 * rho_rel) * (FRAC_PI_2 * xi).cos(),
+        DefectProfile::HalfSine => {
+            depth.min(width * width / 8.0 * rho_rel) * (FRAC_PI_2 * xi).cos()
+        }
         DefectProfile::Pivot => {
             let from_edge = half_width * (1.0 - xi.abs());
             depth.min(0.5 * rho_rel * from_edge * from_edge)
@@ -156,7 +162,9 @@ impl ResolvedDefect {
             DefectLocation::Inner { .. } => self.inner_rho,
             DefectLocation::Ball { .. } => self.outer_rho.max(self.inner_rho),
         };
-        self.defect.depth.min(self.defect.width * self.defect.width / 8.0 * rho)
+        self.defect
+            .depth
+            .min(self.defect.width * self.defect.width / 8.0 * rho)
     }
 
     /// Time a contact takes to cross the defect, for a shaft turning at
@@ -168,7 +176,11 @@ impl ResolvedDefect {
             DefectLocation::Inner { .. } => self.inner_radius * (shaft_speed - cage_speed).abs(),
             DefectLocation::Ball { .. } => self.ball_radius * self.spin_rate.abs(),
         };
-        if relative_speed > 0.0 { w / relative_speed } else { f64::INFINITY }
+        if relative_speed > 0.0 {
+            w / relative_speed
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// Clearance `lambda` added to ball `ball` at orbital angle `theta` (rad)
@@ -212,10 +224,16 @@ impl Defect {
     pub fn validate(&self, geometry: &BearingGeometry) -> Result<(), DefectError> {
         let err = |field: &'static str, message: String| DefectError { field, message };
         if !(self.width.is_finite() && self.width > 0.0) {
-            return Err(err("width", format!("must be positive, got {} m", self.width)));
+            return Err(err(
+                "width",
+                format!("must be positive, got {} m", self.width),
+            ));
         }
         if !(self.depth.is_finite() && self.depth > 0.0) {
-            return Err(err("depth", format!("must be positive, got {} m", self.depth)));
+            return Err(err(
+                "depth",
+                format!("must be positive, got {} m", self.depth),
+            ));
         }
         match self.location {
             DefectLocation::Outer { angle } | DefectLocation::Inner { angle } => {

@@ -93,7 +93,10 @@ impl BearingGeometry {
         ];
         for (field, value) in finite {
             if !value.is_finite() {
-                return Err(geometry_error(field, format!("must be a finite number, got {value}")));
+                return Err(geometry_error(
+                    field,
+                    format!("must be a finite number, got {value}"),
+                ));
             }
         }
         if self.ball_count < 3 {

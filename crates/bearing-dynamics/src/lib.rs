@@ -28,7 +28,9 @@ pub mod signal;
 pub mod simulate;
 pub mod statics;
 
-pub use case::{Case, CaseError, EnvelopeOptions, ModelKind, Operating, Recording, SolverOptions, Support};
+pub use case::{
+    Case, CaseError, EnvelopeOptions, ModelKind, Operating, Recording, SolverOptions, Support,
+};
 pub use contact::ContactStiffness;
 pub use defect::{Defect, DefectLocation, DefectProfile};
 pub use geometry::BearingGeometry;

@@ -224,7 +224,11 @@ impl RigidRingModel {
 
     /// Healthy contact forces and their Jacobian `d F / d (dx, dy, dz)` at
     /// time `t`, for Newton's method on the static equations.
-    pub fn healthy_forces_and_jacobian(&self, t: f64, relative: [f64; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
+    pub fn healthy_forces_and_jacobian(
+        &self,
+        t: f64,
+        relative: [f64; 3],
+    ) -> ([f64; 3], [[f64; 3]; 3]) {
         let mut force = [0.0; 3];
         let mut jacobian = [[0.0; 3]; 3];
         self.for_each_ball(t, relative, false, |_, c| {
@@ -247,7 +251,8 @@ impl RigidRingModel {
             for i in 0..3 {
                 force[i] -= load * n[i];
                 for j in 0..3 {
-                    let m = radial_dir[i] * radial_dir[j] + if i == 2 && j == 2 { 1.0 } else { 0.0 };
+                    let m =
+                        radial_dir[i] * radial_dir[j] + if i == 2 && j == 2 { 1.0 } else { 0.0 };
                     let dn = (m - n[i] * n[j]) / c.distance;
                     jacobian[i][j] -= load_rate * n[i] * n[j] + load * dn;
                 }
@@ -260,20 +265,31 @@ impl RigidRingModel {
     /// velocities `v` (absolute, not deviations) at time `t`.
     #[inline]
     pub fn accelerations(&self, t: f64, q: &[f64; DOF], v: &[f64; DOF]) -> [f64; DOF] {
-        let relative = [q[SHAFT_X] - q[PEDESTAL_X], q[SHAFT_Y] - q[PEDESTAL_Y], q[SHAFT_Z]];
+        let relative = [
+            q[SHAFT_X] - q[PEDESTAL_X],
+            q[SHAFT_Y] - q[PEDESTAL_Y],
+            q[SHAFT_Z],
+        ];
         let f = self.contact_forces(t, relative, true);
         let s = &self.support;
         let resonator_spring = s.resonator_damping * (v[PEDESTAL_Y] - v[RESONATOR_Y])
             + s.resonator_stiffness * (q[PEDESTAL_Y] - q[RESONATOR_Y]);
         [
             (f.fx - s.shaft_damping * v[SHAFT_X] - s.shaft_stiffness * q[SHAFT_X]) / s.shaft_mass,
-            (f.fy - self.radial_load - s.shaft_damping * v[SHAFT_Y] - s.shaft_stiffness * q[SHAFT_Y])
+            (f.fy
+                - self.radial_load
+                - s.shaft_damping * v[SHAFT_Y]
+                - s.shaft_stiffness * q[SHAFT_Y])
                 / s.shaft_mass,
-            (f.fz + self.axial_load - s.shaft_damping * v[SHAFT_Z] - s.shaft_stiffness * q[SHAFT_Z])
+            (f.fz + self.axial_load
+                - s.shaft_damping * v[SHAFT_Z]
+                - s.shaft_stiffness * q[SHAFT_Z])
                 / s.shaft_mass,
             (-f.fx - s.pedestal_damping * v[PEDESTAL_X] - s.pedestal_stiffness * q[PEDESTAL_X])
                 / s.pedestal_mass,
-            (-f.fy - s.pedestal_damping * v[PEDESTAL_Y] - s.pedestal_stiffness * q[PEDESTAL_Y]
+            (-f.fy
+                - s.pedestal_damping * v[PEDESTAL_Y]
+                - s.pedestal_stiffness * q[PEDESTAL_Y]
                 - resonator_spring)
                 / s.pedestal_mass,
             resonator_spring / s.resonator_mass,

@@ -10,6 +10,10 @@
 //! tying the step to the sample rate. The state size is a const generic so
 //! a step allocates nothing and the compiler can unroll the stages.
 
+// The stage formulas combine several arrays component by component; index
+// loops read like the tableau they implement.
+#![allow(clippy::needless_range_loop)]
+
 /// A first-order system `y' = f(t, y)` of `N` components.
 pub trait OdeSystem<const N: usize> {
     fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]);
@@ -42,7 +46,9 @@ pub struct OdeStats {
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum OdeError {
-    #[error("step size too small at time = {time:.6e} s (step {step:.3e} s): the solution is not smooth enough to integrate")]
+    #[error(
+        "step size too small at time = {time:.6e} s (step {step:.3e} s): the solution is not smooth enough to integrate"
+    )]
     StepSizeTooSmall { time: f64, step: f64 },
     #[error("the solution became non-finite (NaN or infinite) at time = {time:.6e} s")]
     NonFinite { time: f64 },
@@ -178,7 +184,11 @@ impl<const N: usize> Dopri5<N> {
     fn initial_step<S: OdeSystem<N>>(&mut self, system: &S) -> f64 {
         let d0 = self.scaled_norm(&self.y);
         let d1 = self.scaled_norm(&self.dydt);
-        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         h0 = h0.min(self.limits.max_step);
         let y1: [f64; N] = std::array::from_fn(|i| self.y[i] + h0 * self.dydt[i]);
         let mut f1 = [0.0; N];
@@ -303,7 +313,12 @@ impl<const N: usize> Dopri5<N> {
                     self.dense[2][i] = bspl;
                     self.dense[3][i] = difference - h * k7[i] - bspl;
                     self.dense[4][i] = h
-                        * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+                        * (D1 * k1[i]
+                            + D3 * k3[i]
+                            + D4 * k4[i]
+                            + D5 * k5[i]
+                            + D6 * k6[i]
+                            + D7 * k7[i]);
                 }
                 self.has_dense = true;
                 self.t_old = t;
@@ -334,7 +349,8 @@ impl<const N: usize> Dopri5<N> {
         let theta1 = 1.0 - theta;
         let d = &self.dense;
         for i in 0..N {
-            out[i] = d[0][i] + theta * (d[1][i] + theta1 * (d[2][i] + theta * (d[3][i] + theta1 * d[4][i])));
+            out[i] = d[0][i]
+                + theta * (d[1][i] + theta1 * (d[2][i] + theta * (d[3][i] + theta1 * d[4][i])));
         }
     }
 }
@@ -438,7 +454,10 @@ mod tests {
 
     #[test]
     fn rk4_is_fourth_order_on_the_oscillator() {
-        let system = Oscillator { omega: 10.0, zeta: 0.1 };
+        let system = Oscillator {
+            omega: 10.0,
+            zeta: 0.1,
+        };
         let error = |h: f64| {
             let mut y = [1.0, 0.0];
             let steps = (1.0 / h).round() as usize;
@@ -448,12 +467,18 @@ mod tests {
             (y[0] - system.exact(1.0)).abs()
         };
         let ratio = error(1e-2) / error(5e-3);
-        assert!((14.0..18.0).contains(&ratio), "halving the step divided the error by {ratio}");
+        assert!(
+            (14.0..18.0).contains(&ratio),
+            "halving the step divided the error by {ratio}"
+        );
     }
 
     #[test]
     fn dopri5_stops_exactly_at_the_end_time() {
-        let system = Oscillator { omega: 1.0, zeta: 0.0 };
+        let system = Oscillator {
+            omega: 1.0,
+            zeta: 0.0,
+        };
         let mut stepper = Dopri5::new(
             &system,
             0.0,

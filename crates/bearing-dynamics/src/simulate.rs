@@ -71,7 +71,11 @@ pub enum Quantity {
 }
 
 impl Quantity {
-    pub const ALL: [Quantity; 3] = [Quantity::Displacement, Quantity::Velocity, Quantity::Acceleration];
+    pub const ALL: [Quantity; 3] = [
+        Quantity::Displacement,
+        Quantity::Velocity,
+        Quantity::Acceleration,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -268,7 +272,10 @@ pub fn natural_frequency_bound(model: &RigidRingModel, statics: &StaticSolution)
         / s.shaft_mass;
     let pedestal_x = (row(0) + jacobian[0][0].abs() + jacobian[0][1].abs() + s.pedestal_stiffness)
         / s.pedestal_mass;
-    let pedestal_y = (row(1) + jacobian[1][0].abs() + jacobian[1][1].abs() + s.pedestal_stiffness
+    let pedestal_y = (row(1)
+        + jacobian[1][0].abs()
+        + jacobian[1][1].abs()
+        + s.pedestal_stiffness
         + 2.0 * s.resonator_stiffness)
         / s.pedestal_mass;
     let resonator = 2.0 * s.resonator_stiffness / s.resonator_mass;
@@ -338,7 +345,8 @@ pub fn simulate(
     let mut stats: [RunningStats; SERIES_COUNT] = std::array::from_fn(|_| RunningStats::new());
     workspace.envelope_signal.clear();
     workspace.envelope_signal.reserve(sample_count);
-    let envelope_series = series_index(crate::simulate::Channel::ResonatorY, Quantity::Acceleration);
+    let envelope_series =
+        series_index(crate::simulate::Channel::ResonatorY, Quantity::Acceleration);
     let mut y = [0.0; STATE_LEN];
     let mut sample = Sample {
         values: [0.0; SERIES_COUNT],
@@ -359,7 +367,9 @@ pub fn simulate(
         for (s, value) in stats.iter_mut().zip(sample.values) {
             s.push(value);
         }
-        workspace.envelope_signal.push(sample.values[envelope_series]);
+        workspace
+            .envelope_signal
+            .push(sample.values[envelope_series]);
         sink.record(k, t, &sample);
     }
     let ode: OdeStats = stepper.stats();

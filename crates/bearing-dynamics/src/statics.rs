@@ -9,7 +9,9 @@
 //! by the lower half), so the Jacobian is never the zero matrix of a ring
 //! floating in its clearance.
 
-use crate::model::{PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y, SHAFT_Z};
+use crate::model::{
+    PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y, SHAFT_Z,
+};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 use serde::{Deserialize, Serialize};
@@ -120,7 +122,8 @@ fn initial_guess(model: &RigidRingModel) -> Unknowns {
             let radial_stiffness = 0.5 * z * 1.5 * stiffness * axial_deflection.sqrt();
             -model.radial_load() / radial_stiffness
         } else {
-            -(clearance_half.max(0.0) + (model.radial_load() / (0.25 * z * stiffness)).powf(2.0 / 3.0))
+            -(clearance_half.max(0.0)
+                + (model.radial_load() / (0.25 * z * stiffness)).powf(2.0 / 3.0))
         };
     }
     let y_p = -model.radial_load() / s.pedestal_stiffness;

@@ -1,0 +1,262 @@
+//! The user-facing case file of bearing-sweep.
+//!
+//! A case file is TOML (or JSON with the same schema) in user units, with
+//! the unit in every key (`speed_rpm`, `radial_load_n`, `width_mm`,
+//! `clearance_um`). This crate reads it, fills the gaps from the bearing
+//! catalogue and the MODEL.md section 7 defaults, checks every value in the
+//! user's units, and converts it into the SI [`bearing_dynamics::Case`] the
+//! core integrates. Errors name the field as the user spelled it and, for
+//! text, its line. `docs/case-format.md` documents every field.
+//!
+//! ```
+//! let resolved = bearing_case::parse_case_toml(
+//!     r#"
+//!     [bearing]
+//!     name = "6205"
+//!     [operating]
+//!     speed_rpm = 1797
+//!     radial_load_n = 500
+//!     [[defects]]
+//!     kind = "outer"
+//!     width_mm = 0.5
+//!     depth_mm = 0.1
+//!     "#,
+//! )
+//! .unwrap();
+//! assert_eq!(resolved.case.geometry.ball_count, 9);
+//! assert_eq!(resolved.labels.defect_kind, "outer");
+//!
+//! let text = "bearing.name = \"6205\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = -500\n";
+//! let error = bearing_case::parse_case_toml(text).unwrap_err();
+//! assert_eq!(error.field, "operating.radial_load_n");
+//! assert_eq!(
+//!     error.to_string(),
+//!     "line 4: operating.radial_load_n: a load must be zero or positive, got -500 N"
+//! );
+//! ```
+
+mod columns;
+mod error;
+mod resolve;
+mod schema;
+mod spans;
+
+pub use columns::{ColumnValue, flatten_user_columns};
+pub use error::{CaseFileError, LoadError};
+pub use resolve::{CUSTOM_BEARING, CaseLabels, ResolvedCase};
+pub use schema::{
+    BearingSpec, CaseFile, DefectKind, DefectSpec, EnvelopeSpec, OperatingSpec, ProfileName,
+    SimulationSpec, SolverSpec, SupportSpec,
+};
+
+use serde::Deserialize;
+use std::path::Path;
+use toml::de::DeTable;
+
+/// Parses, resolves and validates a TOML case file.
+pub fn parse_case_toml(text: &str) -> Result<ResolvedCase, CaseFileError> {
+    let (table, errors) = DeTable::parse_recoverable(text);
+    if let Some(syntax) = errors.first() {
+        let offset = syntax.span().map(|s| s.start);
+        return Err(CaseFileError {
+            field: offset
+                .and_then(|o| spans::path_at_offset(table.get_ref(), o))
+                .unwrap_or_default(),
+            line: offset.map(|o| spans::line_of_offset(text, o)),
+            message: format!("not valid TOML: {}", syntax.message()),
+        });
+    }
+    let file = CaseFile::deserialize(toml::de::Deserializer::from(table.clone()))
+        .map_err(|e| serde_error(text, table.get_ref(), &e))?;
+    resolve::resolve(&file).map_err(|mut e| {
+        e.line = spans::span_of_path(table.get_ref(), &e.field)
+            .map(|span| spans::line_of_offset(text, span.start));
+        e
+    })
+}
+
+/// Resolves and validates a case file already deserialized. Errors have no
+/// line.
+pub fn resolve_case_file(file: &CaseFile) -> Result<ResolvedCase, CaseFileError> {
+    resolve::resolve(file)
+}
+
+/// Resolves a case held as a parsed TOML table, as a sweep builds it by
+/// setting fields by their dotted paths. Errors have no line.
+pub fn resolve_case_value(value: &toml::Value) -> Result<ResolvedCase, CaseFileError> {
+    if !value.is_table() {
+        return Err(CaseFileError::new(
+            "",
+            format!("a case must be a table, got a {}", value.type_str()),
+        ));
+    }
+    // Going through text reuses the span machinery, so an unknown or
+    // mistyped field is named by its path here too.
+    match toml::to_string(value) {
+        Ok(text) => parse_case_toml(&text).map_err(|e| CaseFileError { line: None, ..e }),
+        Err(_) => {
+            let file: CaseFile = value
+                .clone()
+                .try_into()
+                .map_err(|e: toml::de::Error| CaseFileError::new("", e.message()))?;
+            resolve::resolve(&file)
+        }
+    }
+}
+
+/// Parses, resolves and validates a JSON case file (the TOML schema, as
+/// JSON). A `null` member counts as absent. The line of an error is known
+/// for JSON syntax errors, and for a field whose key occurs once in the
+/// text.
+pub fn parse_case_json(text: &str) -> Result<ResolvedCase, CaseFileError> {
+    let json: serde_json::Value = serde_json::from_str(text).map_err(|e| CaseFileError {
+        field: String::new(),
+        line: Some(e.line()),
+        message: format!("not valid JSON: {}", strip_json_position(&e)),
+    })?;
+    let value = json_to_toml(&json, "")?;
+    resolve_case_value(&value).map_err(|mut e| {
+        e.line = json_line_of(text, &e.field);
+        e
+    })
+}
+
+/// Reads a case file: `.json` as JSON, anything else as TOML.
+pub fn load_case(path: &Path) -> Result<ResolvedCase, LoadError> {
+    let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let is_json = path
+        .extension()
+        .is_some_and(|ext| ext.eq_ignore_ascii_case("json"));
+    let parsed = if is_json {
+        parse_case_json(&text)
+    } else {
+        parse_case_toml(&text)
+    };
+    parsed.map_err(|error| LoadError::Case {
+        path: path.to_path_buf(),
+        error,
+    })
+}
+
+/// A serde error from the TOML deserializer, with the field found from its
+/// span (the error's own key list is not public in toml 1.x).
+fn serde_error(text: &str, table: &DeTable<'_>, e: &toml::de::Error) -> CaseFileError {
+    let offset = e.span().map(|s| s.start);
+    let mut field = offset
+        .and_then(|o| spans::path_at_offset(table, o))
+        .unwrap_or_default();
+    // "missing field `kind`" points at the table that lacks it.
+    if let Some(name) = e
+        .message()
+        .strip_prefix("missing field `")
+        .and_then(|rest| rest.strip_suffix('`'))
+    {
+        field = if field.is_empty() {
+            name.to_string()
+        } else {
+            format!("{field}.{name}")
+        };
+    }
+    CaseFileError {
+        field,
+        line: offset.map(|o| spans::line_of_offset(text, o)),
+        message: plain_types(e.message()),
+    }
+}
+
+/// serde's Rust type names in a message, in words a user knows.
+fn plain_types(message: &str) -> String {
+    let mut out = message
+        .replace("expected f64", "expected a number")
+        .replace("expected usize", "expected a whole number, zero or more")
+        .replace("expected u64", "expected a whole number, zero or more")
+        .replace("expected a string", "expected a string (in quotes)");
+    if let Some(start) = out.find("expected struct ") {
+        let rest = &out[start + "expected struct ".len()..];
+        let end = rest
+            .find(|c: char| !c.is_alphanumeric() && c != '_')
+            .unwrap_or(rest.len());
+        let tail = rest[end..].to_string();
+        out.truncate(start);
+        out.push_str("expected a table");
+        out.push_str(&tail);
+    }
+    out
+}
+
+fn strip_json_position(e: &serde_json::Error) -> String {
+    let text = e.to_string();
+    match text.rfind(" at line ") {
+        Some(at) => text[..at].to_string(),
+        None => text,
+    }
+}
+
+/// A JSON document as a TOML value; `null` object members are dropped.
+fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value, CaseFileError> {
+    use serde_json::Value as J;
+    let join = |key: &str| {
+        if path.is_empty() {
+            key.to_string()
+        } else {
+            format!("{path}.{key}")
+        }
+    };
+    Ok(match json {
+        J::Null => {
+            return Err(CaseFileError::new(
+                path,
+                "null is only allowed as an object member (meaning absent)",
+            ));
+        }
+        J::Bool(b) => toml::Value::Boolean(*b),
+        J::Number(n) => match (n.as_i64(), n.as_f64()) {
+            (Some(i), _) => toml::Value::Integer(i),
+            (None, Some(_)) if n.is_u64() => {
+                return Err(CaseFileError::new(path, format!("{n} is too large")));
+            }
+            (None, Some(f)) => toml::Value::Float(f),
+            (None, None) => return Err(CaseFileError::new(path, format!("{n} is not a number"))),
+        },
+        J::String(s) => toml::Value::String(s.clone()),
+        J::Array(items) => toml::Value::Array(
+            items
+                .iter()
+                .enumerate()
+                .map(|(i, item)| json_to_toml(item, &format!("{path}[{i}]")))
+                .collect::<Result<_, _>>()?,
+        ),
+        J::Object(members) => {
+            let mut table = toml::Table::new();
+            for (key, member) in members {
+                if !member.is_null() {
+                    table.insert(key.clone(), json_to_toml(member, &join(key))?);
+                }
+            }
+            toml::Value::Table(table)
+        }
+    })
+}
+
+/// The line of the last key of `field` in a JSON text, when that key
+/// occurs exactly once (a JSON parser with spans is not worth its weight
+/// here).
+fn json_line_of(text: &str, field: &str) -> Option<usize> {
+    let last = field.rsplit('.').next()?;
+    let key = last.split('[').next()?;
+    if key.is_empty() {
+        return None;
+    }
+    let quoted = format!("\"{key}\"");
+    let mut hits = text
+        .match_indices(&quoted)
+        .filter(|(at, _)| text[at + quoted.len()..].trim_start().starts_with(':'));
+    let (at, _) = hits.next()?;
+    if hits.next().is_some() {
+        return None;
+    }
+    Some(spans::line_of_offset(text, at))
+}

@@ -1,0 +1,184 @@
+//! The sections that are plain numbers: `[operating]`, `[support]`,
+//! `[simulation]` and `[solver]`, each filled from the core's defaults.
+
+use super::checks::{check, err, finite, non_negative, positive};
+use crate::error::CaseFileError;
+use crate::schema::{OperatingSpec, SimulationSpec, SolverSpec, SupportSpec};
+use bearing_dynamics::{Operating, Recording, SolverOptions, Support};
+use std::f64::consts::PI;
+
+fn rpm_to_rad_per_s(rpm: f64) -> f64 {
+    // The same expression as the core's benchmark constructors, so the
+    // shipped cases reproduce them bit for bit.
+    rpm * 2.0 * PI / 60.0
+}
+
+pub(super) fn resolve_operating(
+    spec: &OperatingSpec,
+) -> Result<(OperatingSpec, Operating), CaseFileError> {
+    let speed = spec.speed_rpm.ok_or_else(|| {
+        err(
+            "operating.speed_rpm",
+            "missing: give the shaft speed in rev/min",
+        )
+    })?;
+    let radial = spec.radial_load_n.ok_or_else(|| {
+        err(
+            "operating.radial_load_n",
+            "missing: give the radial load in N (0 for none)",
+        )
+    })?;
+    let axial = spec.axial_load_n.unwrap_or(0.0);
+    non_negative("operating.speed_rpm", speed, "rpm")?;
+    let load_rule = "a load must be zero or positive";
+    check(
+        "operating.radial_load_n",
+        radial,
+        radial >= 0.0,
+        load_rule,
+        "N",
+    )?;
+    check(
+        "operating.axial_load_n",
+        axial,
+        axial >= 0.0,
+        load_rule,
+        "N",
+    )?;
+    let filled = OperatingSpec {
+        speed_rpm: Some(speed),
+        radial_load_n: Some(radial),
+        axial_load_n: Some(axial),
+    };
+    let operating = Operating {
+        shaft_speed: rpm_to_rad_per_s(speed),
+        radial_load: radial,
+        axial_load: axial,
+    };
+    Ok((filled, operating))
+}
+
+pub(super) fn resolve_support(spec: &SupportSpec) -> Result<(SupportSpec, Support), CaseFileError> {
+    // The support is in SI units already (kg, N/m, N s/m).
+    let d = Support::default();
+    let s = Support {
+        shaft_mass: spec.shaft_mass_kg.unwrap_or(d.shaft_mass),
+        shaft_stiffness: spec.shaft_stiffness_n_per_m.unwrap_or(d.shaft_stiffness),
+        shaft_damping: spec.shaft_damping_ns_per_m.unwrap_or(d.shaft_damping),
+        pedestal_mass: spec.pedestal_mass_kg.unwrap_or(d.pedestal_mass),
+        pedestal_stiffness: spec
+            .pedestal_stiffness_n_per_m
+            .unwrap_or(d.pedestal_stiffness),
+        pedestal_damping: spec.pedestal_damping_ns_per_m.unwrap_or(d.pedestal_damping),
+        resonator_mass: spec.resonator_mass_kg.unwrap_or(d.resonator_mass),
+        resonator_stiffness: spec
+            .resonator_stiffness_n_per_m
+            .unwrap_or(d.resonator_stiffness),
+        resonator_damping: spec
+            .resonator_damping_ns_per_m
+            .unwrap_or(d.resonator_damping),
+    };
+    for (field, value, unit) in [
+        ("support.shaft_mass_kg", s.shaft_mass, "kg"),
+        ("support.pedestal_mass_kg", s.pedestal_mass, "kg"),
+        ("support.resonator_mass_kg", s.resonator_mass, "kg"),
+        (
+            "support.pedestal_stiffness_n_per_m",
+            s.pedestal_stiffness,
+            "N/m",
+        ),
+        (
+            "support.resonator_stiffness_n_per_m",
+            s.resonator_stiffness,
+            "N/m",
+        ),
+    ] {
+        positive(field, value, unit)?;
+    }
+    for (field, value, unit) in [
+        ("support.shaft_stiffness_n_per_m", s.shaft_stiffness, "N/m"),
+        ("support.shaft_damping_ns_per_m", s.shaft_damping, "N s/m"),
+        (
+            "support.pedestal_damping_ns_per_m",
+            s.pedestal_damping,
+            "N s/m",
+        ),
+        (
+            "support.resonator_damping_ns_per_m",
+            s.resonator_damping,
+            "N s/m",
+        ),
+    ] {
+        non_negative(field, value, unit)?;
+    }
+    let filled = SupportSpec {
+        shaft_mass_kg: Some(s.shaft_mass),
+        shaft_stiffness_n_per_m: Some(s.shaft_stiffness),
+        shaft_damping_ns_per_m: Some(s.shaft_damping),
+        pedestal_mass_kg: Some(s.pedestal_mass),
+        pedestal_stiffness_n_per_m: Some(s.pedestal_stiffness),
+        pedestal_damping_ns_per_m: Some(s.pedestal_damping),
+        resonator_mass_kg: Some(s.resonator_mass),
+        resonator_stiffness_n_per_m: Some(s.resonator_stiffness),
+        resonator_damping_ns_per_m: Some(s.resonator_damping),
+    };
+    Ok((filled, s))
+}
+
+pub(super) fn resolve_simulation(
+    spec: &SimulationSpec,
+) -> Result<(SimulationSpec, Recording, f64), CaseFileError> {
+    let d = Recording::default();
+    let recording = Recording {
+        settle_time: spec.settle_s.unwrap_or(d.settle_time),
+        record_time: spec.record_s.unwrap_or(d.record_time),
+        sample_rate: spec.sample_rate_hz.unwrap_or(d.sample_rate),
+    };
+    let cage_angle_deg = spec.cage_angle_deg.unwrap_or(0.0);
+    non_negative("simulation.settle_s", recording.settle_time, "s")?;
+    positive("simulation.record_s", recording.record_time, "s")?;
+    positive("simulation.sample_rate_hz", recording.sample_rate, "Hz")?;
+    finite("simulation.cage_angle_deg", cage_angle_deg, "deg")?;
+    let filled = SimulationSpec {
+        settle_s: Some(recording.settle_time),
+        record_s: Some(recording.record_time),
+        sample_rate_hz: Some(recording.sample_rate),
+        cage_angle_deg: Some(cage_angle_deg),
+    };
+    Ok((filled, recording, cage_angle_deg.to_radians()))
+}
+
+pub(super) fn resolve_solver(
+    spec: &SolverSpec,
+) -> Result<(SolverSpec, SolverOptions), CaseFileError> {
+    // SI units already; the core's checks have the user's units.
+    let d = SolverOptions::default();
+    let max_steps = match spec.max_steps {
+        Some(n) => usize::try_from(n).map_err(|_| {
+            err(
+                "solver.max_steps",
+                format!("{n} is more steps than this machine can count"),
+            )
+        })?,
+        None => d.max_steps,
+    };
+    let solver = SolverOptions {
+        relative_tolerance: spec.relative_tolerance.unwrap_or(d.relative_tolerance),
+        displacement_tolerance: spec
+            .displacement_tolerance_m
+            .unwrap_or(d.displacement_tolerance),
+        velocity_tolerance: spec
+            .velocity_tolerance_m_per_s
+            .unwrap_or(d.velocity_tolerance),
+        max_step: spec.max_step_s.or(d.max_step),
+        max_steps,
+    };
+    let filled = SolverSpec {
+        relative_tolerance: Some(solver.relative_tolerance),
+        displacement_tolerance_m: Some(solver.displacement_tolerance),
+        velocity_tolerance_m_per_s: Some(solver.velocity_tolerance),
+        max_step_s: solver.max_step,
+        max_steps: Some(solver.max_steps as u64),
+    };
+    Ok((filled, solver))
+}

@@ -1,0 +1,226 @@
+//! The case file as written: TOML or JSON tables with user units in the
+//! field names (`speed_rpm`, `width_mm`, `clearance_um`).
+//!
+//! Every field a user may leave out is an `Option`, so a [`CaseFile`] keeps
+//! the difference between "not given" and "given"; [`crate::resolve`] fills
+//! the gaps from the bearing catalogue and the MODEL.md section 7 defaults.
+//! Every struct denies unknown fields, so a misspelt key is an error with its
+//! line, never a silently ignored setting.
+
+use serde::{Deserialize, Serialize};
+
+/// A whole case file. See `docs/case-format.md` for every field.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    /// Equations of motion, one of `bearing_dynamics::ModelKind::NAMES`
+    /// (default `rigid-ring-6dof`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
+    #[serde(default)]
+    pub bearing: BearingSpec,
+    #[serde(default)]
+    pub operating: OperatingSpec,
+    #[serde(default)]
+    pub support: SupportSpec,
+    /// Zero or more localized defects (`[[defects]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub defects: Vec<DefectSpec>,
+    #[serde(default)]
+    pub simulation: SimulationSpec,
+    #[serde(default)]
+    pub solver: SolverSpec,
+    #[serde(default)]
+    pub envelope: EnvelopeSpec,
+}
+
+/// `[bearing]`: a catalogue name, a full geometry, or a name with overrides.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BearingSpec {
+    /// A `bearing_dynamics::catalogue` name (`6205`, `6307`, ...).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Number of balls `Z`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ball_count: Option<usize>,
+    /// Ball diameter `D` (mm).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ball_diameter_mm: Option<f64>,
+    /// Pitch diameter `d_m` (mm).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pitch_diameter_mm: Option<f64>,
+    /// `f_i = r_groove_i / D`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_groove_ratio: Option<f64>,
+    /// `f_o = r_groove_o / D`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_groove_ratio: Option<f64>,
+    /// Nominal contact angle `alpha_0` (degrees).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_angle_deg: Option<f64>,
+    /// Diametral clearance `P_d` (micrometres); negative is a preload.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clearance_um: Option<f64>,
+    /// Elastic modulus `E` (GPa).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub elastic_modulus_gpa: Option<f64>,
+    /// Poisson ratio `nu`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub poisson_ratio: Option<f64>,
+}
+
+/// `[operating]`: shaft speed and loads.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OperatingSpec {
+    /// Inner-ring speed (rev/min). Required.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_rpm: Option<f64>,
+    /// Radial load `F_r` (N), pointing -y. Required.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radial_load_n: Option<f64>,
+    /// Axial load `F_a` (N), pointing +z (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axial_load_n: Option<f64>,
+}
+
+/// `[support]`: MODEL.md section 5 masses, stiffnesses and damping.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SupportSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shaft_mass_kg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shaft_stiffness_n_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shaft_damping_ns_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pedestal_mass_kg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pedestal_stiffness_n_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pedestal_damping_ns_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resonator_mass_kg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resonator_stiffness_n_per_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resonator_damping_ns_per_m: Option<f64>,
+}
+
+/// Which part of the bearing a defect is on. `none` is no defect at all: it
+/// lets a sweep axis over `defects[0].kind` include the healthy bearing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DefectKind {
+    None,
+    Outer,
+    Inner,
+    Ball,
+}
+
+impl DefectKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            DefectKind::None => "none",
+            DefectKind::Outer => "outer",
+            DefectKind::Inner => "inner",
+            DefectKind::Ball => "ball",
+        }
+    }
+}
+
+/// The clearance profile across a defect (MODEL.md section 4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ProfileName {
+    Rectangular,
+    HalfSine,
+    Pivot,
+}
+
+impl ProfileName {
+    pub fn name(self) -> &'static str {
+        match self {
+            ProfileName::Rectangular => "rectangular",
+            ProfileName::HalfSine => "half_sine",
+            ProfileName::Pivot => "pivot",
+        }
+    }
+}
+
+/// One `[[defects]]` entry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DefectSpec {
+    pub kind: DefectKind,
+    /// Width `w` along the rolling direction (mm). Give this or `radius_mm`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub width_mm: Option<f64>,
+    /// Radius of a round pit (mm): `w = 2 radius`. Give this or `width_mm`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius_mm: Option<f64>,
+    /// Depth `H` (mm). Required.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth_mm: Option<f64>,
+    /// Default `pivot`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<ProfileName>,
+    /// Outer and inner defects: centre angle `phi_d` (degrees, default -90,
+    /// the centre of the load zone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle_deg: Option<f64>,
+    /// Ball defects: index `j_d` of the ball (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ball: Option<usize>,
+    /// Ball defects: spin phase `phi_b0` at `t = 0` (degrees, default 90).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spin_phase_deg: Option<f64>,
+}
+
+/// `[simulation]`: what is integrated and recorded (MODEL.md section 6).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// `t_settle` (s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub settle_s: Option<f64>,
+    /// `t_record` (s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub record_s: Option<f64>,
+    /// `f_sample` (Hz).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sample_rate_hz: Option<f64>,
+    /// `theta_0`, the angle of ball 0 at `t = 0` (degrees).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cage_angle_deg: Option<f64>,
+}
+
+/// `[solver]`: error control of the adaptive integrator.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub relative_tolerance: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub displacement_tolerance_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_tolerance_m_per_s: Option<f64>,
+    /// Largest step (s); absent lets the integrator choose.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_step_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_steps: Option<u64>,
+}
+
+/// `[envelope]`: the envelope band-pass (Hz); an absent end is placed
+/// around the resonator's natural frequency.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvelopeSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub band_low_hz: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub band_high_hz: Option<f64>,
+}

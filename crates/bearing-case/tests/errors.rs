@@ -1,0 +1,367 @@
+//! Bad cases: each is rejected with the user's field name and its line.
+
+use crate::util::shipped_case;
+use bearing_case::{CaseFileError, parse_case_toml, resolve_case_value};
+
+fn cwru() -> String {
+    std::fs::read_to_string(shipped_case("cwru-6205-outer.toml")).unwrap()
+}
+
+fn paper() -> String {
+    std::fs::read_to_string(shipped_case("paper-6307-ball.toml")).unwrap()
+}
+
+/// 1-based line of the only line of `text` that starts with `start`.
+fn line_starting(text: &str, start: &str) -> usize {
+    let lines: Vec<usize> = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| l.starts_with(start))
+        .map(|(i, _)| i + 1)
+        .collect();
+    assert_eq!(lines.len(), 1, "`{start}` is not on exactly one line");
+    lines[0]
+}
+
+/// `text` with the line starting `key` replaced by `line`; the error must
+/// name `field` at that line.
+fn rejected(text: &str, key: &str, line: &str, field: &str) -> CaseFileError {
+    let at = line_starting(text, key);
+    let bad: String = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| if i + 1 == at { line } else { l })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let e = parse_case_toml(&bad).expect_err(&format!("`{line}` was accepted"));
+    assert_eq!(e.field, field, "{e}");
+    assert_eq!(e.line, Some(at), "{e}");
+    e
+}
+
+#[test]
+fn unknown_field() {
+    let e = rejected(
+        &cwru(),
+        "ball_diameter_mm",
+        "ball_diameter = 7.94",
+        "bearing.ball_diameter",
+    );
+    assert!(e.message.contains("unknown field `ball_diameter`"), "{e}");
+    assert!(e.message.contains("ball_diameter_mm"), "{e}");
+    rejected(&cwru(), "profile", "shape = \"pivot\"", "defects[0].shape");
+    rejected(&cwru(), "model", "modle = \"rigid-ring-6dof\"", "modle");
+}
+
+#[test]
+fn wrong_type() {
+    let e = rejected(
+        &cwru(),
+        "speed_rpm",
+        "speed_rpm = \"fast\"",
+        "operating.speed_rpm",
+    );
+    assert!(e.message.contains("expected a number"), "{e}");
+    rejected(
+        &cwru(),
+        "ball_count",
+        "ball_count = 9.5",
+        "bearing.ball_count",
+    );
+    rejected(
+        &cwru(),
+        "ball_count",
+        "ball_count = -9",
+        "bearing.ball_count",
+    );
+}
+
+#[test]
+fn negative_load() {
+    let e = rejected(
+        &cwru(),
+        "radial_load_n",
+        "radial_load_n = -500",
+        "operating.radial_load_n",
+    );
+    assert_eq!(e.message, "a load must be zero or positive, got -500 N");
+    let at = line_starting(&cwru(), "radial_load_n");
+    assert_eq!(
+        e.to_string(),
+        format!("line {at}: operating.radial_load_n: a load must be zero or positive, got -500 N")
+    );
+    rejected(
+        &paper(),
+        "axial_load_n",
+        "axial_load_n = -1",
+        "operating.axial_load_n",
+    );
+}
+
+#[test]
+fn negative_speed_and_bad_support() {
+    let e = rejected(
+        &cwru(),
+        "speed_rpm",
+        "speed_rpm = -1797",
+        "operating.speed_rpm",
+    );
+    assert!(e.message.contains("-1797 rpm"), "{e}");
+    let e = rejected(
+        &cwru(),
+        "pedestal_mass_kg",
+        "pedestal_mass_kg = 0",
+        "support.pedestal_mass_kg",
+    );
+    assert_eq!(e.message, "must be positive, got 0 kg");
+    let e = rejected(
+        &cwru(),
+        "shaft_damping_ns_per_m",
+        "shaft_damping_ns_per_m = -1",
+        "support.shaft_damping_ns_per_m",
+    );
+    assert!(e.message.contains("N s/m"), "{e}");
+    rejected(
+        &cwru(),
+        "pedestal_stiffness_n_per_m",
+        "pedestal_stiffness_n_per_m = 0",
+        "support.pedestal_stiffness_n_per_m",
+    );
+    rejected(
+        &cwru(),
+        "shaft_mass_kg",
+        "shaft_mass_kg = nan",
+        "support.shaft_mass_kg",
+    );
+}
+
+#[test]
+fn zero_or_too_few_balls() {
+    let e = rejected(
+        &cwru(),
+        "ball_count",
+        "ball_count = 0",
+        "bearing.ball_count",
+    );
+    assert!(e.message.contains("at least 3 balls, got 0"), "{e}");
+    rejected(
+        &cwru(),
+        "ball_count",
+        "ball_count = 2",
+        "bearing.ball_count",
+    );
+    // 20 balls of 7.94 mm do not fit on a 39.04 mm pitch circle.
+    let e = rejected(
+        &cwru(),
+        "ball_count",
+        "ball_count = 20",
+        "bearing.ball_count",
+    );
+    assert!(e.message.contains("do not fit"), "{e}");
+}
+
+#[test]
+fn bad_diameters() {
+    rejected(
+        &cwru(),
+        "ball_diameter_mm",
+        "ball_diameter_mm = 0",
+        "bearing.ball_diameter_mm",
+    );
+    let e = rejected(
+        &cwru(),
+        "pitch_diameter_mm",
+        "pitch_diameter_mm = 7.94",
+        "bearing.pitch_diameter_mm",
+    );
+    assert!(
+        e.message
+            .contains("must exceed the ball diameter (7.94 mm)"),
+        "{e}"
+    );
+}
+
+#[test]
+fn defect_wider_than_the_gap_between_two_balls() {
+    // 2 pi R_o / Z = 2 pi 23.49 mm / 9 = 16.40 mm.
+    let e = rejected(
+        &cwru(),
+        "width_mm",
+        "width_mm = 16.5",
+        "defects[0].width_mm",
+    );
+    assert!(e.message.contains("16.3991 mm"), "{e}");
+    assert!(
+        e.message
+            .contains("gap between two balls on the outer raceway"),
+        "{e}"
+    );
+    // A ball defect: pi D / 2 = 21.2 mm; given as a radius, the radius is named.
+    let e = rejected(
+        &paper(),
+        "radius_mm",
+        "radius_mm = 11",
+        "defects[0].radius_mm",
+    );
+    assert!(e.message.contains("ball"), "{e}");
+}
+
+#[test]
+fn bad_defect_fields() {
+    let e = rejected(
+        &cwru(),
+        "width_mm",
+        "width_mm = -0.5",
+        "defects[0].width_mm",
+    );
+    let at = line_starting(&cwru(), "width_mm");
+    assert_eq!(
+        e.to_string(),
+        format!("line {at}: defects[0].width_mm: must be positive, got -0.5 mm")
+    );
+    rejected(&cwru(), "depth_mm", "depth_mm = 0", "defects[0].depth_mm");
+    let e = rejected(&paper(), "ball =", "ball = 8", "defects[0].ball");
+    assert!(e.message.contains("balls 0 to 7"), "{e}");
+    // A field the kind does not use.
+    let e = rejected(&cwru(), "profile", "ball = 1", "defects[0].ball");
+    assert!(e.message.contains("not used by an outer defect"), "{e}");
+    rejected(
+        &paper(),
+        "profile",
+        "angle_deg = 10",
+        "defects[0].angle_deg",
+    );
+    let e = rejected(&cwru(), "kind", "kind = \"cage\"", "defects[0].kind");
+    assert!(e.message.contains("`outer`"), "{e}");
+    rejected(
+        &cwru(),
+        "profile",
+        "profile = \"square\"",
+        "defects[0].profile",
+    );
+}
+
+#[test]
+fn both_width_and_radius() {
+    let e = rejected(
+        &cwru(),
+        "profile",
+        "radius_mm = 0.25",
+        "defects[0].radius_mm",
+    );
+    assert!(e.message.contains("not both"), "{e}");
+}
+
+#[test]
+fn neither_width_nor_radius_points_at_the_defect() {
+    let text = cwru();
+    let header = line_starting(&text, "[[defects]]");
+    let bad = text.replace("width_mm = 0.5", "");
+    let e = parse_case_toml(&bad).unwrap_err();
+    assert_eq!(e.field, "defects[0].width_mm");
+    assert_eq!(e.line, Some(header));
+    // A missing `kind` is serde's error; it points at the same header.
+    let bad = text.replace("kind = \"outer\"", "");
+    let e = parse_case_toml(&bad).unwrap_err();
+    assert_eq!(e.field, "defects[0].kind");
+    assert_eq!(e.line, Some(header));
+}
+
+#[test]
+fn clearance_making_contact_impossible() {
+    // A0 = (0.52 + 0.52 - 1) 7.94 mm = 317.6 um.
+    let e = rejected(
+        &cwru(),
+        "clearance_um",
+        "clearance_um = 700",
+        "bearing.clearance_um",
+    );
+    assert!(e.message.contains("makes contact impossible"), "{e}");
+    assert!(e.message.contains("317.6"), "{e}");
+    rejected(
+        &cwru(),
+        "clearance_um",
+        "clearance_um = -700",
+        "bearing.clearance_um",
+    );
+}
+
+#[test]
+fn unknown_bearing_lists_the_known_ones() {
+    let e = rejected(&cwru(), "name", "name = \"6999\"", "bearing.name");
+    for known in bearing_dynamics::catalogue::names() {
+        assert!(e.message.contains(known), "{known} not listed: {e}");
+    }
+}
+
+#[test]
+fn unknown_model() {
+    let e = rejected(&cwru(), "model", "model = \"finite-element\"", "model");
+    assert!(e.message.contains("rigid-ring-6dof"), "{e}");
+}
+
+#[test]
+fn missing_required_fields() {
+    let e = parse_case_toml("[operating]\nradial_load_n = 1\n[bearing]\nname = \"6205\"\n")
+        .unwrap_err();
+    assert_eq!(e.field, "operating.speed_rpm");
+    assert_eq!(e.line, Some(1));
+    let e = parse_case_toml("[operating]\nspeed_rpm = 1\nradial_load_n = 1\n").unwrap_err();
+    assert_eq!(e.field, "bearing.ball_count");
+    assert_eq!(e.line, None);
+    assert!(e.message.contains("6205"), "{e}");
+}
+
+#[test]
+fn rules_left_to_the_core_are_mapped_to_user_fields() {
+    // Fewer than 16 samples: Case::validate's rule.
+    let e = rejected(
+        &cwru(),
+        "record_s",
+        "record_s = 0.0001",
+        "simulation.record_s",
+    );
+    assert!(e.message.contains("at least 16"), "{e}");
+    // An empty envelope band.
+    let text = cwru() + "\n[envelope]\nband_low_hz = 5000\nband_high_hz = 4000\n";
+    let e = parse_case_toml(&text).unwrap_err();
+    assert_eq!(e.field, "envelope.band_high_hz");
+    assert_eq!(e.line, Some(line_starting(&text, "band_high_hz")));
+    let text = cwru() + "\n[solver]\nrelative_tolerance = 2\n";
+    let e = parse_case_toml(&text).unwrap_err();
+    assert_eq!(e.field, "solver.relative_tolerance");
+}
+
+#[test]
+fn syntax_error_has_its_line() {
+    let e = parse_case_toml("[operating]\nspeed_rpm = = 3\n").unwrap_err();
+    assert_eq!(e.line, Some(2));
+    assert!(e.message.starts_with("not valid TOML"), "{e}");
+}
+
+#[test]
+fn a_value_case_names_the_field_without_a_line() {
+    let mut value: toml::Value = toml::from_str(&cwru()).unwrap();
+    value["defects"][0]["width_mm"] = toml::Value::Float(-0.5);
+    let e = resolve_case_value(&value).unwrap_err();
+    assert_eq!(e.field, "defects[0].width_mm");
+    assert_eq!(e.line, None);
+    assert_eq!(
+        e.to_string(),
+        "defects[0].width_mm: must be positive, got -0.5 mm"
+    );
+
+    let mut value: toml::Value = toml::from_str(&cwru()).unwrap();
+    value["operating"]
+        .as_table_mut()
+        .unwrap()
+        .insert("speed_hz".into(), toml::Value::Float(30.0));
+    let e = resolve_case_value(&value).unwrap_err();
+    assert_eq!(e.field, "operating.speed_hz");
+    assert_eq!(e.line, None);
+
+    let mut value: toml::Value = toml::from_str(&cwru()).unwrap();
+    value["operating"]["speed_rpm"] = toml::Value::String("fast".into());
+    let e = resolve_case_value(&value).unwrap_err();
+    assert_eq!(e.field, "operating.speed_rpm");
+}

@@ -1,0 +1,8 @@
+//! Integration tests of the case file, one module per area.
+
+mod catalogue;
+mod columns;
+mod errors;
+mod json;
+mod shipped;
+mod util;
