@@ -2,3 +2,4 @@
 
 mod check_values;
 mod dynamics;
+mod kinematics_contact;

@@ -1,0 +1,249 @@
+//! `bearing simulate` as a user runs it: the real binary, its stdout, its
+//! exit code and its error text.
+
+use assert_cmd::Command;
+use std::path::{Path, PathBuf};
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn bearing() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_bearing"))
+}
+
+fn short_case(dir: &Path, defect: &str) -> PathBuf {
+    let text = format!(
+        r#"
+[bearing]
+name = "6205"
+[operating]
+speed_rpm = 1797
+radial_load_n = 500
+{defect}
+[simulation]
+settle_s = 0.01
+record_s = 0.05
+"#
+    );
+    let path = dir.join("case.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn json_output_is_one_object_with_every_documented_field() {
+    let case = workspace_root().join("sweeps/cases/cwru-6205-outer.toml");
+    let output = bearing()
+        .arg("simulate")
+        .arg(&case)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let stdout = String::from_utf8(output.stdout).unwrap();
+    assert_eq!(
+        stdout.trim().lines().count(),
+        1,
+        "one JSON object on one line"
+    );
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    for key in ["shaft", "ftf", "bpfo", "bpfi", "bsf"] {
+        assert!(v["frequencies_hz"][key].is_f64(), "frequencies_hz.{key}");
+    }
+    for key in ["inner", "outer", "combined"] {
+        assert!(v["stiffness"][key].is_f64(), "stiffness.{key}");
+    }
+    assert!((v["static"]["max_ball_load_n"].as_f64().unwrap() - 269.869).abs() < 1e-2);
+    let shaft = v["static"]["shaft_displacement_m"].as_array().unwrap();
+    assert_eq!(shaft.len(), 3);
+    assert!((shaft[1].as_f64().unwrap() + 1.49571e-5).abs() < 1e-9);
+    for channel in [
+        "pedestal_x",
+        "pedestal_y",
+        "shaft_x",
+        "shaft_y",
+        "shaft_z",
+        "resonator_y",
+    ] {
+        for quantity in ["displacement", "velocity", "acceleration"] {
+            for stat in ["peak", "rms", "p2p", "crest", "kurtosis"] {
+                assert!(
+                    v["channels"][channel][quantity][stat].is_f64(),
+                    "channels.{channel}.{quantity}.{stat}"
+                );
+            }
+        }
+    }
+    for key in [
+        "peak_frequency_hz",
+        "median",
+        "ftf",
+        "bpfo",
+        "bpfi",
+        "bsf",
+        "bsf2",
+    ] {
+        assert!(v["envelope"][key].is_f64(), "envelope.{key}");
+    }
+    assert!(v["solver"]["steps"].is_u64());
+    assert!(v["solver"]["rhs_evals"].is_u64());
+    assert!(v["solver"]["wall_s"].is_f64());
+}
+
+#[test]
+fn series_parquet_has_time_and_every_channel() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = short_case(
+        dir.path(),
+        "[[defects]]\nkind = \"outer\"\nwidth_mm = 0.5\ndepth_mm = 0.1\n",
+    );
+    let series = dir.path().join("series.parquet");
+    bearing()
+        .arg("simulate")
+        .arg(&case)
+        .arg("--series")
+        .arg(&series)
+        .assert()
+        .success();
+    let file = std::fs::File::open(&series).unwrap();
+    let reader =
+        parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file).unwrap();
+    let metadata = reader
+        .metadata()
+        .file_metadata()
+        .key_value_metadata()
+        .cloned()
+        .unwrap_or_default();
+    let labels = metadata
+        .iter()
+        .find(|kv| kv.key == "bearing_sweep.labels")
+        .unwrap();
+    assert!(
+        labels
+            .value
+            .as_deref()
+            .unwrap()
+            .contains("\"defect_kind\":\"outer\"")
+    );
+    let schema = reader.schema().clone();
+    let batches: Vec<_> = reader.build().unwrap().collect::<Result<_, _>>().unwrap();
+    let rows: usize = batches.iter().map(|b| b.num_rows()).sum();
+    assert_eq!(rows, 2500, "0.05 s at 50 kHz");
+    assert_eq!(schema.field(0).name(), "t_s");
+    assert_eq!(schema.fields().len(), 1 + 18);
+    assert!(schema.field_with_name("pedestal_y_acceleration").is_ok());
+    let t = batches[0]
+        .column(0)
+        .as_any()
+        .downcast_ref::<arrow_array::Float64Array>()
+        .unwrap();
+    assert!((t.value(0) - 0.01).abs() < 1e-15 && (t.value(1) - t.value(0) - 2e-5).abs() < 1e-12);
+}
+
+#[test]
+fn chosen_channels_only() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = short_case(dir.path(), "");
+    let series = dir.path().join("s.parquet");
+    bearing()
+        .args([
+            "simulate",
+            case.to_str().unwrap(),
+            "--series",
+            series.to_str().unwrap(),
+        ])
+        .args(["--channels", "pedestal_y,resonator_y_acceleration"])
+        .assert()
+        .success();
+    let file = std::fs::File::open(&series).unwrap();
+    let reader =
+        parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file).unwrap();
+    let names: Vec<String> = reader
+        .schema()
+        .fields()
+        .iter()
+        .map(|f| f.name().clone())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "t_s",
+            "pedestal_y_displacement",
+            "pedestal_y_velocity",
+            "pedestal_y_acceleration",
+            "resonator_y_acceleration"
+        ]
+    );
+    let output = bearing()
+        .args([
+            "simulate",
+            case.to_str().unwrap(),
+            "--series",
+            series.to_str().unwrap(),
+        ])
+        .args(["--channels", "pedestal_w"])
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&output.stderr).contains("unknown series `pedestal_w`"));
+}
+
+/// Each bad case: the exit code is 2 and the message names the field.
+#[test]
+fn bad_case_files_are_rejected_naming_the_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases = [
+        (
+            "[bearing]\nname = \"6205\"\ncolour = \"red\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = 500\n",
+            "colour",
+        ),
+        (
+            "[bearing]\nname = \"6205\"\n[operating]\nspeed_rpm = \"fast\"\nradial_load_n = 500\n",
+            "operating.speed_rpm",
+        ),
+        (
+            "[bearing]\nname = \"6205\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = -500\n",
+            "operating.radial_load_n",
+        ),
+        (
+            "[bearing]\nball_count = 0\nball_diameter_mm = 7.94\npitch_diameter_mm = 39.04\n[operating]\nspeed_rpm = 1797\nradial_load_n = 500\n",
+            "bearing.ball_count",
+        ),
+        (
+            "[bearing]\nname = \"6205\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = 500\n[[defects]]\nkind = \"outer\"\nwidth_mm = 20\ndepth_mm = 0.1\n",
+            "defects[0].width_mm",
+        ),
+        (
+            "[bearing]\nname = \"6205\"\nclearance_um = 900\n[operating]\nspeed_rpm = 1797\nradial_load_n = 500\n",
+            "bearing.clearance_um",
+        ),
+        (
+            "[bearing]\nname = \"6666\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = 500\n",
+            "bearing.name",
+        ),
+    ];
+    for (index, (text, field)) in cases.iter().enumerate() {
+        let path = dir.path().join(format!("bad-{index}.toml"));
+        std::fs::write(&path, text).unwrap();
+        let output = bearing().arg("simulate").arg(&path).output().unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(
+            output.status.code(),
+            Some(2),
+            "case {index} ({field}): {stderr}"
+        );
+        assert!(
+            stderr.contains(field),
+            "case {index}: message does not name `{field}`: {stderr}"
+        );
+        assert!(
+            stderr.contains("line "),
+            "case {index}: message has no line: {stderr}"
+        );
+    }
+}
