@@ -134,7 +134,7 @@ pub struct SolverOptions {
 impl Default for SolverOptions {
     fn default() -> Self {
         Self {
-            relative_tolerance: 1e-6,
+            relative_tolerance: 1e-5,
             displacement_tolerance: 1e-12,
             velocity_tolerance: 1e-9,
             max_step: None,
@@ -338,6 +338,16 @@ impl Case {
             return Err(case_error(
                 "envelope.band_high",
                 format!("the envelope band [{low}, {high}] Hz is empty"),
+            ));
+        }
+        if self.defects.len() > crate::model::MAX_DEFECTS {
+            return Err(case_error(
+                "defects",
+                format!(
+                    "at most {} defects per bearing, got {}",
+                    crate::model::MAX_DEFECTS,
+                    self.defects.len()
+                ),
             ));
         }
         for (index, defect) in self.defects.iter().enumerate() {

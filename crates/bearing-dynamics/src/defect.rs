@@ -183,6 +183,32 @@ impl ResolvedDefect {
         }
     }
 
+    /// The one ball that can be in this defect at time `t`, and its orbital
+    /// angle, for balls at `theta_first + j spacing`. A raceway defect is
+    /// narrower than the ball pitch (validated), so only the ball nearest to
+    /// its centre can touch it; evaluating that ball alone keeps the cost of
+    /// a defect independent of the ball count.
+    #[inline]
+    pub fn candidate_ball(
+        &self,
+        theta_first: f64,
+        spacing: f64,
+        ball_count: usize,
+        t: f64,
+        shaft_speed: f64,
+    ) -> (usize, f64) {
+        let centre = match self.defect.location {
+            DefectLocation::Outer { angle } => angle,
+            DefectLocation::Inner { angle } => angle + shaft_speed * t,
+            DefectLocation::Ball { ball, .. } => {
+                return (ball, theta_first + spacing * ball as f64);
+            }
+        };
+        let steps = ((centre - theta_first) / spacing).round();
+        let ball = (steps as i64).rem_euclid(ball_count as i64) as usize;
+        (ball, theta_first + spacing * ball as f64)
+    }
+
     /// Clearance `lambda` added to ball `ball` at orbital angle `theta` (rad)
     /// and time `t` (s), with the shaft at speed `shaft_speed` (rad/s).
     #[inline]

@@ -28,6 +28,10 @@ pub const DOF: usize = 6;
 /// First-order state length: positions then velocities.
 pub const STATE_LEN: usize = 2 * DOF;
 
+/// Most defects one bearing may carry (the right-hand side keeps them on
+/// the stack).
+pub const MAX_DEFECTS: usize = 8;
+
 /// Contact force components on the inner ring (N); the outer ring gets
 /// `-fx, -fy` and the axial reaction goes to ground.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -74,6 +78,10 @@ struct BallContact {
 
 impl RigidRingModel {
     pub fn new(case: &Case) -> Self {
+        assert!(
+            case.defects.len() <= MAX_DEFECTS,
+            "Case::validate admits at most {MAX_DEFECTS} defects"
+        );
         let geometry = &case.geometry;
         let shaft_speed = case.operating.shaft_speed;
         let frequencies = FaultFrequencies::new(geometry, shaft_speed);
@@ -164,15 +172,31 @@ impl RigidRingModel {
         let [dx, dy, dz] = relative;
         let theta_first = self.ball_angle(0, t);
         let (mut sin_theta, mut cos_theta) = theta_first.sin_cos();
-        let with_defects = with_defects && !self.defects.is_empty();
+        // Each defect touches at most one ball at a time: find it and its
+        // clearance once, then add it in the loop.
+        let mut touched = [(usize::MAX, 0.0); MAX_DEFECTS];
+        if with_defects {
+            for (slot, defect) in touched.iter_mut().zip(&self.defects) {
+                let (ball, theta) = defect.candidate_ball(
+                    theta_first,
+                    self.ball_spacing,
+                    self.ball_count,
+                    t,
+                    self.shaft_speed,
+                );
+                *slot = (ball, defect.clearance(ball, theta, t, self.shaft_speed));
+            }
+        }
+        let touched = &touched[..if with_defects { self.defects.len() } else { 0 }];
         for ball in 0..self.ball_count {
             let radial = self.radial_offset + dx * cos_theta + dy * sin_theta;
-            let distance = radial.hypot(dz);
+            // Plain sqrt, not hypot: A_r and dz are millimetres, far from
+            // overflow, and hypot costs several times as much.
+            let distance = (radial * radial + dz * dz).sqrt();
             let mut clearance = 0.0;
-            if with_defects {
-                let theta = theta_first + self.ball_spacing * ball as f64;
-                for defect in &self.defects {
-                    clearance += defect.clearance(ball, theta, t, self.shaft_speed);
+            for &(touched_ball, lambda) in touched {
+                if touched_ball == ball {
+                    clearance += lambda;
                 }
             }
             visit(

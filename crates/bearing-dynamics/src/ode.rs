@@ -355,6 +355,70 @@ impl<const N: usize> Dopri5<N> {
     }
 }
 
+/// The stability function of Dormand-Prince 5(4):
+/// `R(z) = sum_{k<=5} z^k / k! + z^6 / 600`.
+fn dopri5_stability(re: f64, im: f64) -> f64 {
+    // Horner in complex arithmetic, coefficients from z^6 down.
+    let coefficients = [
+        1.0 / 600.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+        1.0,
+        1.0,
+    ];
+    let (mut r, mut i) = (0.0, 0.0);
+    for c in coefficients {
+        let (nr, ni) = (r * re - i * im + c, r * im + i * re);
+        r = nr;
+        i = ni;
+    }
+    (r * r + i * i).sqrt()
+}
+
+/// The largest step `h` for which every `h lambda` of a linear system with
+/// eigenvalues `lambda = (re, im)` lies in Dormand-Prince 5(4)'s stability
+/// region (`|R(h lambda)| <= 1`). Eigenvalues with a positive real part
+/// (unstable physics) or zero are ignored.
+pub fn dopri5_stable_step(eigenvalues: &[(f64, f64)]) -> f64 {
+    let stable = |h: f64| {
+        eigenvalues
+            .iter()
+            .filter(|(re, _)| *re < 0.0)
+            .all(|&(re, im)| dopri5_stability(h * re, h * im) <= 1.0)
+    };
+    let magnitude = eigenvalues
+        .iter()
+        .filter(|(re, _)| *re < 0.0)
+        .map(|(re, im)| re.hypot(*im))
+        .fold(0.0, f64::max);
+    if magnitude == 0.0 {
+        return f64::INFINITY;
+    }
+    // The region reaches at most |z| = 3.4; scan up to it, then bisect the
+    // first crossing.
+    let (mut low, mut high) = (0.0, 3.5 / magnitude);
+    let scan = 64;
+    for k in 1..=scan {
+        let h = high * k as f64 / scan as f64;
+        if !stable(h) {
+            high = h;
+            break;
+        }
+        low = h;
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (low + high);
+        if stable(mid) {
+            low = mid;
+        } else {
+            high = mid;
+        }
+    }
+    low
+}
+
 /// The classical fourth-order Runge-Kutta method with a fixed step: slow and
 /// obviously correct, the reference the adaptive path is held to in tests.
 pub fn rk4_step<const N: usize, S: OdeSystem<N>>(system: &S, t: f64, y: &mut [f64; N], h: f64) {
@@ -450,6 +514,17 @@ mod tests {
         // the steps for a fifth-order method.
         let ratio = fine_stats.accepted_steps as f64 / coarse_stats.accepted_steps as f64;
         assert!((2.5..6.5).contains(&ratio), "step ratio {ratio}");
+    }
+
+    #[test]
+    fn dopri5_stability_limit_matches_the_known_region() {
+        // Real axis: the region of DOPRI5 ends near -3.31.
+        let h = dopri5_stable_step(&[(-1.0, 0.0)]);
+        assert!((h - 3.306).abs() < 0.01, "real-axis limit {h}");
+        // A lightly damped oscillator (zeta = 0.16): about 2.89 / omega.
+        let (zeta, omega) = (0.16f64, 1000.0);
+        let h = dopri5_stable_step(&[(-zeta * omega, omega * (1.0 - zeta * zeta).sqrt())]);
+        assert!((h * omega - 2.89).abs() < 0.02, "h omega {}", h * omega);
     }
 
     #[test]

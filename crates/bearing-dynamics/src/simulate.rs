@@ -13,7 +13,9 @@ use crate::case::{Case, CaseError, ModelKind};
 use crate::contact::ContactStiffness;
 use crate::kinematics::FaultFrequencies;
 use crate::model::{DOF, RigidRingModel, STATE_LEN};
-use crate::ode::{Dopri5, OdeError, OdeStats, OdeSystem, StepLimits, Tolerances};
+use crate::ode::{
+    Dopri5, OdeError, OdeStats, OdeSystem, StepLimits, Tolerances, dopri5_stable_step,
+};
 use crate::signal::{ChannelStats, EnvelopeAnalyzer, EnvelopeSummary, RunningStats, summarize};
 use crate::statics::{StaticError, StaticSolution, solve_static};
 use serde::{Deserialize, Serialize};
@@ -258,49 +260,49 @@ impl OdeSystem<STATE_LEN> for DeviationSystem<'_> {
 /// and deflections are micrometres.
 const DIVERGENCE_DISPLACEMENT: f64 = 1e-2;
 
-/// An upper bound (rad/s) on the highest natural frequency about the static
-/// equilibrium: Gershgorin's bound on the eigenvalues of `M^-1 K`, with the
-/// contact stiffness of the static solution.
-pub fn natural_frequency_bound(model: &RigidRingModel, statics: &StaticSolution) -> f64 {
-    let s = model.support();
-    let (_, jacobian) = model.healthy_forces_and_jacobian(0.0, statics.relative);
-    // |dF/d(relative)| rows; shaft and pedestal x, y share them.
-    let row = |i: usize| jacobian[i].iter().map(|v| v.abs()).sum::<f64>();
-    let shaft = (0..3)
-        .map(|i| row(i) + jacobian[i][0].abs() + jacobian[i][1].abs() + s.shaft_stiffness)
-        .fold(0.0, f64::max)
-        / s.shaft_mass;
-    let pedestal_x = (row(0) + jacobian[0][0].abs() + jacobian[0][1].abs() + s.pedestal_stiffness)
-        / s.pedestal_mass;
-    let pedestal_y = (row(1)
-        + jacobian[1][0].abs()
-        + jacobian[1][1].abs()
-        + s.pedestal_stiffness
-        + 2.0 * s.resonator_stiffness)
-        / s.pedestal_mass;
-    let resonator = 2.0 * s.resonator_stiffness / s.resonator_mass;
-    shaft.max(pedestal_x).max(pedestal_y).max(resonator).sqrt()
+/// Eigenvalues of the model linearised about the static equilibrium at
+/// `t = 0`, by central differences of the right-hand side.
+pub fn linearised_eigenvalues(system: &DeviationSystem) -> Vec<(f64, f64)> {
+    let mut jacobian = faer::Mat::<f64>::zeros(STATE_LEN, STATE_LEN);
+    let mut plus = [0.0; STATE_LEN];
+    let mut minus = [0.0; STATE_LEN];
+    for column in 0..STATE_LEN {
+        // Displacements vary by nanometres, velocities by micrometres per
+        // second: well inside the contact's smooth range, far above round-off.
+        let delta = if column < DOF { 1e-9 } else { 1e-6 };
+        let mut y = [0.0; STATE_LEN];
+        y[column] = delta;
+        system.rhs(0.0, &y, &mut plus);
+        y[column] = -delta;
+        system.rhs(0.0, &y, &mut minus);
+        for row in 0..STATE_LEN {
+            jacobian[(row, column)] = (plus[row] - minus[row]) / (2.0 * delta);
+        }
+    }
+    jacobian
+        .eigenvalues()
+        .map(|values| values.iter().map(|z| (z.re, z.im)).collect())
+        .unwrap_or_default()
 }
 
 /// Largest step. A defect must not fit between two steps unseen, and a step
-/// must stay inside the method's stability region for the stiffest mode:
-/// beyond it, a quiescent healthy bearing would be integrated into noise at
-/// the tolerance level instead of resting at round-off.
-fn max_step(case: &Case, model: &RigidRingModel, statics: &StaticSolution) -> f64 {
+/// must stay inside the method's stability region for every mode: beyond
+/// it, a quiescent healthy bearing would be integrated into noise at the
+/// tolerance level instead of resting at round-off. Contact stiffness rises
+/// with load (as `Q^(1/3)`), so the linearised limit gets a margin.
+fn max_step(case: &Case, model: &RigidRingModel, system: &DeviationSystem) -> f64 {
     let passage = model
         .defects()
         .iter()
         .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
         .fold(f64::INFINITY, f64::min);
-    let stability = STABLE_STEP_PER_RADIAN / natural_frequency_bound(model, statics);
+    let stability = STABILITY_MARGIN * dopri5_stable_step(&linearised_eigenvalues(system));
     let automatic = (passage / 4.0).min(stability).min(1e-3);
     case.solver.max_step.map_or(automatic, |h| h.min(automatic))
 }
 
-/// `h omega` kept inside Dormand-Prince 5(4)'s stability region (which
-/// reaches about 3.3 along the negative real axis and covers the lightly
-/// damped eigenvalues of this model up to about 3).
-const STABLE_STEP_PER_RADIAN: f64 = 2.0;
+/// Fraction of the linearised stability limit a step may use.
+const STABILITY_MARGIN: f64 = 0.8;
 
 /// The integrator's tolerances for a case.
 pub fn tolerances(case: &Case) -> Tolerances<STATE_LEN> {
@@ -337,7 +339,7 @@ pub fn simulate(
         [0.0; STATE_LEN],
         tolerances(case),
         StepLimits {
-            max_step: max_step(case, &model, &statics),
+            max_step: max_step(case, &model, &system),
             max_steps: case.solver.max_steps,
         },
     );
