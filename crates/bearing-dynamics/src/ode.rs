@@ -7,24 +7,63 @@
 //! stretches, so a fixed step wastes most of its work; an embedded error
 //! estimate shrinks the step at an impact and grows it between, and the
 //! continuous extension delivers the state at every sample time without
-//! tying the step to the sample rate. The state size is a const generic so
-//! a step allocates nothing and the compiler can unroll the stages.
+//! tying the step to the sample rate. The state is any [`StateVector`]: a
+//! fixed array for the rigid-ring model (the compiler unrolls the stages),
+//! a `Vec` for models whose size depends on the ball count; the stage
+//! buffers are allocated once, so a step allocates nothing.
 
 // The stage formulas combine several arrays component by component; index
 // loops read like the tableau they implement.
 #![allow(clippy::needless_range_loop)]
 
-/// A first-order system `y' = f(t, y)` of `N` components.
-pub trait OdeSystem<const N: usize> {
-    fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]);
+/// Storage for a state: a fixed-size array or a `Vec`.
+pub trait StateVector: Clone {
+    /// A zero vector of the same length.
+    fn zeros_like(&self) -> Self;
+    fn as_slice(&self) -> &[f64];
+    fn as_mut_slice(&mut self) -> &mut [f64];
+}
+
+impl<const N: usize> StateVector for [f64; N] {
+    #[inline]
+    fn zeros_like(&self) -> Self {
+        [0.0; N]
+    }
+    #[inline]
+    fn as_slice(&self) -> &[f64] {
+        self
+    }
+    #[inline]
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        self
+    }
+}
+
+impl StateVector for Vec<f64> {
+    fn zeros_like(&self) -> Self {
+        vec![0.0; self.len()]
+    }
+    #[inline]
+    fn as_slice(&self) -> &[f64] {
+        self
+    }
+    #[inline]
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        self
+    }
+}
+
+/// A first-order system `y' = f(t, y)`.
+pub trait OdeSystem<V: StateVector> {
+    fn rhs(&self, t: f64, y: &V, dydt: &mut V);
 }
 
 /// Error control: a step is accepted when the RMS over components of
 /// `err_i / (absolute_i + relative max(|y_old_i|, |y_new_i|))` is at most 1.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tolerances<const N: usize> {
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tolerances<V> {
     pub relative: f64,
-    pub absolute: [f64; N],
+    pub absolute: V,
 }
 
 /// Step limits.
@@ -104,50 +143,47 @@ mod dopri5 {
 
 /// Dormand-Prince 5(4) with its fourth-order continuous extension.
 #[derive(Debug, Clone)]
-pub struct Dopri5<const N: usize> {
+pub struct Dopri5<V: StateVector> {
     t: f64,
-    y: [f64; N],
+    y: V,
     /// `f(t, y)`, kept from the last stage of the previous step (FSAL).
-    dydt: [f64; N],
+    dydt: V,
     h: f64,
-    tolerances: Tolerances<N>,
+    tolerances: Tolerances<V>,
     limits: StepLimits,
     previous_error: f64,
     rejected_last: bool,
-    /// Start of the last accepted step and the dense-output coefficients.
+    /// Start and length of the last accepted step.
     t_old: f64,
     h_old: f64,
-    dense: [[f64; N]; 5],
+    /// Dense-output coefficients of the last accepted step.
+    dense: [V; 5],
     has_dense: bool,
+    /// Stage buffers, reused by every step.
+    stages: [V; 6],
+    stage: V,
+    y_new: V,
+    error: V,
     stats: OdeStats,
 }
 
-fn error_norm<const N: usize>(
-    error: &[f64; N],
-    y_old: &[f64; N],
-    y_new: &[f64; N],
-    tol: &Tolerances<N>,
-) -> f64 {
-    let mut sum = 0.0;
-    for i in 0..N {
-        let scale = tol.absolute[i] + tol.relative * y_old[i].abs().max(y_new[i].abs());
-        let ratio = error[i] / scale;
-        sum += ratio * ratio;
-    }
-    (sum / N as f64).sqrt()
-}
-
-impl<const N: usize> Dopri5<N> {
+impl<V: StateVector> Dopri5<V> {
     /// Starts at `(t0, y0)`; the first step size is chosen by Hairer's
     /// starting-step heuristic.
-    pub fn new<S: OdeSystem<N>>(
+    pub fn new<S: OdeSystem<V>>(
         system: &S,
         t0: f64,
-        y0: [f64; N],
-        tolerances: Tolerances<N>,
+        y0: V,
+        tolerances: Tolerances<V>,
         limits: StepLimits,
     ) -> Self {
-        let mut dydt = [0.0; N];
+        assert_eq!(
+            y0.as_slice().len(),
+            tolerances.absolute.as_slice().len(),
+            "one absolute tolerance per state component"
+        );
+        let zeros = y0.zeros_like();
+        let mut dydt = zeros.clone();
         system.rhs(t0, &y0, &mut dydt);
         let mut stepper = Self {
             t: t0,
@@ -160,8 +196,12 @@ impl<const N: usize> Dopri5<N> {
             rejected_last: false,
             t_old: t0,
             h_old: 0.0,
-            dense: [[0.0; N]; 5],
+            dense: std::array::from_fn(|_| zeros.clone()),
             has_dense: false,
+            stages: std::array::from_fn(|_| zeros.clone()),
+            stage: zeros.clone(),
+            y_new: zeros.clone(),
+            error: zeros,
             stats: OdeStats {
                 rhs_evals: 1,
                 ..OdeStats::default()
@@ -171,31 +211,40 @@ impl<const N: usize> Dopri5<N> {
         stepper
     }
 
-    fn scaled_norm(&self, v: &[f64; N]) -> f64 {
-        let mut sum = 0.0;
-        for i in 0..N {
-            let scale = self.tolerances.absolute[i] + self.tolerances.relative * self.y[i].abs();
-            sum += (v[i] / scale).powi(2);
-        }
-        (sum / N as f64).sqrt()
+    fn scale(&self, i: usize, y_old: f64, y_new: f64) -> f64 {
+        self.tolerances.absolute.as_slice()[i]
+            + self.tolerances.relative * y_old.abs().max(y_new.abs())
+    }
+
+    fn scaled_norm(&self, v: &[f64]) -> f64 {
+        let y = self.y.as_slice();
+        let sum: f64 = (0..v.len())
+            .map(|i| (v[i] / self.scale(i, y[i], y[i])).powi(2))
+            .sum();
+        (sum / v.len() as f64).sqrt()
     }
 
     /// Hairer's `hinit`: a step whose Euler error is about the tolerance.
-    fn initial_step<S: OdeSystem<N>>(&mut self, system: &S) -> f64 {
-        let d0 = self.scaled_norm(&self.y);
-        let d1 = self.scaled_norm(&self.dydt);
+    fn initial_step<S: OdeSystem<V>>(&mut self, system: &S) -> f64 {
+        let d0 = self.scaled_norm(self.y.as_slice());
+        let d1 = self.scaled_norm(self.dydt.as_slice());
         let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
             1e-6
         } else {
             0.01 * d0 / d1
         };
         h0 = h0.min(self.limits.max_step);
-        let y1: [f64; N] = std::array::from_fn(|i| self.y[i] + h0 * self.dydt[i]);
-        let mut f1 = [0.0; N];
+        let mut y1 = self.y.clone();
+        for (y, f) in y1.as_mut_slice().iter_mut().zip(self.dydt.as_slice()) {
+            *y += h0 * f;
+        }
+        let mut f1 = self.y.zeros_like();
         system.rhs(self.t + h0, &y1, &mut f1);
         self.stats.rhs_evals += 1;
-        let df: [f64; N] = std::array::from_fn(|i| f1[i] - self.dydt[i]);
-        let d2 = self.scaled_norm(&df) / h0;
+        for (f, f0) in f1.as_mut_slice().iter_mut().zip(self.dydt.as_slice()) {
+            *f -= f0;
+        }
+        let d2 = self.scaled_norm(f1.as_slice()) / h0;
         let h1 = if d1.max(d2) <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
@@ -208,7 +257,7 @@ impl<const N: usize> Dopri5<N> {
         self.t
     }
 
-    pub fn state(&self) -> &[f64; N] {
+    pub fn state(&self) -> &V {
         &self.y
     }
 
@@ -218,17 +267,8 @@ impl<const N: usize> Dopri5<N> {
 
     /// Takes one accepted step, never past `t_end`. Afterwards
     /// [`Self::interpolate`] covers the step just taken.
-    pub fn step<S: OdeSystem<N>>(&mut self, system: &S, t_end: f64) -> Result<(), OdeError> {
+    pub fn step<S: OdeSystem<V>>(&mut self, system: &S, t_end: f64) -> Result<(), OdeError> {
         use dopri5::*;
-        let mut k2 = [0.0; N];
-        let mut k3 = [0.0; N];
-        let mut k4 = [0.0; N];
-        let mut k5 = [0.0; N];
-        let mut k6 = [0.0; N];
-        let mut k7 = [0.0; N];
-        let mut stage = [0.0; N];
-        let mut y_new = [0.0; N];
-        let k1 = self.dydt;
         loop {
             let steps = self.stats.accepted_steps + self.stats.rejected_steps;
             if steps >= self.limits.max_steps {
@@ -249,43 +289,99 @@ impl<const N: usize> Dopri5<N> {
                 });
             }
             let t = self.t;
-            let y = &self.y;
-            for i in 0..N {
-                stage[i] = y[i] + h * A21 * k1[i];
-            }
-            system.rhs(t + C2 * h, &stage, &mut k2);
-            for i in 0..N {
-                stage[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
-            }
-            system.rhs(t + C3 * h, &stage, &mut k3);
-            for i in 0..N {
-                stage[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
-            }
-            system.rhs(t + C4 * h, &stage, &mut k4);
-            for i in 0..N {
-                stage[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
-            }
-            system.rhs(t + C5 * h, &stage, &mut k5);
-            for i in 0..N {
-                stage[i] = y[i]
-                    + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-            }
             let t_new = if last { t_end } else { t + h };
-            system.rhs(t_new, &stage, &mut k6);
-            for i in 0..N {
-                y_new[i] = y[i]
-                    + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            let [k2, k3, k4, k5, k6, k7] = &mut self.stages;
+            let (y, k1) = (self.y.as_slice(), self.dydt.as_slice());
+            let n = y.len();
+            {
+                let stage = self.stage.as_mut_slice();
+                for i in 0..n {
+                    stage[i] = y[i] + h * A21 * k1[i];
+                }
             }
-            system.rhs(t_new, &y_new, &mut k7);
+            system.rhs(t + C2 * h, &self.stage, k2);
+            {
+                let (stage, k2) = (self.stage.as_mut_slice(), k2.as_slice());
+                for i in 0..n {
+                    stage[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+                }
+            }
+            system.rhs(t + C3 * h, &self.stage, k3);
+            {
+                let (stage, k2, k3) = (self.stage.as_mut_slice(), k2.as_slice(), k3.as_slice());
+                for i in 0..n {
+                    stage[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+                }
+            }
+            system.rhs(t + C4 * h, &self.stage, k4);
+            {
+                let (stage, k2, k3, k4) = (
+                    self.stage.as_mut_slice(),
+                    k2.as_slice(),
+                    k3.as_slice(),
+                    k4.as_slice(),
+                );
+                for i in 0..n {
+                    stage[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+                }
+            }
+            system.rhs(t + C5 * h, &self.stage, k5);
+            {
+                let (stage, k2, k3, k4, k5) = (
+                    self.stage.as_mut_slice(),
+                    k2.as_slice(),
+                    k3.as_slice(),
+                    k4.as_slice(),
+                    k5.as_slice(),
+                );
+                for i in 0..n {
+                    stage[i] = y[i]
+                        + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+                }
+            }
+            system.rhs(t_new, &self.stage, k6);
+            {
+                let (y_new, k3, k4, k5, k6) = (
+                    self.y_new.as_mut_slice(),
+                    k3.as_slice(),
+                    k4.as_slice(),
+                    k5.as_slice(),
+                    k6.as_slice(),
+                );
+                for i in 0..n {
+                    y_new[i] = y[i]
+                        + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+                }
+            }
+            system.rhs(t_new, &self.y_new, k7);
             self.stats.rhs_evals += 6;
-            let mut error = [0.0; N];
-            for i in 0..N {
-                error[i] = h
-                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let mut sum = 0.0;
+            {
+                let (error, y_new) = (self.error.as_mut_slice(), self.y_new.as_slice());
+                let (k3, k4, k5, k6, k7) = (
+                    k3.as_slice(),
+                    k4.as_slice(),
+                    k5.as_slice(),
+                    k6.as_slice(),
+                    k7.as_slice(),
+                );
+                let absolute = self.tolerances.absolute.as_slice();
+                for i in 0..n {
+                    error[i] = h
+                        * (E1 * k1[i]
+                            + E3 * k3[i]
+                            + E4 * k4[i]
+                            + E5 * k5[i]
+                            + E6 * k6[i]
+                            + E7 * k7[i]);
+                    let scale =
+                        absolute[i] + self.tolerances.relative * y[i].abs().max(y_new[i].abs());
+                    sum += (error[i] / scale).powi(2);
+                }
             }
-            let err = error_norm(&error, y, &y_new, &self.tolerances);
+            let err = (sum / n as f64).sqrt();
             if !err.is_finite() {
-                if y_new.iter().any(|v| !v.is_finite()) && h < 1e-12 {
+                if self.y_new.as_slice().iter().any(|v| !v.is_finite()) && h < 1e-12 {
                     return Err(OdeError::NonFinite { time: t });
                 }
                 // Treat as a failed step far outside the tolerance.
@@ -305,27 +401,45 @@ impl<const N: usize> Dopri5<N> {
                 }
                 self.previous_error = err.max(1e-4);
                 self.rejected_last = false;
-                for i in 0..N {
-                    let difference = y_new[i] - y[i];
-                    let bspl = h * k1[i] - difference;
-                    self.dense[0][i] = y[i];
-                    self.dense[1][i] = difference;
-                    self.dense[2][i] = bspl;
-                    self.dense[3][i] = difference - h * k7[i] - bspl;
-                    self.dense[4][i] = h
-                        * (D1 * k1[i]
-                            + D3 * k3[i]
-                            + D4 * k4[i]
-                            + D5 * k5[i]
-                            + D6 * k6[i]
-                            + D7 * k7[i]);
+                {
+                    let y_new = self.y_new.as_slice();
+                    let (k3, k4, k5, k6, k7) = (
+                        k3.as_slice(),
+                        k4.as_slice(),
+                        k5.as_slice(),
+                        k6.as_slice(),
+                        k7.as_slice(),
+                    );
+                    let [d0, d1, d2, d3, d4] = &mut self.dense;
+                    let (d0, d1, d2, d3, d4) = (
+                        d0.as_mut_slice(),
+                        d1.as_mut_slice(),
+                        d2.as_mut_slice(),
+                        d3.as_mut_slice(),
+                        d4.as_mut_slice(),
+                    );
+                    for i in 0..n {
+                        let difference = y_new[i] - y[i];
+                        let bspl = h * k1[i] - difference;
+                        d0[i] = y[i];
+                        d1[i] = difference;
+                        d2[i] = bspl;
+                        d3[i] = difference - h * k7[i] - bspl;
+                        d4[i] = h
+                            * (D1 * k1[i]
+                                + D3 * k3[i]
+                                + D4 * k4[i]
+                                + D5 * k5[i]
+                                + D6 * k6[i]
+                                + D7 * k7[i]);
+                    }
                 }
                 self.has_dense = true;
                 self.t_old = t;
                 self.h_old = h;
                 self.t = t_new;
-                self.y = y_new;
-                self.dydt = k7;
+                std::mem::swap(&mut self.y, &mut self.y_new);
+                std::mem::swap(&mut self.dydt, k7);
                 self.h = h_next;
                 self.stats.accepted_steps += 1;
                 return Ok(());
@@ -340,17 +454,23 @@ impl<const N: usize> Dopri5<N> {
     /// The state at `t` inside the last accepted step (fourth-order
     /// continuous extension); before any step, the current state.
     #[inline]
-    pub fn interpolate(&self, t: f64, out: &mut [f64; N]) {
+    pub fn interpolate(&self, t: f64, out: &mut V) {
         if !self.has_dense {
-            *out = self.y;
+            out.clone_from(&self.y);
             return;
         }
         let theta = (t - self.t_old) / self.h_old;
         let theta1 = 1.0 - theta;
-        let d = &self.dense;
-        for i in 0..N {
-            out[i] = d[0][i]
-                + theta * (d[1][i] + theta1 * (d[2][i] + theta * (d[3][i] + theta1 * d[4][i])));
+        let [d0, d1, d2, d3, d4] = &self.dense;
+        let (d0, d1, d2, d3, d4) = (
+            d0.as_slice(),
+            d1.as_slice(),
+            d2.as_slice(),
+            d3.as_slice(),
+            d4.as_slice(),
+        );
+        for (i, o) in out.as_mut_slice().iter_mut().enumerate() {
+            *o = d0[i] + theta * (d1[i] + theta1 * (d2[i] + theta * (d3[i] + theta1 * d4[i])));
         }
     }
 }
@@ -421,26 +541,32 @@ pub fn dopri5_stable_step(eigenvalues: &[(f64, f64)]) -> f64 {
 
 /// The classical fourth-order Runge-Kutta method with a fixed step: slow and
 /// obviously correct, the reference the adaptive path is held to in tests.
-pub fn rk4_step<const N: usize, S: OdeSystem<N>>(system: &S, t: f64, y: &mut [f64; N], h: f64) {
-    let mut k1 = [0.0; N];
-    let mut k2 = [0.0; N];
-    let mut k3 = [0.0; N];
-    let mut k4 = [0.0; N];
-    let mut stage = [0.0; N];
+pub fn rk4_step<V: StateVector, S: OdeSystem<V>>(system: &S, t: f64, y: &mut V, h: f64) {
+    let mut k1 = y.zeros_like();
+    let mut k2 = y.zeros_like();
+    let mut k3 = y.zeros_like();
+    let mut k4 = y.zeros_like();
+    let mut stage = y.zeros_like();
+    let combine = |stage: &mut V, y: &V, k: &V, factor: f64| {
+        for ((s, y), k) in stage
+            .as_mut_slice()
+            .iter_mut()
+            .zip(y.as_slice())
+            .zip(k.as_slice())
+        {
+            *s = y + factor * k;
+        }
+    };
     system.rhs(t, y, &mut k1);
-    for i in 0..N {
-        stage[i] = y[i] + 0.5 * h * k1[i];
-    }
+    combine(&mut stage, y, &k1, 0.5 * h);
     system.rhs(t + 0.5 * h, &stage, &mut k2);
-    for i in 0..N {
-        stage[i] = y[i] + 0.5 * h * k2[i];
-    }
+    combine(&mut stage, y, &k2, 0.5 * h);
     system.rhs(t + 0.5 * h, &stage, &mut k3);
-    for i in 0..N {
-        stage[i] = y[i] + h * k3[i];
-    }
+    combine(&mut stage, y, &k3, h);
     system.rhs(t + h, &stage, &mut k4);
-    for i in 0..N {
+    let y = y.as_mut_slice();
+    let (k1, k2, k3, k4) = (k1.as_slice(), k2.as_slice(), k3.as_slice(), k4.as_slice());
+    for i in 0..y.len() {
         y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
 }
@@ -456,7 +582,7 @@ mod tests {
         zeta: f64,
     }
 
-    impl OdeSystem<2> for Oscillator {
+    impl OdeSystem<[f64; 2]> for Oscillator {
         fn rhs(&self, _t: f64, y: &[f64; 2], dydt: &mut [f64; 2]) {
             dydt[0] = y[1];
             dydt[1] = -2.0 * self.zeta * self.omega * y[1] - self.omega * self.omega * y[0];

@@ -9,12 +9,12 @@
 //! [`SampleSink`]; only the one channel that the envelope spectrum needs is
 //! kept, in a buffer of the reusable [`Workspace`].
 
-use crate::case::{Case, CaseError, ModelKind};
+use crate::case::{Case, CaseError, ModelKind, SolverOptions};
 use crate::contact::ContactStiffness;
 use crate::kinematics::FaultFrequencies;
 use crate::model::{DOF, RigidRingModel, STATE_LEN};
 use crate::ode::{
-    Dopri5, OdeError, OdeStats, OdeSystem, StepLimits, Tolerances, dopri5_stable_step,
+    Dopri5, OdeError, OdeStats, OdeSystem, StateVector, StepLimits, Tolerances, dopri5_stable_step,
 };
 use crate::signal::{ChannelStats, EnvelopeAnalyzer, EnvelopeSummary, RunningStats, summarize};
 use crate::statics::{StaticError, StaticSolution, solve_static};
@@ -230,7 +230,24 @@ impl Workspace {
     }
 }
 
-/// The model as a first-order system in the deviation from equilibrium.
+/// A model ready to integrate: what [`simulate`] needs of it. The state is
+/// positions (deviations from the static equilibrium) then velocities, and
+/// its first [`DOF`] positions and velocities are the recorded bodies in
+/// [`Channel`] order.
+pub trait Dynamics: OdeSystem<Self::State> {
+    type State: StateVector;
+    /// The state at `t = 0`: the static equilibrium, at rest.
+    fn initial_state(&self) -> Self::State;
+    /// Absolute tolerances per state component.
+    fn absolute_tolerances(&self, solver: &SolverOptions) -> Self::State;
+    /// The model's own step limit (defect passages, stability).
+    fn max_step(&self) -> f64;
+    /// The recorded channels of state `y` at time `t`.
+    fn sample(&self, t: f64, y: &Self::State, sample: &mut Sample);
+}
+
+/// The rigid-ring model as a first-order system in the deviation from
+/// equilibrium.
 pub struct DeviationSystem<'a> {
     pub model: &'a RigidRingModel,
     pub equilibrium: [f64; DOF],
@@ -247,7 +264,7 @@ impl DeviationSystem<'_> {
     }
 }
 
-impl OdeSystem<STATE_LEN> for DeviationSystem<'_> {
+impl OdeSystem<[f64; STATE_LEN]> for DeviationSystem<'_> {
     #[inline]
     fn rhs(&self, t: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
         let (_, v, a) = self.evaluate(t, y);
@@ -256,27 +273,64 @@ impl OdeSystem<STATE_LEN> for DeviationSystem<'_> {
     }
 }
 
+impl Dynamics for DeviationSystem<'_> {
+    type State = [f64; STATE_LEN];
+
+    fn initial_state(&self) -> Self::State {
+        [0.0; STATE_LEN]
+    }
+
+    fn absolute_tolerances(&self, solver: &SolverOptions) -> Self::State {
+        let mut absolute = [solver.displacement_tolerance; STATE_LEN];
+        absolute[DOF..].fill(solver.velocity_tolerance);
+        absolute
+    }
+
+    fn max_step(&self) -> f64 {
+        let model = self.model;
+        let passage = model
+            .defects()
+            .iter()
+            .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
+            .fold(f64::INFINITY, f64::min);
+        (passage / 4.0).min(stable_step(self))
+    }
+
+    #[inline]
+    fn sample(&self, t: f64, y: &Self::State, sample: &mut Sample) {
+        let (_, v, a) = self.evaluate(t, y);
+        for c in 0..DOF {
+            sample.values[3 * c] = y[c];
+            sample.values[3 * c + 1] = v[c];
+            sample.values[3 * c + 2] = a[c];
+        }
+    }
+}
+
 /// A deviation beyond this (m) means the case diverged: bearing clearances
 /// and deflections are micrometres.
 const DIVERGENCE_DISPLACEMENT: f64 = 1e-2;
 
-/// Eigenvalues of the model linearised about the static equilibrium at
-/// `t = 0`, by central differences of the right-hand side.
-pub fn linearised_eigenvalues(system: &DeviationSystem) -> Vec<(f64, f64)> {
-    let mut jacobian = faer::Mat::<f64>::zeros(STATE_LEN, STATE_LEN);
-    let mut plus = [0.0; STATE_LEN];
-    let mut minus = [0.0; STATE_LEN];
-    for column in 0..STATE_LEN {
+/// Eigenvalues `(re, im)` of a model linearised about its static
+/// equilibrium at `t = 0`, by central differences of the right-hand side.
+pub fn linearised_eigenvalues<D: Dynamics>(dynamics: &D) -> Vec<(f64, f64)> {
+    let origin = dynamics.initial_state();
+    let n = origin.as_slice().len();
+    let mut jacobian = faer::Mat::<f64>::zeros(n, n);
+    let mut plus = origin.zeros_like();
+    let mut minus = origin.zeros_like();
+    for column in 0..n {
         // Displacements vary by nanometres, velocities by micrometres per
         // second: well inside the contact's smooth range, far above round-off.
-        let delta = if column < DOF { 1e-9 } else { 1e-6 };
-        let mut y = [0.0; STATE_LEN];
-        y[column] = delta;
-        system.rhs(0.0, &y, &mut plus);
-        y[column] = -delta;
-        system.rhs(0.0, &y, &mut minus);
-        for row in 0..STATE_LEN {
-            jacobian[(row, column)] = (plus[row] - minus[row]) / (2.0 * delta);
+        let delta = if column < n / 2 { 1e-9 } else { 1e-6 };
+        let mut y = origin.clone();
+        y.as_mut_slice()[column] += delta;
+        dynamics.rhs(0.0, &y, &mut plus);
+        y.as_mut_slice()[column] -= 2.0 * delta;
+        dynamics.rhs(0.0, &y, &mut minus);
+        for row in 0..n {
+            jacobian[(row, column)] =
+                (plus.as_slice()[row] - minus.as_slice()[row]) / (2.0 * delta);
         }
     }
     jacobian
@@ -285,31 +339,22 @@ pub fn linearised_eigenvalues(system: &DeviationSystem) -> Vec<(f64, f64)> {
         .unwrap_or_default()
 }
 
-/// Largest step. A defect must not fit between two steps unseen, and a step
-/// must stay inside the method's stability region for every mode: beyond
-/// it, a quiescent healthy bearing would be integrated into noise at the
-/// tolerance level instead of resting at round-off. Contact stiffness rises
-/// with load (as `Q^(1/3)`), so the linearised limit gets a margin.
-fn max_step(case: &Case, model: &RigidRingModel, system: &DeviationSystem) -> f64 {
-    let passage = model
-        .defects()
-        .iter()
-        .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
-        .fold(f64::INFINITY, f64::min);
-    let stability = STABILITY_MARGIN * dopri5_stable_step(&linearised_eigenvalues(system));
-    let automatic = (passage / 4.0).min(stability).min(1e-3);
-    case.solver.max_step.map_or(automatic, |h| h.min(automatic))
+/// The largest stable step of a model. A step must stay inside the
+/// method's stability region for every mode: beyond it, a quiescent healthy
+/// bearing would be integrated into noise at the tolerance level instead of
+/// resting at round-off. Contact stiffness rises with load (as `Q^(1/3)`),
+/// so the linearised limit gets a margin.
+pub fn stable_step<D: Dynamics>(dynamics: &D) -> f64 {
+    STABILITY_MARGIN * dopri5_stable_step(&linearised_eigenvalues(dynamics))
 }
 
 /// Fraction of the linearised stability limit a step may use.
 const STABILITY_MARGIN: f64 = 0.8;
 
-/// The integrator's tolerances for a case.
-pub fn tolerances(case: &Case) -> Tolerances<STATE_LEN> {
+/// The rigid-ring model's tolerances for a case.
+pub fn tolerances(case: &Case) -> Tolerances<[f64; STATE_LEN]> {
     let mut absolute = [case.solver.displacement_tolerance; STATE_LEN];
-    for a in &mut absolute[DOF..] {
-        *a = case.solver.velocity_tolerance;
-    }
+    absolute[DOF..].fill(case.solver.velocity_tolerance);
     Tolerances {
         relative: case.solver.relative_tolerance,
         absolute,
@@ -324,22 +369,43 @@ pub fn simulate(
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
     case.validate()?;
-    let model = RigidRingModel::new(case);
-    let statics = solve_static(&model)?;
-    let system = DeviationSystem {
-        model: &model,
-        equilibrium: statics.positions,
-    };
+    match case.model {
+        ModelKind::RigidRing6Dof => {
+            let model = RigidRingModel::new(case);
+            let statics = solve_static(&model)?;
+            let system = DeviationSystem {
+                model: &model,
+                equilibrium: statics.positions,
+            };
+            integrate(&system, statics, case, workspace, sink)
+        }
+    }
+}
+
+/// Integrates a model from its static equilibrium, samples it, and reduces
+/// the samples to statistics and the envelope spectrum.
+pub fn integrate<D: Dynamics>(
+    dynamics: &D,
+    statics: StaticSolution,
+    case: &Case,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
     let recording = case.recording;
     let sample_count = recording.sample_count();
     let t_last = recording.sample_time(sample_count - 1);
+    let automatic = dynamics.max_step().min(1e-3);
+    let max_step = case.solver.max_step.map_or(automatic, |h| h.min(automatic));
     let mut stepper = Dopri5::new(
-        &system,
+        dynamics,
         0.0,
-        [0.0; STATE_LEN],
-        tolerances(case),
+        dynamics.initial_state(),
+        Tolerances {
+            relative: case.solver.relative_tolerance,
+            absolute: dynamics.absolute_tolerances(&case.solver),
+        },
         StepLimits {
-            max_step: max_step(case, &model, &system),
+            max_step,
             max_steps: case.solver.max_steps,
         },
     );
@@ -347,25 +413,19 @@ pub fn simulate(
     let mut stats: [RunningStats; SERIES_COUNT] = std::array::from_fn(|_| RunningStats::new());
     workspace.envelope_signal.clear();
     workspace.envelope_signal.reserve(sample_count);
-    let envelope_series =
-        series_index(crate::simulate::Channel::ResonatorY, Quantity::Acceleration);
-    let mut y = [0.0; STATE_LEN];
+    let envelope_series = series_index(Channel::ResonatorY, Quantity::Acceleration);
+    let mut y = dynamics.initial_state();
     let mut sample = Sample {
         values: [0.0; SERIES_COUNT],
     };
     for k in 0..sample_count {
         let t = recording.sample_time(k);
         while stepper.time() < t {
-            stepper.step(&system, t_last)?;
-            check_divergence(stepper.time(), stepper.state())?;
+            stepper.step(dynamics, t_last)?;
+            check_divergence(stepper.time(), stepper.state().as_slice())?;
         }
         stepper.interpolate(t, &mut y);
-        let (_, v, a) = system.evaluate(t, &y);
-        for c in 0..DOF {
-            sample.values[3 * c] = y[c];
-            sample.values[3 * c + 1] = v[c];
-            sample.values[3 * c + 2] = a[c];
-        }
+        dynamics.sample(t, &y, &mut sample);
         for (s, value) in stats.iter_mut().zip(sample.values) {
             s.push(value);
         }
@@ -409,7 +469,7 @@ pub fn simulate(
     })
 }
 
-fn check_divergence(time: f64, y: &[f64; STATE_LEN]) -> Result<(), SimulationError> {
+fn check_divergence(time: f64, y: &[f64]) -> Result<(), SimulationError> {
     for (c, channel) in Channel::ALL.iter().enumerate() {
         if !y[c].is_finite() || y[c].abs() > DIVERGENCE_DISPLACEMENT {
             return Err(SimulationError::Diverged {
