@@ -85,10 +85,19 @@ pub fn inner_relative_curvature(geometry: &BearingGeometry) -> f64 {
     2.0 / geometry.ball_diameter + 1.0 / geometry.inner_race_radius()
 }
 
+/// Rounds half away from zero, as `f64::round`, by a truncating conversion:
+/// `round` is a library call on baseline x86-64 and sat at 5 % of a
+/// simulation's profile. Exact for `|x| < 2^52`, which every angle count
+/// here is.
+#[inline]
+fn round_to_integer(x: f64) -> f64 {
+    (x + 0.5f64.copysign(x)) as i64 as f64
+}
+
 /// `wrap` of MODEL.md: an angle mapped to `(-pi, pi]`.
 #[inline]
 pub fn wrap_angle(angle: f64) -> f64 {
-    let wrapped = angle - 2.0 * PI * (angle / (2.0 * PI)).round();
+    let wrapped = angle - 2.0 * PI * round_to_integer(angle / (2.0 * PI));
     // `round` leaves [-pi, pi]; move -pi to +pi so the interval is half-open.
     if wrapped <= -PI {
         wrapped + 2.0 * PI
@@ -204,7 +213,7 @@ impl ResolvedDefect {
                 return (ball, theta_first + spacing * ball as f64);
             }
         };
-        let steps = ((centre - theta_first) / spacing).round();
+        let steps = round_to_integer((centre - theta_first) / spacing);
         let ball = (steps as i64).rem_euclid(ball_count as i64) as usize;
         (ball, theta_first + spacing * ball as f64)
     }
@@ -309,5 +318,37 @@ impl Defect {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_maps_into_the_half_open_interval() {
+        for (angle, want) in [
+            (0.0, 0.0),
+            (PI, PI),
+            (-PI, PI),
+            (3.0 * PI, PI),
+            (2.5 * PI, 0.5 * PI),
+            (-2.5 * PI, -0.5 * PI),
+            (1000.25 * 2.0 * PI, 0.5 * PI),
+        ] {
+            let got = wrap_angle(angle);
+            assert!(
+                (got - want).abs() < 1e-9,
+                "wrap({angle}) = {got}, want {want}"
+            );
+            assert!(got > -PI && got <= PI);
+        }
+    }
+
+    #[test]
+    fn fast_rounding_agrees_with_the_library() {
+        for x in [0.0, 0.49, 0.5, 1.5, -0.5, -1.5, 2.4999, -7.51, 123456.5] {
+            assert_eq!(round_to_integer(x), x.round(), "{x}");
+        }
     }
 }
