@@ -24,3 +24,11 @@ simulate CASE:
 # Everything CI checks.
 ci:
     bash .ci/run
+
+# The seed paper's study, regenerated: run sweeps/paper-6307.toml (its series
+# files stay in target/) and report into results/paper-6307/, which is
+# committed (docs/report.md).
+paper:
+    cargo run --release --locked -p bearing-cli -- sweep sweeps/paper-6307.toml --out target/paper-6307/paper-6307.parquet --force --quiet
+    rm -rf results/paper-6307
+    cargo run --release --locked -p bearing-cli -- report target/paper-6307/paper-6307.parquet --out results/paper-6307 --copy-table --compare paper-6307 --series 'defect_kind=none,defect_kind=outer&size_mm=1.2,defect_kind=ball&size_mm=1.2'

@@ -1,5 +1,6 @@
 //! The workspace's integration tests, one binary with a module per area.
 
+mod ball_resolved;
 mod check_values;
 mod dynamics;
 mod kinematics_contact;

@@ -24,6 +24,18 @@ enum Command {
     Simulate(commands::simulate::Args),
     /// List the bearings known by name.
     Catalogue(commands::catalogue::Args),
+    /// Run a design-of-experiment sweep into a Parquet table (exit code 1
+    /// if any case failed).
+    Sweep(commands::sweep::Args),
+    /// Combine the tables of a sharded sweep (exit code 1 if a case is
+    /// missing or duplicated).
+    Merge(commands::merge::Args),
+    /// Write a report of a sweep's table: report.md, CSV tables, PNG and
+    /// SVG figures.
+    Report(commands::report::Args),
+    /// Write (and with --submit, submit) a Slurm job array of a sweep
+    /// and the merge job after it.
+    Slurm(commands::slurm::Args),
 }
 
 fn main() -> ExitCode {
@@ -31,6 +43,10 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Simulate(args) => commands::simulate::run(args),
         Command::Catalogue(args) => commands::catalogue::run(args),
+        Command::Sweep(args) => commands::sweep::run(args),
+        Command::Merge(args) => commands::merge::run(args),
+        Command::Report(args) => commands::report::run(args),
+        Command::Slurm(args) => commands::slurm::run(args),
     };
     match result {
         Ok(code) => code,

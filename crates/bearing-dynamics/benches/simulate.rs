@@ -1,5 +1,7 @@
 //! `cargo bench -p bearing-dynamics --bench simulate`: the cost of one
-//! converged case of MODEL.md section 7, on one thread.
+//! converged case of MODEL.md section 7, on one thread, in each model
+//! (`x_rigid`: wall time per simulated second over the rigid-ring model's
+//! on the same case).
 //!
 //! A bench binary rather than criterion: the figures that matter are wall
 //! seconds and right-hand-side evaluations per simulated second, next to
@@ -8,7 +10,9 @@
 //! machines are shared, so compare ratios from one run, not absolute times
 //! across runs.
 
-use bearing_dynamics::{Case, Channel, NoSink, Quantity, SimulationReport, Workspace, simulate};
+use bearing_dynamics::{
+    Case, Channel, ModelKind, NoSink, Quantity, SimulationReport, Workspace, simulate,
+};
 use std::time::Instant;
 
 const REPEATS: usize = 9;
@@ -33,14 +37,31 @@ fn pedestal_change(a: &SimulationReport, b: &SimulationReport) -> f64 {
 
 fn main() {
     println!(
-        "{:<18} {:>9} {:>14} {:>14} {:>9} {:>9} {:>12}",
-        "case", "wall_ms", "wall_s/sim_s", "rhs/sim_s", "steps", "rejected", "tol10_change"
+        "{:<18} {:<16} {:>9} {:>14} {:>8} {:>14} {:>9} {:>9} {:>12}",
+        "case",
+        "model",
+        "wall_ms",
+        "wall_s/sim_s",
+        "x_rigid",
+        "rhs/sim_s",
+        "steps",
+        "rejected",
+        "tol10_change"
     );
     let mut workspace = Workspace::new();
-    for (name, case) in [
+    let mut rigid_cost = f64::NAN;
+    let cases = [
         ("cwru-6205-outer", Case::cwru_6205_outer()),
         ("paper-6307-ball", Case::paper_6307_ball()),
-    ] {
+    ];
+    for ((name, base), model) in cases
+        .iter()
+        .flat_map(|c| [ModelKind::RigidRing6Dof, ModelKind::BallResolved].map(|model| (c, model)))
+    {
+        let case = Case {
+            model,
+            ..base.clone()
+        };
         let simulated = case.recording.settle_time + case.recording.record_time;
         let mut walls = Vec::with_capacity(REPEATS);
         let mut report = None;
@@ -56,11 +77,18 @@ fn main() {
         let mut tight = case.clone();
         tight.solver = case.solver.tightened(10.0);
         let tight_report = simulate(&tight, &mut workspace, &mut NoSink).expect("tight run");
+        let cost = wall / simulated;
+        // The rigid-ring row of each case comes first.
+        if model == ModelKind::RigidRing6Dof {
+            rigid_cost = cost;
+        }
         println!(
-            "{:<18} {:>9.2} {:>14.4} {:>14.3e} {:>9} {:>9} {:>11.4}%",
+            "{:<18} {:<16} {:>9.2} {:>14.4} {:>8.2} {:>14.3e} {:>9} {:>9} {:>11.4}%",
             name,
+            model.name(),
             wall * 1e3,
-            wall / simulated,
+            cost,
+            cost / rigid_cost,
             report.solver.rhs_evals as f64 / simulated,
             report.solver.steps,
             report.solver.rejected_steps,

@@ -12,23 +12,28 @@ pub enum ModelKind {
     /// MODEL.md: rigid rings, massless balls, 6 degrees of freedom.
     #[default]
     RigidRing6Dof,
+    /// The seed paper's Lagrangian model with ball inertia: each ball a body
+    /// with its own inner and outer contact (`docs/ball-resolved-model.md`).
+    BallResolved,
 }
 
 impl ModelKind {
     pub fn name(&self) -> &'static str {
         match self {
             ModelKind::RigidRing6Dof => "rigid-ring-6dof",
+            ModelKind::BallResolved => "ball-resolved",
         }
     }
 
     pub fn from_name(name: &str) -> Option<Self> {
         match name {
             "rigid-ring-6dof" => Some(ModelKind::RigidRing6Dof),
+            "ball-resolved" => Some(ModelKind::BallResolved),
             _ => None,
         }
     }
 
-    pub const NAMES: &'static [&'static str] = &["rigid-ring-6dof"];
+    pub const NAMES: &'static [&'static str] = &["rigid-ring-6dof", "ball-resolved"];
 }
 
 /// Shaft, pedestal and resonator: masses (kg), stiffnesses (N/m), damping

@@ -16,6 +16,7 @@
 //! assert!((f.bpfo / f.shaft - 3.5848).abs() < 2e-3);
 //! ```
 
+pub mod ball_resolved;
 pub mod case;
 pub mod catalogue;
 pub mod contact;

@@ -379,6 +379,7 @@ pub fn simulate(
             };
             integrate(&system, statics, case, workspace, sink)
         }
+        ModelKind::BallResolved => crate::ball_resolved::simulate(case, workspace, sink),
     }
 }
 

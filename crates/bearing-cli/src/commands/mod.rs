@@ -1,2 +1,6 @@
 pub mod catalogue;
+pub mod merge;
+pub mod report;
 pub mod simulate;
+pub mod slurm;
+pub mod sweep;

@@ -1,0 +1,226 @@
+//! `bearing report RESULTS.parquet --out DIR`: a sweep's table as
+//! `report.md`, CSV tables and PNG/SVG figures (`docs/report.md`).
+//!
+//! The report itself is `bearing_report::write_report`; this file reads the
+//! options and finds the cases that `--series` asks to draw: a case of the
+//! sweep is planned again from the spec stored in the table's metadata and
+//! simulated, a `--series-case` file is simulated as it is.
+
+use anyhow::{Context, bail};
+use bearing_case::{ResolvedCase, load_case};
+use bearing_report::series::simulate_series;
+use bearing_report::{ReportOptions, SeedStudy, Table, write_report};
+use bearing_sweep::store::keys;
+use bearing_sweep::{BaseSource, Format, Plan, SpecSource};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The results table of `bearing sweep` (or `bearing merge`).
+    results: PathBuf,
+    /// The report folder; created if needed, files in it are overwritten.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Group the summary by these columns [default: the swept axes, the
+    /// defect kind and size first].
+    #[arg(long, value_delimiter = ',', value_name = "COLUMN,...")]
+    by: Vec<String>,
+    /// The two axes of the heat map [default: the first two swept axes].
+    #[arg(long, value_name = "A,B", value_parser = parse_pair)]
+    heatmap: Option<(String, String)>,
+    /// The statistic of the heat map [default: pedestal_y_acceleration_peak].
+    #[arg(long, value_name = "COLUMN")]
+    heatmap_stat: Option<String>,
+    /// Cases of the sweep to draw as time series and envelope spectra: a
+    /// case_id, or `COLUMN=VALUE` conditions joined by `&`
+    /// (`defect_kind=ball&size_mm=1.2`) for every case that meets them.
+    /// They are simulated again from the spec stored in the table.
+    #[arg(long, value_delimiter = ',', value_name = "CASE,...")]
+    series: Vec<String>,
+    /// A case file to simulate and draw as well (repeatable).
+    #[arg(long, value_name = "FILE.toml")]
+    series_case: Vec<PathBuf>,
+    /// Compare with a published study: `paper-6307` (the seed paper).
+    #[arg(long, value_name = "STUDY", value_parser = parse_study)]
+    compare: Option<SeedStudy>,
+    /// Copy the results table into DIR too, so the report travels with
+    /// its data.
+    #[arg(long)]
+    copy_table: bool,
+    /// The report's heading [default: the spec's name].
+    #[arg(long)]
+    title: Option<String>,
+}
+
+fn parse_pair(text: &str) -> Result<(String, String), String> {
+    match text.split_once(',') {
+        Some((a, b)) if !a.is_empty() && !b.is_empty() && !b.contains(',') => {
+            Ok((a.to_string(), b.to_string()))
+        }
+        _ => Err(format!("expected two column names, `A,B`, got `{text}`")),
+    }
+}
+
+fn parse_study(text: &str) -> Result<SeedStudy, String> {
+    SeedStudy::from_name(text).ok_or_else(|| {
+        format!(
+            "unknown study `{text}`; known: {}",
+            SeedStudy::NAMES.join(", ")
+        )
+    })
+}
+
+pub fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let table = Table::read_parquet(&args.results)?;
+    let mut series = Vec::new();
+    let ids = series_ids(&table, &args.series)?;
+    if !ids.is_empty() {
+        let plan = replan(&table).context("--series: the cases are planned again from the spec in the table; use --series-case FILE.toml to draw a case file instead")?;
+        for id in ids {
+            let case = planned_case(&plan, &id)?;
+            eprintln!("simulating {id} for its figures");
+            series.push(simulate_series(&id, &case)?);
+        }
+    }
+    for path in &args.series_case {
+        let case = load_case(path)?;
+        let label = path
+            .file_stem()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .to_string();
+        eprintln!("simulating {} for its figures", path.display());
+        series.push(simulate_series(&label, &case)?);
+    }
+    let source = args
+        .results
+        .file_name()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .to_string();
+    let options = ReportOptions {
+        title: args.title.clone(),
+        source: source.clone(),
+        by: (!args.by.is_empty()).then(|| args.by.clone()),
+        heatmap: args.heatmap.clone(),
+        heatmap_stat: args.heatmap_stat.clone(),
+        series,
+        seed: args.compare,
+    };
+    let output = write_report(&table, &options, &args.out)?;
+    if args.copy_table {
+        let copy = args.out.join(&source);
+        if !same_file(&args.results, &copy) {
+            std::fs::copy(&args.results, &copy)
+                .with_context(|| format!("copying the table to {}", copy.display()))?;
+        }
+    }
+    println!(
+        "wrote {} ({} files)",
+        args.out.join("report.md").display(),
+        output.files.len()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
+}
+
+/// The case ids that `--series` names, in order, each once.
+fn series_ids(table: &Table, selectors: &[String]) -> anyhow::Result<Vec<String>> {
+    let mut ids: Vec<String> = Vec::new();
+    for selector in selectors {
+        let rows: Vec<usize> = if selector.contains('=') {
+            let conditions = selector
+                .split('&')
+                .map(|c| {
+                    c.split_once('=')
+                        .with_context(|| format!("--series: `{c}` is not COLUMN=VALUE"))
+                })
+                .collect::<anyhow::Result<Vec<_>>>()?;
+            for (column, _) in &conditions {
+                if table.index(column).is_none() {
+                    bail!("--series: the table has no column `{column}`");
+                }
+            }
+            (0..table.rows())
+                .filter(|&r| conditions.iter().all(|(c, v)| cell_is(table, c, r, v)))
+                .collect()
+        } else {
+            (0..table.rows())
+                .filter(|&r| table.text("case_id", r).as_deref() == Some(selector.as_str()))
+                .collect()
+        };
+        if rows.is_empty() {
+            bail!("--series: no case of the table matches `{selector}`");
+        }
+        for row in rows {
+            let id = table
+                .text("case_id", row)
+                .context("--series: the table has no case_id column")?;
+            if !ids.contains(&id) {
+                ids.push(id);
+            }
+        }
+    }
+    Ok(ids)
+}
+
+fn cell_is(table: &Table, column: &str, row: usize, wanted: &str) -> bool {
+    match table.value(column, row) {
+        bearing_report::Value::Text(s) => s == wanted,
+        bearing_report::Value::Num(x) => wanted
+            .parse::<f64>()
+            .is_ok_and(|w| (w - x).abs() <= 1e-9 * w.abs().max(1.0)),
+        bearing_report::Value::Null => wanted.is_empty(),
+    }
+}
+
+/// The sweep's plan, from the spec (and base case) the table stores.
+fn replan(table: &Table) -> anyhow::Result<Plan> {
+    let meta = &table.metadata;
+    let text = meta
+        .get(keys::SPEC)
+        .context("the table's metadata holds no spec")?;
+    let format = meta
+        .get(keys::SPEC_FORMAT)
+        .and_then(|f| Format::from_name(f))
+        .unwrap_or(Format::Toml);
+    let base = match (meta.get(keys::BASE_PATH), meta.get(keys::BASE)) {
+        (Some(path), Some(text)) => Some(BaseSource {
+            path: path.clone(),
+            text: text.clone(),
+            format: Format::of_path(Path::new(path)),
+        }),
+        _ => None,
+    };
+    let source = SpecSource {
+        name: meta
+            .get(keys::SPEC_NAME)
+            .cloned()
+            .unwrap_or_else(|| "<table metadata>".into()),
+        text: text.clone(),
+        format,
+        base,
+    };
+    Ok(Plan::build(&source)?)
+}
+
+fn planned_case(plan: &Plan, id: &str) -> anyhow::Result<ResolvedCase> {
+    let case = plan
+        .cases()
+        .iter()
+        .find(|c| c.id.to_string() == id)
+        .with_context(|| {
+            format!("--series: case {id} is not in the plan of the spec stored in the table")
+        })?;
+    match plan.prepare(case).resolved {
+        Ok(resolved) => Ok(resolved),
+        Err(message) => bail!("--series: case {id} does not resolve: {message}"),
+    }
+}

@@ -1,0 +1,319 @@
+//! `bearing report` as a user runs it: a real sweep, then the real binary
+//! on its table, the files it writes and its error text.
+
+use arrow_array::cast::AsArray;
+use arrow_array::types::Float64Type;
+use assert_cmd::Command;
+use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+use std::path::{Path, PathBuf};
+
+fn bearing() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_bearing"))
+}
+
+/// A five-case defect study on the 6307 with short records: kind none,
+/// outer, ball x width 0.4, 0.8 mm (the healthy case is planned once).
+/// `extra` adds axes.
+fn spec(dir: &Path, extra: &str) -> PathBuf {
+    let text = format!(
+        r#"
+name = "report-test"
+
+[base]
+model = "rigid-ring-6dof"
+[base.bearing]
+name = "6307"
+[base.operating]
+speed_rpm = 3000
+radial_load_n = 2000
+axial_load_n = 3000
+[[base.defects]]
+kind = "ball"
+width_mm = 0.4
+depth_mm = 0.1
+[base.simulation]
+settle_s = 0.01
+record_s = 0.05
+sample_rate_hz = 20000
+
+[[axes]]
+path = "defects[0].kind"
+values = ["none", "outer", "ball"]
+
+[[axes]]
+path = "defects[0].width_mm"
+values = [0.4, 0.8]
+{extra}
+"#
+    );
+    let path = dir.join("spec.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn sweep(dir: &Path, extra: &str) -> PathBuf {
+    let table = dir.join("results.parquet");
+    let status = bearing()
+        .arg("sweep")
+        .arg(spec(dir, extra))
+        .arg("--out")
+        .arg(&table)
+        .args(["--threads", "2", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(
+        table.exists(),
+        "sweep wrote no table: {}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    table
+}
+
+/// Every row of a Parquet table as (text column values, float column values).
+fn read_column(path: &Path, name: &str) -> Vec<Option<f64>> {
+    let file = std::fs::File::open(path).unwrap();
+    let reader = ParquetRecordBatchReaderBuilder::try_new(file)
+        .unwrap()
+        .build()
+        .unwrap();
+    let mut out = Vec::new();
+    for batch in reader {
+        let batch = batch.unwrap();
+        let column = batch
+            .column_by_name(name)
+            .unwrap_or_else(|| panic!("no column {name}"));
+        out.extend(column.as_primitive::<Float64Type>().iter());
+    }
+    out
+}
+
+fn read_text(path: &Path, name: &str) -> Vec<Option<String>> {
+    let file = std::fs::File::open(path).unwrap();
+    let reader = ParquetRecordBatchReaderBuilder::try_new(file)
+        .unwrap()
+        .build()
+        .unwrap();
+    let mut out = Vec::new();
+    for batch in reader {
+        let batch = batch.unwrap();
+        let column = batch.column_by_name(name).unwrap();
+        out.extend(
+            column
+                .as_string::<i32>()
+                .iter()
+                .map(|s| s.map(String::from)),
+        );
+    }
+    out
+}
+
+fn markdown_table(markdown: &str, heading: &str) -> Vec<Vec<String>> {
+    let start = markdown
+        .find(heading)
+        .unwrap_or_else(|| panic!("no heading `{heading}`"));
+    markdown[start..]
+        .lines()
+        .skip_while(|l| !l.starts_with('|'))
+        .take_while(|l| l.starts_with('|'))
+        .filter(|l| !l.starts_with("| ---"))
+        .map(|l| {
+            l.trim()
+                .trim_matches('|')
+                .split(" | ")
+                .map(|c| c.trim().to_string())
+                .collect()
+        })
+        .collect()
+}
+
+/// The PNG signature and the size in its IHDR chunk.
+fn png_size(path: &Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).unwrap();
+    assert_eq!(
+        &bytes[..8],
+        b"\x89PNG\r\n\x1a\n",
+        "{}: not a PNG",
+        path.display()
+    );
+    assert_eq!(&bytes[12..16], b"IHDR");
+    let be = |b: &[u8]| u32::from_be_bytes([b[0], b[1], b[2], b[3]]);
+    (be(&bytes[16..20]), be(&bytes[20..24]))
+}
+
+#[test]
+fn a_report_of_a_real_sweep_matches_its_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = sweep(dir.path(), "");
+    let out = dir.path().join("report");
+    let output = bearing()
+        .arg("report")
+        .arg(&table)
+        .arg("--out")
+        .arg(&out)
+        .args(["--series", "defect_kind=ball&size_mm=0.8", "--copy-table"])
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(String::from_utf8_lossy(&output.stdout).starts_with("wrote "));
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        md.starts_with("# Report: report-test\n"),
+        "the title is the spec's name"
+    );
+    assert!(md.contains("5 cases, 5 ran, 0 failed"));
+
+    // The summary against the table, cell by cell.
+    let kinds = read_text(&table, "defect_kind");
+    let sizes = read_column(&table, "size_mm");
+    let rows = markdown_table(&md, "## Summary by defect_kind, size_mm");
+    assert_eq!(rows.len(), 1 + 5);
+    for stat in [
+        "pedestal_x_velocity_peak",
+        "pedestal_y_acceleration_peak",
+        "pedestal_y_velocity_rms",
+    ] {
+        let values = read_column(&table, stat);
+        let (_, rest) = stat.split_once('_').unwrap();
+        let (axis, rest) = rest.split_once('_').unwrap();
+        let (quantity, s) = rest.split_once('_').unwrap();
+        let unit = if quantity == "velocity" {
+            "mm/s"
+        } else {
+            "mm/s²"
+        };
+        let title = format!("{s} {quantity} {axis} ({unit})");
+        let i = rows[0]
+            .iter()
+            .position(|h| *h == title)
+            .unwrap_or_else(|| panic!("no column `{title}`"));
+        for row in &rows[1..] {
+            let r = (0..kinds.len())
+                .find(|&r| {
+                    kinds[r].as_deref() == Some(row[0].as_str()) && sizes[r] == row[1].parse().ok()
+                })
+                .unwrap_or_else(|| panic!("no row {} {}", row[0], row[1]));
+            let expected = values[r].unwrap() * 1e3;
+            let shown: f64 = row[i].parse().unwrap();
+            assert!(
+                (shown - expected).abs() <= 1e-3 * expected.abs(),
+                "{stat} {row:?}: {shown} vs {expected}"
+            );
+        }
+    }
+
+    // The re-simulated case is the table's case: same numbers.
+    assert!(
+        md.contains("reproduces the table's pedestal peaks and RMS values exactly"),
+        "{md}"
+    );
+    for (name, size) in [
+        ("main-effect-defect_kind", (900, 450)),
+        ("main-effect-size_mm", (900, 450)),
+        (
+            "heatmap-defect_kind-size_mm-pedestal_y_acceleration_peak",
+            (900, 600),
+        ),
+    ] {
+        assert_eq!(png_size(&out.join(format!("{name}.png"))), size, "{name}");
+        let svg = std::fs::read_to_string(out.join(format!("{name}.svg"))).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("<text"), "{name}.svg");
+    }
+    let series: Vec<PathBuf> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| {
+            p.file_name()
+                .unwrap()
+                .to_string_lossy()
+                .starts_with("series-")
+        })
+        .collect();
+    assert_eq!(series.len(), 2, "one PNG and one SVG: {series:?}");
+    for csv in ["axes.csv", "summary.csv", "ratios.csv"] {
+        assert!(out.join(csv).exists(), "{csv}");
+    }
+    assert_eq!(
+        std::fs::read(out.join("results.parquet")).unwrap(),
+        std::fs::read(&table).unwrap()
+    );
+}
+
+#[test]
+fn a_sweep_with_failed_cases_still_reports() {
+    let dir = tempfile::tempdir().unwrap();
+    // Ten steps are too few for any case: all of the `10` half fail.
+    let table = sweep(
+        dir.path(),
+        "[[axes]]\npath = \"solver.max_steps\"\nvalues = [10, 5000000]\n",
+    );
+    let out = dir.path().join("report");
+    let output = bearing()
+        .arg("report")
+        .arg(&table)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("10 cases, 5 ran, 5 failed"), "{md}");
+    let failed = markdown_table(&md, "## Failed cases");
+    assert_eq!(failed.len(), 1 + 5);
+    assert!(
+        failed[0].contains(&"max_steps".to_string()),
+        "the failed cases show the swept axes"
+    );
+    assert!(
+        failed[1..].iter().all(|r| !r.last().unwrap().is_empty()),
+        "each failure has its error"
+    );
+    assert!(out.join("failed.csv").exists());
+    assert!(out.join("main-effect-max_steps.png").exists());
+}
+
+#[test]
+fn bad_options_name_the_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = sweep(dir.path(), "");
+    let out = dir.path().join("report");
+    let cases: [(&[&str], &str); 4] = [
+        (
+            &["--by", "width_mm"],
+            "error: --by: the table has no column `width_mm`; parameter columns: ",
+        ),
+        (
+            &["--series", "0000000000000000"],
+            "error: --series: no case of the table matches `0000000000000000`",
+        ),
+        (
+            &["--heatmap-stat", "pedestal_y_jerk_peak"],
+            "error: --heatmap-stat: `pedestal_y_jerk_peak` is not a statistic column",
+        ),
+        (
+            &["--compare", "seed-1999"],
+            "unknown study `seed-1999`; known: paper-6307",
+        ),
+    ];
+    for (args, message) in cases {
+        let output = bearing()
+            .arg("report")
+            .arg(&table)
+            .arg("--out")
+            .arg(&out)
+            .args(args)
+            .output()
+            .unwrap();
+        assert_eq!(output.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(stderr.contains(message), "{args:?}: {stderr}");
+    }
+    assert!(!out.join("report.md").exists());
+}

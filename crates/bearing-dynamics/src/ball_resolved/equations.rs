@@ -1,0 +1,579 @@
+//! The equations of motion of the ball-resolved model: rings as in MODEL.md
+//! section 5, and for each ball `j` a radial offset `u_j` from the pitch
+//! circle and an axial position `z_j`, in the plane of its orbital angle
+//! `theta_j(t)` (imposed, MODEL.md section 1).
+//!
+//! In that plane (radial `rho` along `(cos theta_j, sin theta_j)` from the
+//! orbit centre `O`, axial `z`, both measured from the pitch circle) the
+//! inner groove's curvature centre sits at
+//! `C_i = ((f_i - 1/2) D + (x_s - O_x) cos theta_j + (y_s - O_y) sin theta_j,
+//! z_s)` and the outer one's at `C_o = (-(f_o - 1/2) D + P_d/2 + (x_p - O_x)
+//! cos theta_j + (y_p - O_y) sin theta_j, 0)`. The ball centre `B = (u_j, z_j)` presses on the
+//! inner raceway by `delta_i = |B - C_i| - (f_i - 1/2) D - lambda_i`, on the
+//! outer one by `delta_o = |B - C_o| - (f_o - 1/2) D - lambda_o`; with `B` on
+//! the line between the two centres, `delta_i + delta_o` is exactly
+//! MODEL.md's `delta = A - A0 - lambda`. Each contact pushes the ball
+//! towards its curvature centre with `Q = K delta^1.5` (plus the contact
+//! dashpot) and the ring the other way.
+//!
+//! The state does not hold `B` itself but its offset `w_j = B - M` from
+//! the midpoint `M = (C_i + C_o) / 2` of its curvature centres, an exact
+//! change of variables (`w'' = B'' - M''`, with `M''` from the rings'
+//! accelerations). A ball follows its rings within a fraction of a
+//! micrometre, while `B` itself travels micrometres once per orbit through
+//! the load zone: in `w` the integrator's tolerances measure the ball's
+//! vibration, not its orbit, and `w' = 0` at the start is the ball riding
+//! its steady path, not a ball at rest that the orbit then jerks along.
+
+use super::BallResolvedOptions;
+use super::defects::SplitDefect;
+use crate::case::{Case, Support};
+use crate::contact::ContactStiffness;
+use crate::kinematics::{FaultFrequencies, cage_speed};
+use crate::model::{
+    DOF, MAX_DEFECTS, PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y,
+    SHAFT_Z,
+};
+
+/// Position index of ball `j`'s offset `w_j = B_j - M_j` from the midpoint
+/// of its curvature centres, radial then axial.
+#[inline]
+pub const fn ball_index(ball: usize) -> usize {
+    DOF + 2 * ball
+}
+
+/// The resolved model of one case.
+#[derive(Debug, Clone)]
+pub struct BallResolvedModel {
+    pub(super) ball_count: usize,
+    pub(super) ball_spacing: f64,
+    spacing_cos: f64,
+    spacing_sin: f64,
+    pub(super) cage_angle: f64,
+    pub(super) cage_speed: f64,
+    pub(super) shaft_speed: f64,
+    /// `d_m / 2` (m).
+    pub(super) pitch_radius: f64,
+    /// `(f_i - 1/2) D`: ball centre to inner curvature centre at first
+    /// contact, and that centre's radial offset from the pitch circle.
+    pub(super) inner_reach: f64,
+    /// `(f_o - 1/2) D`.
+    pub(super) outer_reach: f64,
+    /// Radial offset of the outer curvature centre of a centred ring from
+    /// the pitch circle, `-(f_o - 1/2) D + P_d / 2`.
+    pub(super) outer_centre: f64,
+    /// `K_i`, `K_o` (N/m^1.5).
+    pub(super) inner_stiffness: f64,
+    pub(super) outer_stiffness: f64,
+    /// `2 zeta_c sqrt(1.5 K m)` per contact: the dashpot is this times
+    /// `delta^(1/4)` (N s/m).
+    inner_damping: f64,
+    outer_damping: f64,
+    /// Ball mass `m` (kg).
+    pub(super) ball_mass: f64,
+    /// `m omega_c^2` (N/m): the centrifugal force is this times the orbit
+    /// radius.
+    pub(super) centrifugal_rate: f64,
+    /// Restraint spring (N/m) and dashpot (N s/m).
+    pub(super) restraint_stiffness: f64,
+    restraint_damping: f64,
+    pub(super) defects: Vec<SplitDefect>,
+    pub(super) support: Support,
+    pub(super) radial_load: f64,
+    pub(super) axial_load: f64,
+    pub(super) options: BallResolvedOptions,
+    /// The point `(x, y)` of the fixed frame (m) the cage turns about and
+    /// the balls' radial offsets `u_j` are measured from: the origin until
+    /// the static solution is known, then the outer ring's static centre
+    /// (see [`BallResolvedModel::with_orbit_centre`]).
+    pub(super) orbit_centre: [f64; 2],
+    /// The same case with massless balls: its static solution is where
+    /// Newton starts.
+    pub(super) rigid: RigidRingModel,
+}
+
+/// Each ball's contact loads and contact angles at one instant.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ContactLoads {
+    /// `Q_i` (N), the inner contact's load, damping included.
+    pub inner: Vec<f64>,
+    /// `Q_o` (N).
+    pub outer: Vec<f64>,
+    /// Inner contact angle (rad): the direction from the ball centre to the
+    /// inner curvature centre, from the radial plane towards +z.
+    pub inner_angles: Vec<f64>,
+    /// Outer contact angle (rad): from the outer curvature centre to the
+    /// ball centre.
+    pub outer_angles: Vec<f64>,
+}
+
+/// One contact of one ball.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct ContactEval {
+    /// Unit vector from the curvature centre to the ball centre, `(rho, z)`.
+    pub n: [f64; 2],
+    /// `delta` (m); negative is a gap.
+    pub deflection: f64,
+    /// Elastic plus dashpot, never pulling (N).
+    pub load: f64,
+}
+
+/// Everything about one ball at one instant.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct BallEval {
+    pub cos_theta: f64,
+    pub sin_theta: f64,
+    pub inner: ContactEval,
+    pub outer: ContactEval,
+    /// `B - M`, `M` the midpoint of the two curvature centres (m).
+    pub restraint_offset: [f64; 2],
+    /// `B'`, `(rho, z)` (m/s).
+    pub velocity: [f64; 2],
+    /// The restraint's pull on `M` (spring plus dashpot), `(rho, z)` (N):
+    /// the ball gets minus this, each ring half of it.
+    pub restraint_force: [f64; 2],
+    /// The ball centre's radial distance from the outer ring's centre,
+    /// `d_m/2 + u - (x_p cos theta + y_p sin theta)` (m): the radius of its
+    /// orbit, since the cage turns about the outer ring.
+    pub orbit_radius: f64,
+}
+
+impl BallEval {
+    /// The force on the ball, `(rho, z)` (N), the centrifugal force
+    /// `m omega_c^2` times the orbit radius included.
+    #[inline]
+    pub fn ball_force(&self, model: &BallResolvedModel) -> [f64; 2] {
+        let (i, o, r) = (&self.inner, &self.outer, &self.restraint_force);
+        [
+            -i.load * i.n[0] - o.load * o.n[0] - r[0] + model.centrifugal_rate * self.orbit_radius,
+            -i.load * i.n[1] - o.load * o.n[1] - r[1],
+        ]
+    }
+
+    /// The force on the inner ring in the ball's plane, `(rho, z)` (N).
+    #[inline]
+    pub fn inner_ring_force(&self) -> [f64; 2] {
+        let (i, r) = (&self.inner, &self.restraint_force);
+        [i.load * i.n[0] + 0.5 * r[0], i.load * i.n[1] + 0.5 * r[1]]
+    }
+
+    /// The radial force on the outer ring (N); its axial part goes to ground.
+    #[inline]
+    pub fn outer_ring_force(&self) -> f64 {
+        self.outer.load * self.outer.n[0] + 0.5 * self.restraint_force[0]
+    }
+}
+
+/// `K delta^1.5`, and with a dashpot `damping delta^(1/4)` acting on the
+/// rate of approach `rate` (m/s), clamped so a contact never pulls.
+#[inline]
+fn contact(
+    d: [f64; 2],
+    d_rate: [f64; 2],
+    reach: f64,
+    clearance: f64,
+    stiffness: f64,
+    damping: f64,
+) -> ContactEval {
+    // Plain sqrt, not hypot: these are millimetres, far from overflow.
+    let distance = (d[0] * d[0] + d[1] * d[1]).sqrt();
+    let inverse = 1.0 / distance;
+    let n = [d[0] * inverse, d[1] * inverse];
+    let deflection = distance - reach - clearance;
+    if deflection <= 0.0 {
+        return ContactEval {
+            n,
+            deflection,
+            load: 0.0,
+        };
+    }
+    let root = deflection.sqrt();
+    let elastic = stiffness * deflection * root;
+    let load = if damping > 0.0 {
+        let rate = n[0] * d_rate[0] + n[1] * d_rate[1];
+        (elastic + damping * root.sqrt() * rate).max(0.0)
+    } else {
+        elastic
+    };
+    ContactEval {
+        n,
+        deflection,
+        load,
+    }
+}
+
+impl BallResolvedModel {
+    pub fn new(case: &Case, options: BallResolvedOptions) -> Self {
+        assert!(
+            case.defects.len() <= MAX_DEFECTS,
+            "Case::validate admits at most {MAX_DEFECTS} defects"
+        );
+        let g = &case.geometry;
+        let shaft_speed = case.operating.shaft_speed;
+        let frequencies = FaultFrequencies::new(g, shaft_speed);
+        let spin_rate = 2.0 * std::f64::consts::PI * frequencies.bsf;
+        let ball_spacing = 2.0 * std::f64::consts::PI / g.ball_count as f64;
+        let stiffness = ContactStiffness::new(g);
+        let d = g.ball_diameter;
+        let ball_mass = options.ball_density * std::f64::consts::PI * d * d * d / 6.0;
+        let cage = cage_speed(g, shaft_speed);
+        let zeta = options.contact_damping_ratio;
+        let restraint_omega = 2.0 * std::f64::consts::PI * options.restraint_frequency;
+        Self {
+            ball_count: g.ball_count,
+            ball_spacing,
+            spacing_cos: ball_spacing.cos(),
+            spacing_sin: ball_spacing.sin(),
+            cage_angle: case.cage_angle,
+            cage_speed: cage,
+            shaft_speed,
+            pitch_radius: g.pitch_diameter / 2.0,
+            inner_reach: (g.inner_groove_ratio - 0.5) * d,
+            outer_reach: (g.outer_groove_ratio - 0.5) * d,
+            outer_centre: -(g.outer_groove_ratio - 0.5) * d + g.diametral_clearance / 2.0,
+            inner_stiffness: stiffness.inner,
+            outer_stiffness: stiffness.outer,
+            inner_damping: 2.0 * zeta * (1.5 * stiffness.inner * ball_mass).sqrt(),
+            outer_damping: 2.0 * zeta * (1.5 * stiffness.outer * ball_mass).sqrt(),
+            ball_mass,
+            centrifugal_rate: ball_mass * cage * cage,
+            restraint_stiffness: ball_mass * restraint_omega * restraint_omega,
+            restraint_damping: 2.0 * options.restraint_damping_ratio * ball_mass * restraint_omega,
+            defects: case
+                .defects
+                .iter()
+                .map(|d| SplitDefect::new(*d, g, spin_rate))
+                .collect(),
+            support: case.support,
+            radial_load: case.operating.radial_load,
+            axial_load: case.operating.axial_load,
+            options,
+            orbit_centre: [0.0; 2],
+            rigid: RigidRingModel::new(case),
+        }
+    }
+
+    pub fn ball_count(&self) -> usize {
+        self.ball_count
+    }
+
+    /// The same model with the cage turning about `centre` (m). The balls'
+    /// radial coordinates `u_j` are then measured from it. Static results
+    /// do not depend on it (every static force depends on relative
+    /// positions only), but the orbit does: about any other point than the
+    /// outer ring's centre, a ball would have to move in and out once per
+    /// revolution to follow the rings.
+    pub fn with_orbit_centre(self, centre: [f64; 2]) -> Self {
+        Self {
+            orbit_centre: centre,
+            ..self
+        }
+    }
+
+    /// The point the cage turns about (m).
+    pub fn orbit_centre(&self) -> [f64; 2] {
+        self.orbit_centre
+    }
+
+    /// Coordinates of the state: the six ring and resonator coordinates of
+    /// MODEL.md, then `w_j = B_j - M_j` (radial, axial) of every ball.
+    pub fn position_count(&self) -> usize {
+        DOF + 2 * self.ball_count
+    }
+
+    /// Ball mass `m = rho pi D^3 / 6` (kg).
+    pub fn ball_mass(&self) -> f64 {
+        self.ball_mass
+    }
+
+    /// `m omega_c^2 d_m / 2` (N): a ball's centrifugal force on the pitch
+    /// circle.
+    pub fn centrifugal_force(&self) -> f64 {
+        self.centrifugal_rate * self.pitch_radius
+    }
+
+    pub fn options(&self) -> &BallResolvedOptions {
+        &self.options
+    }
+
+    pub fn defects(&self) -> &[SplitDefect] {
+        &self.defects
+    }
+
+    pub fn shaft_speed(&self) -> f64 {
+        self.shaft_speed
+    }
+
+    pub fn cage_speed(&self) -> f64 {
+        self.cage_speed
+    }
+
+    /// `theta_j(t) = theta_0 + 2 pi j / Z + omega_c t`.
+    pub fn ball_angle(&self, ball: usize, t: f64) -> f64 {
+        self.cage_angle + self.ball_spacing * ball as f64 + self.cage_speed * t
+    }
+
+    /// Visits every ball at time `t` for the state's positions `pos(k)` and
+    /// velocities `vel(k)` (index as [`Self::position_count`]: rings
+    /// absolute, balls as offsets `w_j` from their midpoints); with
+    /// `with_defects` false the defect clearances are left out.
+    #[inline]
+    pub(super) fn for_each_ball(
+        &self,
+        t: f64,
+        pos: impl Fn(usize) -> f64,
+        vel: impl Fn(usize) -> f64,
+        with_defects: bool,
+        mut visit: impl FnMut(usize, &BallEval),
+    ) {
+        // Ring positions from the orbit centre: the balls' radial
+        // coordinates are measured from it.
+        let [o_x, o_y] = self.orbit_centre;
+        let (x_s, y_s, z_s) = (pos(SHAFT_X) - o_x, pos(SHAFT_Y) - o_y, pos(SHAFT_Z));
+        let (x_p, y_p) = (pos(PEDESTAL_X) - o_x, pos(PEDESTAL_Y) - o_y);
+        let (vx_s, vy_s, vz_s) = (vel(SHAFT_X), vel(SHAFT_Y), vel(SHAFT_Z));
+        let (vx_p, vy_p) = (vel(PEDESTAL_X), vel(PEDESTAL_Y));
+        let theta_first = self.ball_angle(0, t);
+        let mut touched = [(usize::MAX, 0.0, 0.0); MAX_DEFECTS];
+        if with_defects {
+            for (slot, defect) in touched.iter_mut().zip(&self.defects) {
+                let (ball, theta) = defect.resolved.candidate_ball(
+                    theta_first,
+                    self.ball_spacing,
+                    self.ball_count,
+                    t,
+                    self.shaft_speed,
+                );
+                let c = defect.clearances(ball, theta, t, self.shaft_speed);
+                *slot = (ball, c.inner, c.outer);
+            }
+        }
+        let touched = &touched[..if with_defects { self.defects.len() } else { 0 }];
+        let omega = self.cage_speed;
+        for (ball, (c, s)) in self.directions(t).enumerate() {
+            // The rings' displacements projected on the ball's radial
+            // direction, and their rates: the direction turns with the
+            // orbit, hence the omega_c terms.
+            let proj_s = x_s * c + y_s * s;
+            let proj_p = x_p * c + y_p * s;
+            let rate_s = vx_s * c + vy_s * s + omega * (y_s * c - x_s * s);
+            let rate_p = vx_p * c + vy_p * s + omega * (y_p * c - x_p * s);
+            let inner_rho = self.inner_reach + proj_s;
+            let outer_rho = self.outer_centre + proj_p;
+            let k = ball_index(ball);
+            let offset = [pos(k), pos(k + 1)];
+            let offset_rate = [vel(k), vel(k + 1)];
+            let u = 0.5 * (inner_rho + outer_rho) + offset[0];
+            let z = 0.5 * z_s + offset[1];
+            let du = 0.5 * (rate_s + rate_p) + offset_rate[0];
+            let dz = 0.5 * vz_s + offset_rate[1];
+            let (mut lambda_i, mut lambda_o) = (0.0, 0.0);
+            for &(touched_ball, inner, outer) in touched {
+                if touched_ball == ball {
+                    lambda_i += inner;
+                    lambda_o += outer;
+                }
+            }
+            let inner = contact(
+                [u - inner_rho, z - z_s],
+                [du - rate_s, dz - vz_s],
+                self.inner_reach,
+                lambda_i,
+                self.inner_stiffness,
+                self.inner_damping,
+            );
+            let outer = contact(
+                [u - outer_rho, z],
+                [du - rate_p, dz],
+                self.outer_reach,
+                lambda_o,
+                self.outer_stiffness,
+                self.outer_damping,
+            );
+            let restraint_force = [
+                self.restraint_stiffness * offset[0] + self.restraint_damping * offset_rate[0],
+                self.restraint_stiffness * offset[1] + self.restraint_damping * offset_rate[1],
+            ];
+            visit(
+                ball,
+                &BallEval {
+                    cos_theta: c,
+                    sin_theta: s,
+                    inner,
+                    outer,
+                    restraint_offset: offset,
+                    velocity: [du, dz],
+                    restraint_force,
+                    orbit_radius: self.pitch_radius + u - proj_p,
+                },
+            );
+        }
+    }
+
+    /// `(cos theta_j, sin theta_j)` of every ball at time `t`: one
+    /// `sin_cos`, then a fixed rotation per ball, as the rigid-ring model.
+    #[inline]
+    fn directions(&self, t: f64) -> impl Iterator<Item = (f64, f64)> + use<> {
+        let (mut sin_theta, mut cos_theta) = self.ball_angle(0, t).sin_cos();
+        let (spacing_cos, spacing_sin) = (self.spacing_cos, self.spacing_sin);
+        (0..self.ball_count).map(move |_| {
+            let current = (cos_theta, sin_theta);
+            let next_cos = cos_theta * spacing_cos - sin_theta * spacing_sin;
+            sin_theta = sin_theta * spacing_cos + cos_theta * spacing_sin;
+            cos_theta = next_cos;
+            current
+        })
+    }
+
+    /// Accelerations of every coordinate at time `t`: the six ring and
+    /// resonator ones are returned, the balls' `w_j'' = B_j'' - M_j''`
+    /// written to `ball_accelerations` when given (length `2 Z`).
+    #[inline]
+    pub fn accelerations(
+        &self,
+        t: f64,
+        pos: impl Fn(usize) -> f64,
+        vel: impl Fn(usize) -> f64,
+        mut ball_accelerations: Option<&mut [f64]>,
+    ) -> [f64; DOF] {
+        let mut shaft = [0.0; 3];
+        let mut pedestal = [0.0; 2];
+        let inverse_mass = 1.0 / self.ball_mass;
+        self.for_each_ball(t, &pos, &vel, true, |ball, b| {
+            let inner = b.inner_ring_force();
+            shaft[0] += inner[0] * b.cos_theta;
+            shaft[1] += inner[0] * b.sin_theta;
+            shaft[2] += inner[1];
+            let outer = b.outer_ring_force();
+            pedestal[0] += outer * b.cos_theta;
+            pedestal[1] += outer * b.sin_theta;
+            if let Some(a) = ball_accelerations.as_deref_mut() {
+                let f = b.ball_force(self);
+                a[2 * ball] = f[0] * inverse_mass;
+                a[2 * ball + 1] = f[1] * inverse_mass;
+            }
+        });
+        let s = &self.support;
+        let q: [f64; DOF] = std::array::from_fn(&pos);
+        let v: [f64; DOF] = std::array::from_fn(&vel);
+        let resonator_spring = s.resonator_damping * (v[PEDESTAL_Y] - v[RESONATOR_Y])
+            + s.resonator_stiffness * (q[PEDESTAL_Y] - q[RESONATOR_Y]);
+        let a = [
+            (shaft[0] - s.shaft_damping * v[SHAFT_X] - s.shaft_stiffness * q[SHAFT_X])
+                / s.shaft_mass,
+            (shaft[1]
+                - self.radial_load
+                - s.shaft_damping * v[SHAFT_Y]
+                - s.shaft_stiffness * q[SHAFT_Y])
+                / s.shaft_mass,
+            (shaft[2] + self.axial_load
+                - s.shaft_damping * v[SHAFT_Z]
+                - s.shaft_stiffness * q[SHAFT_Z])
+                / s.shaft_mass,
+            (pedestal[0]
+                - s.pedestal_damping * v[PEDESTAL_X]
+                - s.pedestal_stiffness * q[PEDESTAL_X])
+                / s.pedestal_mass,
+            (pedestal[1]
+                - s.pedestal_damping * v[PEDESTAL_Y]
+                - s.pedestal_stiffness * q[PEDESTAL_Y]
+                - resonator_spring)
+                / s.pedestal_mass,
+            resonator_spring / s.resonator_mass,
+        ];
+        if let Some(balls) = ball_accelerations {
+            self.subtract_midpoint_accelerations(t, &q, &v, &a, balls);
+        }
+        a
+    }
+
+    /// Turns the balls' accelerations `B''` into `w'' = B'' - M''`, with
+    /// `M''` the midpoint's acceleration for ring positions `q`, velocities
+    /// `v` and accelerations `a`: the second derivative of the projections
+    /// `x cos theta + y sin theta` on the turning radial direction.
+    #[inline]
+    fn subtract_midpoint_accelerations(
+        &self,
+        t: f64,
+        q: &[f64; DOF],
+        v: &[f64; DOF],
+        a: &[f64; DOF],
+        balls: &mut [f64],
+    ) {
+        let [o_x, o_y] = self.orbit_centre;
+        let omega = self.cage_speed;
+        // Sums of the two rings' coordinates: M is their mean.
+        let x = q[SHAFT_X] + q[PEDESTAL_X] - 2.0 * o_x;
+        let y = q[SHAFT_Y] + q[PEDESTAL_Y] - 2.0 * o_y;
+        let (vx, vy) = (v[SHAFT_X] + v[PEDESTAL_X], v[SHAFT_Y] + v[PEDESTAL_Y]);
+        let (ax, ay) = (a[SHAFT_X] + a[PEDESTAL_X], a[SHAFT_Y] + a[PEDESTAL_Y]);
+        for (ball, (c, s)) in self.directions(t).enumerate() {
+            let radial =
+                ax * c + ay * s + 2.0 * omega * (vy * c - vx * s) - omega * omega * (x * c + y * s);
+            balls[2 * ball] -= 0.5 * radial;
+            balls[2 * ball + 1] -= 0.5 * a[SHAFT_Z];
+        }
+    }
+
+    /// Each ball's contact loads and angles at time `t`, defects included.
+    pub fn contact_loads(
+        &self,
+        t: f64,
+        pos: impl Fn(usize) -> f64,
+        vel: impl Fn(usize) -> f64,
+    ) -> ContactLoads {
+        let z = self.ball_count;
+        let mut loads = ContactLoads {
+            inner: vec![0.0; z],
+            outer: vec![0.0; z],
+            inner_angles: vec![0.0; z],
+            outer_angles: vec![0.0; z],
+        };
+        self.for_each_ball(t, pos, vel, true, |ball, b| {
+            loads.inner[ball] = b.inner.load;
+            loads.outer[ball] = b.outer.load;
+            // n_i points from C_i to the ball; the angle is of -n_i.
+            loads.inner_angles[ball] = (-b.inner.n[1]).atan2(-b.inner.n[0]);
+            loads.outer_angles[ball] = b.outer.n[1].atan2(b.outer.n[0]);
+        });
+        loads
+    }
+
+    /// The total energy `T + V` (J): the kinetic energy of rings, resonator
+    /// and balls (their translation; the imposed spin's is a constant and
+    /// left out), the contacts' `(2/5) K delta^(5/2)`, the restraint's, the
+    /// supports' springs and the loads' potential `F_r y_s - F_a z_s`. It
+    /// is conserved only when every dissipation is off, no defect is
+    /// present and the shaft is at rest: a turning shaft drives the balls
+    /// through their imposed orbit, and the work it does moves energy in
+    /// and out as the loaded zone sweeps through them.
+    pub fn energy(&self, t: f64, pos: impl Fn(usize) -> f64, vel: impl Fn(usize) -> f64) -> f64 {
+        let s = &self.support;
+        let q: [f64; DOF] = std::array::from_fn(&pos);
+        let v: [f64; DOF] = std::array::from_fn(&vel);
+        let mut kinetic = 0.5
+            * (s.shaft_mass * (v[SHAFT_X].powi(2) + v[SHAFT_Y].powi(2) + v[SHAFT_Z].powi(2))
+                + s.pedestal_mass * (v[PEDESTAL_X].powi(2) + v[PEDESTAL_Y].powi(2))
+                + s.resonator_mass * v[RESONATOR_Y].powi(2));
+        let mut potential = 0.5
+            * (s.shaft_stiffness * (q[SHAFT_X].powi(2) + q[SHAFT_Y].powi(2) + q[SHAFT_Z].powi(2))
+                + s.pedestal_stiffness * (q[PEDESTAL_X].powi(2) + q[PEDESTAL_Y].powi(2))
+                + s.resonator_stiffness * (q[PEDESTAL_Y] - q[RESONATOR_Y]).powi(2))
+            + self.radial_load * q[SHAFT_Y]
+            - self.axial_load * q[SHAFT_Z];
+        self.for_each_ball(t, &pos, &vel, true, |_, b| {
+            kinetic += 0.5 * self.ball_mass * (b.velocity[0].powi(2) + b.velocity[1].powi(2));
+            for (c, stiffness) in [
+                (&b.inner, self.inner_stiffness),
+                (&b.outer, self.outer_stiffness),
+            ] {
+                if c.deflection > 0.0 {
+                    potential += 0.4 * stiffness * c.deflection.powf(2.5);
+                }
+            }
+            let r = b.restraint_offset;
+            potential += 0.5 * self.restraint_stiffness * (r[0] * r[0] + r[1] * r[1]);
+        });
+        kinetic + potential
+    }
+}

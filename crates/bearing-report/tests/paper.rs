@@ -1,0 +1,215 @@
+//! The seed paper's three findings, tested on the committed study
+//! (`results/paper-6307/`, made by `just paper`), and the committed report
+//! against its own table.
+//!
+//! Each finding is checked twice: from the raw table columns here, and
+//! through `bearing_report::seed`, which writes the report's verdicts. Where
+//! our model disagrees with the seed the test asserts the measured
+//! disagreement, so a model change that removes it fails here and sends
+//! the reader to the report's discussion.
+
+use crate::support::{assert_png, assert_svg, markdown_table};
+use bearing_report::Table;
+use bearing_report::seed::{SEED_STATS, compare};
+use bearing_report::summary::Ratio;
+use std::path::{Path, PathBuf};
+
+fn results_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../results/paper-6307")
+}
+
+fn committed() -> Table {
+    let path = results_dir().join("paper-6307.parquet");
+    Table::read_parquet(&path).unwrap_or_else(|e| panic!("{e}: run `just paper` to make it"))
+}
+
+/// Peak statistic `stat` of the case (kind, radius in mm); radius 0 is the
+/// healthy bearing.
+fn peak(table: &Table, kind: &str, radius: f64, stat: &str) -> f64 {
+    let rows: Vec<usize> = (0..table.rows())
+        .filter(|&r| {
+            table.text("defect_kind", r).as_deref() == Some(kind)
+                && (table.num("size_mm", r).unwrap() - 2.0 * radius).abs() < 1e-9
+        })
+        .collect();
+    assert_eq!(rows.len(), 1, "one case of {kind} {radius} mm");
+    assert_eq!(
+        table.text("status", rows[0]).as_deref(),
+        Some("ok"),
+        "{kind} {radius} mm ran"
+    );
+    table.num(stat, rows[0]).unwrap()
+}
+
+const RADII: [f64; 3] = [0.2, 0.4, 0.6];
+
+#[test]
+fn the_committed_study_is_the_seed_s_design() {
+    let t = committed();
+    assert_eq!(t.rows(), 7, "healthy + 2 kinds x 3 radii");
+    assert_eq!(
+        t.metadata
+            .get("bearing_sweep.spec_name")
+            .map(String::as_str),
+        Some("sweeps/paper-6307.toml")
+    );
+    for r in 0..t.rows() {
+        assert_eq!(t.num("speed_rpm", r), Some(3000.0));
+        assert_eq!(t.num("radial_load_n", r), Some(2000.0));
+        assert_eq!(t.num("axial_load_n", r), Some(3000.0));
+        assert_eq!(t.text("bearing_name", r).as_deref(), Some("6307"));
+    }
+}
+
+#[test]
+fn seed_finding_1_every_statistic_grows_with_defect_size() {
+    let t = committed();
+    for kind in ["outer", "ball"] {
+        for stat in SEED_STATS {
+            let mut previous = peak(&t, "none", 0.0, stat);
+            for r in RADII {
+                let value = peak(&t, kind, r, stat);
+                assert!(
+                    value > previous,
+                    "our model disagrees with the seed: {kind} {stat} falls to {value} at {r} mm from {previous}"
+                );
+                previous = value;
+            }
+        }
+    }
+    let finding = &compare(&t).unwrap().findings[0];
+    assert!(
+        finding.holds && finding.evidence.len() == 24,
+        "{finding:#?}"
+    );
+}
+
+#[test]
+fn seed_finding_2_our_model_disagrees_acceleration_does_not_rise_more_than_velocity() {
+    let t = committed();
+    let c = compare(&t).unwrap();
+    // The seed's test, a ratio to the healthy bearing, is undefined here:
+    // our healthy 6307 vibrates at round-off (every ball loaded).
+    assert_eq!(
+        c.healthy_at_round_off, [true; 4],
+        "the healthy bearing left round-off: rewrite the discussion of finding 2"
+    );
+    assert!(peak(&t, "none", 0.0, "pedestal_y_acceleration_peak") < 1e-6);
+    assert!(peak(&t, "none", 0.0, "pedestal_y_velocity_peak") < 1e-9);
+    for row in c.rows.iter().filter(|r| r.kind != "none") {
+        assert_eq!(
+            row.ratios,
+            [Ratio::HealthyAtRoundOff; 4],
+            "{} {} mm",
+            row.kind,
+            row.radius_mm
+        );
+    }
+    // The measured disagreement: from the 0.2 mm defect on, velocity rises
+    // faster than acceleration, for both kinds and both axes.
+    for kind in ["outer", "ball"] {
+        for axis in ["x", "y"] {
+            let v = |r| peak(&t, kind, r, &format!("pedestal_{axis}_velocity_peak"));
+            let a = |r| peak(&t, kind, r, &format!("pedestal_{axis}_acceleration_peak"));
+            for r in [0.4, 0.6] {
+                let (rise_v, rise_a) = (v(r) / v(0.2), a(r) / a(0.2));
+                assert!(
+                    rise_a < rise_v,
+                    "the seed's finding 2 now holds for {kind} {axis} at {r} mm (acceleration x{rise_a} vs velocity x{rise_v}): update the report's discussion"
+                );
+            }
+        }
+    }
+    let finding = &c.findings[1];
+    assert!(
+        !finding.holds && finding.failures == 8 && finding.evidence.len() == 8,
+        "{finding:#?}"
+    );
+}
+
+#[test]
+fn seed_finding_3_a_rolling_element_defect_exceeds_an_outer_ring_defect() {
+    let t = committed();
+    for r in RADII {
+        for stat in SEED_STATS {
+            let (ball, outer) = (peak(&t, "ball", r, stat), peak(&t, "outer", r, stat));
+            assert!(
+                ball > outer,
+                "our model disagrees with the seed: at {r} mm {stat} ball {ball} <= outer {outer}"
+            );
+        }
+    }
+    let finding = &compare(&t).unwrap().findings[2];
+    assert!(
+        finding.holds && finding.evidence.len() == 12,
+        "{finding:#?}"
+    );
+}
+
+#[test]
+fn the_committed_report_shows_the_committed_table() {
+    let t = committed();
+    let md = std::fs::read_to_string(results_dir().join("report.md")).unwrap();
+    let rows = markdown_table(
+        &md,
+        "### Maximum pedestal (outer ring) velocity and acceleration",
+    );
+    assert_eq!(rows.len(), 1 + 7);
+    let columns = [
+        (3, SEED_STATS[0]),
+        (5, SEED_STATS[1]),
+        (7, SEED_STATS[2]),
+        (9, SEED_STATS[3]),
+    ];
+    for row in &rows[1..] {
+        let (kind, radius) = match row[1].as_str() {
+            "—" => (row[0].as_str(), 0.0),
+            r => (row[0].as_str(), r.parse().unwrap()),
+        };
+        for (i, stat) in columns {
+            let expected = peak(&t, kind, radius, stat) * 1e3;
+            let shown: f64 = row[i].parse().unwrap();
+            assert!(
+                (shown - expected).abs() <= 1e-3 * expected,
+                "{kind} {radius} {stat}: {shown} vs {expected}"
+            );
+        }
+    }
+    // The findings table gives the verdicts the tests above measure.
+    let findings = markdown_table(&md, "### The seed's findings on our data");
+    let verdicts: Vec<&str> = findings[1..].iter().map(|r| r[2].as_str()).collect();
+    assert_eq!(verdicts, ["holds", "disagrees", "holds"]);
+    assert!(md.contains("n/a (healthy at round-off)"));
+}
+
+#[test]
+fn the_committed_figures_are_valid_and_the_folder_is_small() {
+    let dir = results_dir();
+    let mut total = 0;
+    let mut figures = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        total += std::fs::metadata(&path).unwrap().len();
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        let size = if name.starts_with("main-effect-") {
+            (900, 450)
+        } else if name.starts_with("envelope-") || name.starts_with("seed-comparison") {
+            (900, 500)
+        } else {
+            (900, 600)
+        };
+        match path.extension().and_then(|e| e.to_str()) {
+            Some("png") => {
+                assert_png(&path, size);
+                figures += 1;
+            }
+            Some("svg") => assert_svg(&path, size),
+            _ => {}
+        }
+    }
+    assert_eq!(
+        figures, 10,
+        "2 main effects, a heat map, 3 time series, 3 spectra, the comparison"
+    );
+    assert!(total < 2_000_000, "results/paper-6307 is {total} bytes");
+}

@@ -1,0 +1,8 @@
+//! Library-level tests of bearing-report, on synthetic sweep tables and on
+//! the committed `results/paper-6307/` study. One test binary, a module
+//! per area.
+
+mod figures;
+mod paper;
+mod support;
+mod tables;

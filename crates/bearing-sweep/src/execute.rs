@@ -1,0 +1,326 @@
+//! Running a plan: a rayon pool of workers, one writer, crash-safe output.
+//!
+//! Each worker thread owns a `Workspace` (and a series recorder) for the
+//! whole sweep and takes the next case of the shard from a shared counter,
+//! so cases start in plan order. Finished rows go over a channel to the
+//! calling thread, the only writer: it reports progress and writes a part
+//! file every `batch_cases` rows or `batch_seconds` seconds. A `kill -9`
+//! therefore loses the cases in flight and at most one unwritten batch. At
+//! the end the parts are combined into the output table.
+//!
+//! Cases are computed independently and deterministically, so every column
+//! but `wall_s` is the same whatever the thread count or shard layout.
+
+use crate::case_id::CaseId;
+use crate::error::SweepError;
+use crate::plan::{Plan, PlannedCase};
+use crate::progress::Progress;
+use crate::resume::existing_tables;
+use crate::series::SeriesRecorder;
+use crate::shard::Shard;
+use crate::store::{
+    combine, failed_count, list_parts, part_path, parts_dir, read_table, table_metadata,
+    write_table,
+};
+use crate::table::{CaseRow, STATUS_OK, TableLayout};
+pub use crate::worker::{CoreSimulator, Simulator};
+use crate::worker::{Message, Workers};
+use arrow_array::{Array, StringArray};
+use bearing_dynamics::Workspace;
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+/// How to run a plan.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// The results table.
+    pub out: PathBuf,
+    /// Worker threads, at least 1.
+    pub threads: usize,
+    pub shard: Shard,
+    /// Continue from what `out` and its parts folder hold.
+    pub resume: bool,
+    /// Discard an existing `out` and parts folder.
+    pub force: bool,
+}
+
+/// What a run did.
+#[derive(Debug, Clone)]
+pub struct SweepSummary {
+    pub out: PathBuf,
+    /// Cases of the plan in this run's shard.
+    pub shard_cases: u64,
+    /// Of those, found done on disk.
+    pub already_done: u64,
+    /// Computed by this run.
+    pub computed: u64,
+    /// Rows of the table.
+    pub rows: u64,
+    /// Failed rows of the table.
+    pub failed: u64,
+    /// `(case_id, error)` of the first failed rows, in plan order.
+    pub failures: Vec<(String, String)>,
+    /// Where the time series went, if the spec asks for them.
+    pub series_dir: Option<PathBuf>,
+    pub elapsed: Duration,
+}
+
+/// How many failures a summary lists.
+const LISTED_FAILURES: usize = 20;
+
+/// Runs (or resumes) a sweep with the core simulator.
+pub fn run_sweep(
+    plan: &Plan,
+    options: &RunOptions,
+    progress: &mut dyn Progress,
+) -> Result<SweepSummary, SweepError> {
+    run_sweep_with(plan, options, progress, &CoreSimulator)
+}
+
+/// Runs (or resumes) a sweep with a given simulator.
+pub fn run_sweep_with(
+    plan: &Plan,
+    options: &RunOptions,
+    progress: &mut dyn Progress,
+    simulator: &dyn Simulator,
+) -> Result<SweepSummary, SweepError> {
+    let started = Instant::now();
+    if options.threads == 0 {
+        return Err(SweepError::Usage("--threads must be at least 1".into()));
+    }
+    let out = &options.out;
+    let parts = parts_dir(out);
+    let layout = TableLayout::new(plan);
+    let metadata = table_metadata(plan, options.shard);
+    let existing = existing_tables(plan, options, &parts)?;
+    let mut done: HashSet<CaseId> = HashSet::new();
+    let mut done_failed = 0;
+    for table in &existing {
+        let statuses = table.strings("status");
+        for (id, status) in table.case_ids()?.iter().zip(statuses) {
+            if let Ok(id) = id.parse::<CaseId>() {
+                if done.insert(id) && status != STATUS_OK {
+                    done_failed += 1;
+                }
+            }
+        }
+    }
+    let shard_cases: Vec<&PlannedCase> = plan.shard_cases(options.shard).collect();
+    let todo: Vec<PlannedCase> = shard_cases
+        .iter()
+        .filter(|c| !done.contains(&c.id))
+        .map(|c| **c)
+        .collect();
+    let already_done = (shard_cases.len() - todo.len()) as u64;
+
+    let series_dir = plan
+        .spec()
+        .series
+        .as_ref()
+        .map(|s| out.parent().unwrap_or(Path::new("")).join(&s.dir));
+    if let Some(dir) = &series_dir {
+        std::fs::create_dir_all(dir).map_err(SweepError::io(dir))?;
+    }
+    progress.start(shard_cases.len() as u64, already_done, done_failed);
+
+    let mut next_seq = list_parts(&parts)?.last().map_or(0, |(seq, _)| seq + 1);
+    if !todo.is_empty() {
+        if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
+            std::fs::create_dir_all(parent).map_err(SweepError::io(parent))?;
+        }
+        std::fs::create_dir_all(&parts).map_err(SweepError::io(&parts))?;
+        let workers = Workers {
+            plan,
+            layout: &layout,
+            simulator,
+            series_dir: series_dir.as_deref(),
+        };
+        let writer = Writer {
+            layout: &layout,
+            metadata: &metadata,
+            parts: &parts,
+            batch_cases: plan.spec().output.batch_cases as usize,
+            batch_seconds: Duration::from_secs_f64(plan.spec().output.batch_seconds),
+        };
+        run_cases(
+            &todo,
+            options.threads,
+            &workers,
+            &writer,
+            &mut next_seq,
+            progress,
+        )?;
+    }
+    progress.finish();
+
+    // Combine whatever is on disk into the table.
+    let part_files = list_parts(&parts)?;
+    let mut tables = Vec::new();
+    if out.exists() {
+        tables.push(read_table(out)?);
+    }
+    for (_, path) in &part_files {
+        tables.push(read_table(path)?);
+    }
+    let schema = layout.schema();
+    let (batch, _) = combine(&schema, &tables)?;
+    if !part_files.is_empty() || !out.exists() {
+        write_table(out, schema, std::slice::from_ref(&batch), &metadata)?;
+    }
+    if parts.exists() {
+        std::fs::remove_dir_all(&parts).map_err(SweepError::io(&parts))?;
+    }
+    Ok(SweepSummary {
+        out: out.clone(),
+        shard_cases: shard_cases.len() as u64,
+        already_done,
+        computed: todo.len() as u64,
+        rows: batch.num_rows() as u64,
+        failed: failed_count(&batch) as u64,
+        failures: failures(&batch),
+        series_dir,
+        elapsed: started.elapsed(),
+    })
+}
+
+fn failures(batch: &arrow_array::RecordBatch) -> Vec<(String, String)> {
+    let column = |name: &str| {
+        batch
+            .column_by_name(name)
+            .and_then(|c| c.as_any().downcast_ref::<StringArray>())
+            .cloned()
+    };
+    let (Some(ids), Some(status), Some(errors)) =
+        (column("case_id"), column("status"), column("error"))
+    else {
+        return Vec::new();
+    };
+    (0..batch.num_rows())
+        .filter(|&i| status.value(i) != STATUS_OK)
+        .take(LISTED_FAILURES)
+        .map(|i| {
+            let error = if errors.is_null(i) {
+                ""
+            } else {
+                errors.value(i)
+            };
+            (ids.value(i).to_string(), error.to_string())
+        })
+        .collect()
+}
+
+/// What the writer needs to write parts.
+struct Writer<'a> {
+    layout: &'a TableLayout,
+    metadata: &'a [(String, String)],
+    parts: &'a Path,
+    batch_cases: usize,
+    batch_seconds: Duration,
+}
+
+impl Writer<'_> {
+    fn flush(&self, pending: &mut Vec<CaseRow>, seq: &mut u64) -> Result<(), SweepError> {
+        if pending.is_empty() {
+            return Ok(());
+        }
+        pending.sort_by_key(|r| r.case_index);
+        let path = part_path(self.parts, *seq);
+        let batch = self
+            .layout
+            .batch(pending)
+            .map_err(SweepError::arrow(&path))?;
+        write_table(&path, self.layout.schema(), &[batch], self.metadata)?;
+        *seq += 1;
+        pending.clear();
+        Ok(())
+    }
+}
+
+fn run_cases(
+    todo: &[PlannedCase],
+    threads: usize,
+    workers: &Workers<'_>,
+    writer: &Writer<'_>,
+    seq: &mut u64,
+    progress: &mut dyn Progress,
+) -> Result<(), SweepError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(|i| format!("sweep-worker-{i}"))
+        .build()
+        .map_err(|e| SweepError::Usage(format!("cannot start {threads} threads: {e}")))?;
+    let next = AtomicUsize::new(0);
+    let abort = AtomicBool::new(false);
+    let (sender, receiver) = mpsc::channel::<Message>();
+    std::thread::scope(|scope| {
+        let (next, abort) = (&next, &abort);
+        scope.spawn(move || {
+            pool.broadcast(|_| {
+                let sender = sender.clone();
+                let mut workspace = Workspace::new();
+                let mut recorder = workers
+                    .plan
+                    .spec()
+                    .series
+                    .as_ref()
+                    .map(|s| SeriesRecorder::new(&s.selected));
+                while !abort.load(Ordering::Relaxed) {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(case) = todo.get(k) else { break };
+                    let message = workers.run(case, &mut workspace, recorder.as_mut());
+                    if sender.send(message).is_err() {
+                        break;
+                    }
+                }
+            });
+            // `sender` drops here: the writer sees the channel close once
+            // every worker is done.
+        });
+
+        let mut pending: Vec<CaseRow> = Vec::new();
+        // When the oldest unwritten row arrived: no row waits longer than
+        // `batch_seconds` to reach disk.
+        let mut oldest: Option<Instant> = None;
+        let mut fatal = None;
+        loop {
+            let wait = oldest.map_or(Duration::from_secs(3600), |t| {
+                writer.batch_seconds.saturating_sub(t.elapsed())
+            });
+            match receiver.recv_timeout(wait) {
+                Ok(Message::Row(row)) => {
+                    progress.case_done(!row.is_ok());
+                    oldest.get_or_insert_with(Instant::now);
+                    pending.push(row);
+                }
+                Ok(Message::Fatal(e)) => {
+                    fatal = Some(e);
+                    break;
+                }
+                Err(mpsc::RecvTimeoutError::Timeout) => {}
+                Err(mpsc::RecvTimeoutError::Disconnected) => break,
+            }
+            let due = pending.len() >= writer.batch_cases
+                || oldest.is_some_and(|t| t.elapsed() >= writer.batch_seconds);
+            if due {
+                if let Err(e) = writer.flush(&mut pending, seq) {
+                    fatal = Some(e);
+                    break;
+                }
+                oldest = None;
+            }
+        }
+        if fatal.is_some() {
+            abort.store(true, Ordering::Relaxed);
+        }
+        // Rows that made it here are good whatever stopped the run.
+        let last = writer.flush(&mut pending, seq);
+        drop(receiver);
+        match (fatal, last) {
+            (Some(e), _) | (None, Err(e)) => Err(e),
+            (None, Ok(())) => Ok(()),
+        }
+    })
+}

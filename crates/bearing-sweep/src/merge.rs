@@ -1,0 +1,168 @@
+//! Combining the tables of a sharded sweep.
+//!
+//! Every input must come from the same spec (the same spec hash). The plan
+//! is rebuilt from the spec and base texts in the inputs' metadata, so the
+//! merge knows every case id of the sweep: it reports the ones no input has
+//! and the ones more than one input has (the first is kept), and writes one
+//! table sorted by `case_index`, the same table an unsharded run writes.
+
+use crate::error::SweepError;
+use crate::plan::Plan;
+use crate::shard::Shard;
+use crate::source::{BaseSource, Format, SpecSource};
+use crate::store::{
+    TableFile, combine, failed_count, keys, list_parts, read_table, table_metadata, write_table,
+};
+use crate::table::TableLayout;
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+/// What a merge found.
+#[derive(Debug, Clone)]
+pub struct MergeReport {
+    pub out: PathBuf,
+    /// Rows written.
+    pub rows: u64,
+    /// Cases in the whole plan.
+    pub plan_cases: u64,
+    /// `(case_index, case_id)` of the cases no input has, in plan order.
+    pub missing: Vec<(u64, String)>,
+    /// Case ids found in more than one row.
+    pub duplicates: Vec<String>,
+    pub failed: u64,
+    /// Each input and its number of rows.
+    pub inputs: Vec<(PathBuf, u64)>,
+}
+
+impl MergeReport {
+    /// Whether every case is there exactly once.
+    pub fn is_complete(&self) -> bool {
+        self.missing.is_empty() && self.duplicates.is_empty()
+    }
+}
+
+/// The tables of an input: a table file, or a parts folder (`OUT.parts`) of
+/// a run that did not finish.
+fn read_input(path: &Path) -> Result<Vec<TableFile>, SweepError> {
+    if path.is_dir() {
+        list_parts(path)?
+            .iter()
+            .map(|(_, p)| read_table(p))
+            .collect()
+    } else {
+        Ok(vec![read_table(path)?])
+    }
+}
+
+/// The source of the sweep that wrote a table, from its metadata.
+pub fn source_of(table: &TableFile) -> Result<SpecSource, SweepError> {
+    let missing = |key: &str| {
+        SweepError::Refused(format!(
+            "{}: not a bearing sweep table (no `{key}` metadata)",
+            table.path.display()
+        ))
+    };
+    let text = table.get(keys::SPEC).ok_or_else(|| missing(keys::SPEC))?;
+    let format = table
+        .get(keys::SPEC_FORMAT)
+        .and_then(Format::from_name)
+        .unwrap_or(Format::Toml);
+    let base = match (table.get(keys::BASE_PATH), table.get(keys::BASE)) {
+        (Some(path), Some(text)) => Some(BaseSource {
+            path: path.to_string(),
+            text: text.to_string(),
+            format: Format::of_path(Path::new(path)),
+        }),
+        _ => None,
+    };
+    Ok(SpecSource {
+        name: table.get(keys::SPEC_NAME).unwrap_or("<table>").to_string(),
+        text: text.to_string(),
+        format,
+        base,
+    })
+}
+
+/// Merges the tables (or parts folders) `inputs` into `out`.
+pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> {
+    if inputs.is_empty() {
+        return Err(SweepError::Usage("merge needs at least one input".into()));
+    }
+    let mut tables = Vec::new();
+    let mut counts = Vec::new();
+    for input in inputs {
+        let found = read_input(input)?;
+        counts.push((
+            input.clone(),
+            found.iter().map(|t| t.num_rows() as u64).sum(),
+        ));
+        tables.extend(found);
+    }
+    let Some(first) = tables.first() else {
+        return Err(SweepError::Refused(
+            "the inputs hold no table (empty parts folders)".into(),
+        ));
+    };
+    let hash = first.get(keys::SPEC_SHA256).unwrap_or("").to_string();
+    for table in &tables {
+        let theirs = table.get(keys::SPEC_SHA256).unwrap_or("");
+        if theirs != hash {
+            return Err(SweepError::Refused(format!(
+                "{} and {} come from different specs (spec sha256 {} and {}); only shards of one sweep can be merged",
+                first.path.display(),
+                table.path.display(),
+                &hash[..hash.len().min(12)],
+                &theirs[..theirs.len().min(12)]
+            )));
+        }
+    }
+    let source = source_of(first)?;
+    let plan = Plan::build(&source).map_err(|error| {
+        SweepError::Refused(format!(
+            "{}: cannot rebuild the sweep's plan from the spec in its metadata: {error}",
+            first.path.display()
+        ))
+    })?;
+    if plan.spec_sha256() != hash {
+        return Err(SweepError::Refused(format!(
+            "{}: its metadata does not match its spec hash",
+            first.path.display()
+        )));
+    }
+    let layout = TableLayout::new(&plan);
+    let schema = layout.schema();
+    let (batch, duplicates) = combine(&schema, &tables)?;
+    let present: HashSet<String> = TableFile {
+        path: out.to_path_buf(),
+        metadata: Default::default(),
+        schema: schema.clone(),
+        batches: vec![batch.clone()],
+    }
+    .case_ids()?
+    .into_iter()
+    .collect();
+    let missing: Vec<(u64, String)> = plan
+        .cases()
+        .iter()
+        .filter(|c| !present.contains(&c.id.to_string()))
+        .map(|c| (c.index, c.id.to_string()))
+        .collect();
+    let mut metadata = table_metadata(&plan, Shard::ALL);
+    if !missing.is_empty() {
+        for (key, value) in metadata.iter_mut() {
+            if key == keys::SHARD {
+                *value = "partial".to_string();
+            }
+        }
+    }
+    write_table(out, schema, std::slice::from_ref(&batch), &metadata)?;
+    Ok(MergeReport {
+        out: out.to_path_buf(),
+        rows: batch.num_rows() as u64,
+        plan_cases: plan.len() as u64,
+        missing,
+        duplicates,
+        failed: failed_count(&batch) as u64,
+        inputs: counts,
+    })
+}

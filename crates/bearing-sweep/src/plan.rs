@@ -1,0 +1,392 @@
+//! From a validated spec to the ordered list of cases.
+//!
+//! The design turns the axes into combinations in a pinned order (factorial:
+//! the first axis varies slowest; sampling designs: the discrete axes'
+//! combinations in that order, each with every sample). Each combination is
+//! the base case's table with the axes' values set at their paths, resolved
+//! by `bearing_case` and named by its [`CaseId`]. Combinations that resolve
+//! to a case already in the plan (a healthy bearing swept over defect sizes)
+//! are dropped, so a case id appears once; `case_index` is the position in
+//! what remains. A combination that does not resolve (a defect too wide for
+//! one of the bearings) is not an error here: it stays in the plan and
+//! becomes a `failed` row when the sweep runs. Only errors of the spec
+//! itself (a field that no case has, a value of the wrong type, an unknown
+//! bearing, a plan over the cap) stop the plan, with their line.
+
+use crate::axis::AxisValues;
+use crate::case_id::CaseId;
+use crate::checks::check_fields;
+use crate::columns::{ColumnUnion, ParamColumn};
+use crate::compose::build_case;
+use crate::design::{latin_hypercube, random_points};
+use crate::error::{SpecError, SweepError};
+use crate::shard::Shard;
+use crate::source::SpecSource;
+use crate::spec::{DesignKind, SweepSpec};
+use bearing_case::{CaseFile, ColumnValue, ResolvedCase, flatten_user_columns, resolve_case_value};
+use rayon::prelude::*;
+use serde::Deserialize;
+use std::collections::HashSet;
+
+/// One case of the plan.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PlannedCase {
+    /// Position in the plan: the table's `case_index`.
+    pub index: u64,
+    /// Position among the design's combinations, duplicates included.
+    pub combination: u64,
+    pub id: CaseId,
+}
+
+/// A case made ready to run.
+#[derive(Debug, Clone)]
+pub struct PreparedCase {
+    /// The case table: the base with the axes' values set.
+    pub value: toml::Value,
+    /// The resolved case, or the message saying why it does not resolve.
+    pub resolved: Result<ResolvedCase, String>,
+    /// The parameter columns of its row, user units.
+    pub params: Vec<(String, ColumnValue)>,
+}
+
+/// The ordered cases of a sweep.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    spec: SweepSpec,
+    source: SpecSource,
+    spec_sha256: String,
+    combinations: u64,
+    /// The sampling design's points in the unit cube, row-major over the
+    /// continuous axes.
+    points: Vec<f64>,
+    continuous: Vec<usize>,
+    cases: Vec<PlannedCase>,
+    columns: Vec<ParamColumn>,
+    models: Vec<String>,
+    series_ids: Option<HashSet<CaseId>>,
+}
+
+/// Combinations resolved in parallel per chunk, merged in order.
+const CHUNK: u64 = 4096;
+
+/// What laying out the plan keeps of a resolved combination.
+struct Inspected {
+    combination: u64,
+    id: CaseId,
+    model: Option<&'static str>,
+    params: Vec<(String, ColumnValue)>,
+}
+
+impl Plan {
+    /// Parses the spec, checks it, and lays out every case. Resolving the
+    /// cases (to name them) runs on the current rayon pool.
+    pub fn build(source: &SpecSource) -> Result<Plan, SpecError> {
+        let spec = SweepSpec::parse(source)?;
+        let combinations = combination_count(&spec)?;
+        check_fields(&spec)?;
+        let continuous: Vec<usize> = (0..spec.axes.len())
+            .filter(|&i| spec.axes[i].values.count().is_none())
+            .collect();
+        let samples = spec.design.samples as usize;
+        let points = match spec.design.kind {
+            DesignKind::Lhs => latin_hypercube(samples, continuous.len(), spec.design.seed),
+            DesignKind::Random => random_points(samples, continuous.len(), spec.design.seed),
+            DesignKind::Factorial | DesignKind::Zip => Vec::new(),
+        };
+        let mut plan = Plan {
+            spec,
+            source: source.clone(),
+            spec_sha256: source.sha256(),
+            combinations,
+            points,
+            continuous,
+            cases: Vec::new(),
+            columns: Vec::new(),
+            models: Vec::new(),
+            series_ids: None,
+        };
+        plan.lay_out();
+        plan.series_ids = plan.check_series_ids()?;
+        Ok(plan)
+    }
+
+    /// [`Plan::build`] on a pool of `threads` threads.
+    pub fn build_with_threads(source: &SpecSource, threads: usize) -> Result<Plan, SweepError> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.max(1))
+            .build()
+            .map_err(|e| SweepError::Usage(format!("cannot start {threads} threads: {e}")))?;
+        pool.install(|| Plan::build(source))
+            .map_err(|error| SweepError::Spec {
+                path: source.name.clone().into(),
+                error,
+            })
+    }
+
+    fn lay_out(&mut self) {
+        let mut seen: HashSet<CaseId> = HashSet::new();
+        let mut columns = ColumnUnion::default();
+        let mut models: Vec<String> = Vec::new();
+        let mut cases = Vec::new();
+        let mut start = 0;
+        while start < self.combinations {
+            let end = (start + CHUNK).min(self.combinations);
+            let chunk: Vec<Inspected> = (start..end)
+                .into_par_iter()
+                .map(|combination| {
+                    let prepared = self.prepare_combination(combination);
+                    let (id, model) = match &prepared.resolved {
+                        Ok(r) => (CaseId::of_resolved(&r.user), Some(r.case.model.name())),
+                        Err(_) => (CaseId::of_unresolved(&prepared.value), None),
+                    };
+                    Inspected {
+                        combination,
+                        id,
+                        model,
+                        params: prepared.params,
+                    }
+                })
+                .collect();
+            for Inspected {
+                combination,
+                id,
+                model,
+                params,
+            } in chunk
+            {
+                if !seen.insert(id) {
+                    continue;
+                }
+                columns.add(&params);
+                if let Some(model) = model {
+                    if !models.iter().any(|m| m == model) {
+                        models.push(model.to_string());
+                    }
+                }
+                cases.push(PlannedCase {
+                    index: cases.len() as u64,
+                    combination,
+                    id,
+                });
+            }
+            start = end;
+        }
+        self.cases = cases;
+        self.columns = columns.finish();
+        self.models = models;
+    }
+
+    fn check_series_ids(&self) -> Result<Option<HashSet<CaseId>>, SpecError> {
+        let Some(ids) = self.spec.series.as_ref().and_then(|s| s.case_ids.as_ref()) else {
+            return Ok(None);
+        };
+        let known: HashSet<CaseId> = self.cases.iter().map(|c| c.id).collect();
+        let mut wanted = HashSet::new();
+        for (i, text) in ids.iter().enumerate() {
+            let field = format!("series.case_ids[{i}]");
+            let id = text
+                .parse::<CaseId>()
+                .map_err(|m| self.spec.locate(SpecError::new(&field, m)))?;
+            if !known.contains(&id) {
+                return Err(self.spec.locate(SpecError::new(
+                    field,
+                    format!("`{text}` is not a case of this plan (see --dry-run)"),
+                )));
+            }
+            wanted.insert(id);
+        }
+        Ok(Some(wanted))
+    }
+
+    pub fn spec(&self) -> &SweepSpec {
+        &self.spec
+    }
+
+    pub fn source(&self) -> &SpecSource {
+        &self.source
+    }
+
+    /// sha256 of the spec and base texts ([`SpecSource::sha256`]).
+    pub fn spec_sha256(&self) -> &str {
+        &self.spec_sha256
+    }
+
+    /// Number of cases.
+    pub fn len(&self) -> usize {
+        self.cases.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.cases.is_empty()
+    }
+
+    /// Number of combinations of the design, before duplicates are dropped.
+    pub fn combinations(&self) -> u64 {
+        self.combinations
+    }
+
+    pub fn cases(&self) -> &[PlannedCase] {
+        &self.cases
+    }
+
+    /// The parameter columns: the union over all cases, in the order of
+    /// `docs/case-format.md`.
+    pub fn columns(&self) -> &[ParamColumn] {
+        &self.columns
+    }
+
+    /// The models the cases use, in plan order.
+    pub fn models(&self) -> &[String] {
+        &self.models
+    }
+
+    /// The cases of one shard, in plan order.
+    pub fn shard_cases(&self, shard: Shard) -> impl Iterator<Item = &PlannedCase> {
+        self.cases.iter().filter(move |c| shard.contains(c.index))
+    }
+
+    /// Whether the `[series]` option asks for this case's time series.
+    pub fn wants_series(&self, case: &PlannedCase) -> bool {
+        match (&self.spec.series, &self.series_ids) {
+            (None, _) => false,
+            (Some(_), Some(ids)) => ids.contains(&case.id),
+            (Some(series), None) => case.index % series.every == 0,
+        }
+    }
+
+    /// The value of every axis for a combination, in axis order.
+    pub fn assignment(&self, combination: u64) -> Vec<toml::Value> {
+        let axes = &self.spec.axes;
+        let mut values: Vec<Option<toml::Value>> = vec![None; axes.len()];
+        let discrete_rest = match self.spec.design.kind {
+            DesignKind::Zip => {
+                for (axis, slot) in axes.iter().zip(values.iter_mut()) {
+                    if let AxisValues::Discrete(list) = &axis.values {
+                        *slot = Some(list[combination as usize].clone());
+                    }
+                }
+                return values.into_iter().flatten().collect();
+            }
+            DesignKind::Factorial => combination,
+            DesignKind::Lhs | DesignKind::Random => {
+                let samples = self.spec.design.samples;
+                let s = (combination % samples) as usize;
+                let dims = self.continuous.len();
+                for (k, &a) in self.continuous.iter().enumerate() {
+                    let u = self.points[s * dims + k];
+                    values[a] = axes[a].values.at_fraction(u).map(toml::Value::Float);
+                }
+                combination / samples
+            }
+        };
+        // Mixed radix over the discrete axes, the last one fastest.
+        let mut rest = discrete_rest;
+        for (axis, slot) in axes.iter().zip(values.iter_mut()).rev() {
+            if let AxisValues::Discrete(list) = &axis.values {
+                let n = list.len() as u64;
+                *slot = Some(list[(rest % n) as usize].clone());
+                rest /= n;
+            }
+        }
+        values.into_iter().flatten().collect()
+    }
+
+    /// The case table of a combination.
+    pub fn case_value(&self, combination: u64) -> toml::Value {
+        build_case(&self.spec, &self.assignment(combination))
+            .expect("axis paths were checked when the plan was built")
+    }
+
+    /// Resolves a case and lays out its parameter columns.
+    pub fn prepare(&self, case: &PlannedCase) -> PreparedCase {
+        self.prepare_combination(case.combination)
+    }
+
+    fn prepare_combination(&self, combination: u64) -> PreparedCase {
+        let value = self.case_value(combination);
+        match resolve_case_value(&value) {
+            Ok(resolved) => PreparedCase {
+                params: flatten_user_columns(&resolved.user),
+                value,
+                resolved: Ok(resolved),
+            },
+            Err(e) => {
+                // The fields as given still identify the row.
+                let mut params = CaseFile::deserialize(value.clone())
+                    .map(|file| flatten_user_columns(&file))
+                    .unwrap_or_default();
+                params.retain(|(name, v)| {
+                    !(name == "model" && v == &ColumnValue::Str(String::new()))
+                });
+                PreparedCase {
+                    value,
+                    resolved: Err(e.to_string()),
+                    params,
+                }
+            }
+        }
+    }
+
+    /// `path = value` of every axis of a case, for `--dry-run`; a value
+    /// that the case does not use (an angle on a ball defect) is shown as
+    /// `(dropped)`.
+    pub fn describe(&self, case: &PlannedCase) -> Vec<(String, String)> {
+        let value = self.case_value(case.combination);
+        self.spec
+            .axes
+            .iter()
+            .zip(self.assignment(case.combination))
+            .map(|(axis, v)| {
+                let shown = match axis.path.get(&value) {
+                    Some(_) => v.to_string(),
+                    None => "(dropped)".to_string(),
+                };
+                (axis.path.to_string(), shown)
+            })
+            .collect()
+    }
+}
+
+/// The number of combinations, refused over the cap before any work.
+fn combination_count(spec: &SweepSpec) -> Result<u64, SpecError> {
+    let lengths: Vec<u64> = spec
+        .axes
+        .iter()
+        .filter_map(|a| a.values.count().map(|n| n as u64))
+        .collect();
+    let mut factors: Vec<u64> = match spec.design.kind {
+        DesignKind::Zip => lengths.first().copied().into_iter().collect(),
+        DesignKind::Factorial => lengths,
+        DesignKind::Lhs | DesignKind::Random => {
+            let mut f = lengths;
+            f.push(spec.design.samples);
+            f
+        }
+    };
+    if factors.is_empty() {
+        factors.push(1);
+    }
+    let count = factors.iter().try_fold(1u64, |acc, &n| acc.checked_mul(n));
+    let shown = factors
+        .iter()
+        .map(|n| n.to_string())
+        .collect::<Vec<_>>()
+        .join(" x ");
+    let over = match count {
+        Some(n) if n <= spec.max_cases => return Ok(n),
+        Some(n) => format!("the plan has {n} cases ({shown})"),
+        None => format!("the plan has more than 2^64 cases ({shown})"),
+    };
+    let (field, hint) = if spec.max_cases_given {
+        ("max_cases", "raise max_cases to allow it")
+    } else {
+        ("axes", "set max_cases to allow it")
+    };
+    Err(spec.locate(SpecError::new(
+        field,
+        format!(
+            "{over}, more than the cap of {} cases; {hint}",
+            spec.max_cases
+        ),
+    )))
+}

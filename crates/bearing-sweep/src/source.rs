@@ -1,0 +1,215 @@
+//! The texts a sweep is built from: the spec and, when the spec names one,
+//! its base case file. Both are kept verbatim: their hash identifies the
+//! sweep (a resume or a merge against another spec is refused), and both go
+//! into the table's metadata, so a table can be re-planned from itself.
+
+use crate::error::{SpecError, SweepError};
+use crate::spans::{Located, line_of_offset};
+use sha2::{Digest, Sha256};
+use std::path::Path;
+
+/// How a text is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Toml,
+    Json,
+}
+
+impl Format {
+    /// `.json` is JSON, anything else TOML.
+    pub fn of_path(path: &Path) -> Format {
+        match path.extension() {
+            Some(ext) if ext.eq_ignore_ascii_case("json") => Format::Json,
+            _ => Format::Toml,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Format::Toml => "toml",
+            Format::Json => "json",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Format> {
+        match name {
+            "toml" => Some(Format::Toml),
+            "json" => Some(Format::Json),
+            _ => None,
+        }
+    }
+}
+
+/// A base case file named by the spec (`base = "cases/x.toml"`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BaseSource {
+    /// The path as the spec writes it, relative to the spec's folder.
+    pub path: String,
+    pub text: String,
+    pub format: Format,
+}
+
+/// A sweep spec as text, with its base case file if it has one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpecSource {
+    /// A name for messages: the file's path, or `<inline>`.
+    pub name: String,
+    pub text: String,
+    pub format: Format,
+    pub base: Option<BaseSource>,
+}
+
+impl SpecSource {
+    /// A TOML spec given as text; its base case must be inline.
+    pub fn toml(text: impl Into<String>) -> Self {
+        Self {
+            name: "<inline>".into(),
+            text: text.into(),
+            format: Format::Toml,
+            base: None,
+        }
+    }
+
+    /// Reads a spec file (`.json` as JSON, anything else as TOML) and the
+    /// base case file it names, relative to the spec's folder.
+    pub fn load(path: &Path) -> Result<Self, SweepError> {
+        let text = std::fs::read_to_string(path).map_err(SweepError::io(path))?;
+        let format = Format::of_path(path);
+        let spec_error = |error: SpecError| SweepError::Spec {
+            path: path.to_path_buf(),
+            error,
+        };
+        let located = document(&text, format).map_err(spec_error)?;
+        let root: toml::Table = toml::from_str(&located.toml).map_err(|e| {
+            spec_error(SpecError::new(
+                "",
+                format!("not a valid spec: {}", e.message()),
+            ))
+        })?;
+        let base = match root.get("base") {
+            Some(toml::Value::String(base_path)) => {
+                let file = path.parent().unwrap_or(Path::new("")).join(base_path);
+                let base_text = std::fs::read_to_string(&file).map_err(|e| {
+                    spec_error(located.locate(SpecError::new(
+                        "base",
+                        format!(
+                            "cannot read the base case `{base_path}` ({}): {e}",
+                            file.display()
+                        ),
+                    )))
+                })?;
+                Some(BaseSource {
+                    path: base_path.clone(),
+                    text: base_text,
+                    format: Format::of_path(Path::new(base_path)),
+                })
+            }
+            _ => None,
+        };
+        Ok(Self {
+            name: path.display().to_string(),
+            text,
+            format,
+            base,
+        })
+    }
+
+    /// The sweep's identity: sha256 over the spec text and the base case
+    /// text, hex. Any edit, even to a comment, makes another sweep.
+    pub fn sha256(&self) -> String {
+        let mut hash = Sha256::new();
+        hash.update(b"bearing-sweep spec\n");
+        hash.update((self.text.len() as u64).to_le_bytes());
+        hash.update(self.text.as_bytes());
+        if let Some(base) = &self.base {
+            hash.update(b"base\n");
+            hash.update((base.path.len() as u64).to_le_bytes());
+            hash.update(base.path.as_bytes());
+            hash.update((base.text.len() as u64).to_le_bytes());
+            hash.update(base.text.as_bytes());
+        }
+        hex(&hash.finalize())
+    }
+}
+
+pub(crate) fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// A text as TOML that fields can be located in: TOML is checked for syntax;
+/// JSON is converted (members that are `null` are dropped).
+pub(crate) fn document(text: &str, format: Format) -> Result<Located, SpecError> {
+    match format {
+        Format::Toml => {
+            let (_, errors) = toml::de::DeTable::parse_recoverable(text);
+            if let Some(syntax) = errors.first() {
+                return Err(SpecError {
+                    field: String::new(),
+                    line: syntax.span().map(|s| line_of_offset(text, s.start)),
+                    message: format!("not valid TOML: {}", syntax.message()),
+                });
+            }
+            Ok(Located {
+                toml: text.to_string(),
+                json: None,
+            })
+        }
+        Format::Json => {
+            let json: serde_json::Value = serde_json::from_str(text).map_err(|e| SpecError {
+                field: String::new(),
+                line: Some(e.line()),
+                message: format!("not valid JSON: {e}"),
+            })?;
+            let value = json_to_toml(&json, "")?;
+            let toml = match &value {
+                toml::Value::Table(table) => toml::to_string(table)
+                    .map_err(|e| SpecError::new("", format!("cannot be read as a table: {e}")))?,
+                _ => return Err(SpecError::new("", "a JSON spec must be an object")),
+            };
+            Ok(Located {
+                toml,
+                json: Some(text.to_string()),
+            })
+        }
+    }
+}
+
+fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value, SpecError> {
+    use serde_json::Value as J;
+    Ok(match json {
+        J::Null => {
+            return Err(SpecError::new(
+                path,
+                "null is only allowed as an object member (meaning absent)",
+            ));
+        }
+        J::Bool(b) => toml::Value::Boolean(*b),
+        J::Number(n) => match (n.as_i64(), n.as_f64()) {
+            (Some(i), _) => toml::Value::Integer(i),
+            (None, Some(f)) if !n.is_u64() => toml::Value::Float(f),
+            _ => return Err(SpecError::new(path, format!("{n} is out of range"))),
+        },
+        J::String(s) => toml::Value::String(s.clone()),
+        J::Array(items) => toml::Value::Array(
+            items
+                .iter()
+                .enumerate()
+                .map(|(i, item)| json_to_toml(item, &format!("{path}[{i}]")))
+                .collect::<Result<_, _>>()?,
+        ),
+        J::Object(members) => {
+            let mut table = toml::Table::new();
+            for (key, member) in members {
+                if !member.is_null() {
+                    let inner = if path.is_empty() {
+                        key.clone()
+                    } else {
+                        format!("{path}.{key}")
+                    };
+                    table.insert(key.clone(), json_to_toml(member, &inner)?);
+                }
+            }
+            toml::Value::Table(table)
+        }
+    })
+}

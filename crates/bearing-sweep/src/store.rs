@@ -1,0 +1,368 @@
+//! Tables on disk: crash-safe writes, part files, reading back.
+//!
+//! Every file is written beside its target as `NAME.tmp`, flushed to disk
+//! and renamed over the target, so a reader (or a resume after `kill -9`)
+//! sees a whole file or none. While a sweep runs, its rows go to part files
+//! `OUT.parts/part-NNNNNN.parquet`, one per batch; at the end the parts and
+//! any earlier `OUT` are combined into `OUT` (sorted by `case_index`, one
+//! row per case id) in one rename, and the parts folder is removed.
+
+use crate::error::SweepError;
+use crate::plan::Plan;
+use crate::shard::Shard;
+use arrow_array::{RecordBatch, StringArray, UInt64Array};
+use arrow_schema::SchemaRef;
+use parquet::arrow::ArrowWriter;
+use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+use parquet::basic::{Compression, ZstdLevel};
+use parquet::file::metadata::KeyValue;
+use parquet::file::properties::WriterProperties;
+use std::collections::{HashMap, HashSet};
+use std::fs::File;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// Key-value metadata keys of a results table.
+pub mod keys {
+    /// Format version of the table, `1`.
+    pub const FORMAT: &str = "bearing_sweep.format";
+    /// The `bearing` tool version that wrote it.
+    pub const VERSION: &str = "bearing_sweep.version";
+    /// The spec text, verbatim.
+    pub const SPEC: &str = "bearing_sweep.spec";
+    pub const SPEC_NAME: &str = "bearing_sweep.spec_name";
+    /// `toml` or `json`.
+    pub const SPEC_FORMAT: &str = "bearing_sweep.spec_format";
+    /// sha256 of the spec and base case texts.
+    pub const SPEC_SHA256: &str = "bearing_sweep.spec_sha256";
+    /// The base case file's path as the spec writes it, and its text.
+    pub const BASE_PATH: &str = "bearing_sweep.base_path";
+    pub const BASE: &str = "bearing_sweep.base";
+    /// The models of the plan's cases, comma-separated.
+    pub const MODEL: &str = "bearing_sweep.model";
+    /// Number of cases in the whole plan.
+    pub const PLAN_CASES: &str = "bearing_sweep.plan_cases";
+    /// `all`, or `K/N` for one shard.
+    pub const SHARD: &str = "bearing_sweep.shard";
+}
+
+/// The current table format.
+pub const FORMAT_VERSION: &str = "1";
+
+/// The metadata of a table of `plan`, or of one shard of it.
+pub fn table_metadata(plan: &Plan, shard: Shard) -> Vec<(String, String)> {
+    let source = plan.source();
+    let mut pairs = vec![
+        (keys::FORMAT, FORMAT_VERSION.to_string()),
+        (keys::VERSION, env!("CARGO_PKG_VERSION").to_string()),
+        (keys::SPEC, source.text.clone()),
+        (keys::SPEC_NAME, source.name.clone()),
+        (keys::SPEC_FORMAT, source.format.name().to_string()),
+        (keys::SPEC_SHA256, plan.spec_sha256().to_string()),
+        (keys::MODEL, plan.models().join(",")),
+        (keys::PLAN_CASES, plan.len().to_string()),
+        (keys::SHARD, shard.to_string()),
+    ];
+    if let Some(base) = &source.base {
+        pairs.push((keys::BASE_PATH, base.path.clone()));
+        pairs.push((keys::BASE, base.text.clone()));
+    }
+    pairs.into_iter().map(|(k, v)| (k.to_string(), v)).collect()
+}
+
+/// `path` with `suffix` appended to its file name.
+pub fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
+    let mut name = path.file_name().unwrap_or_default().to_os_string();
+    name.push(suffix);
+    path.with_file_name(name)
+}
+
+/// The parts folder of an output table: `OUT.parts`.
+pub fn parts_dir(out: &Path) -> PathBuf {
+    with_suffix(out, ".parts")
+}
+
+/// Writes batches to a Parquet file atomically: temp file, fsync, rename.
+/// `metadata` goes into the file's key-value metadata and into the Arrow
+/// schema's (which pyarrow and polars show as the schema metadata).
+pub fn write_table(
+    path: &Path,
+    schema: SchemaRef,
+    batches: &[RecordBatch],
+    metadata: &[(String, String)],
+) -> Result<(), SweepError> {
+    let temporary = with_suffix(path, ".tmp");
+    let schema = Arc::new(
+        schema
+            .as_ref()
+            .clone()
+            .with_metadata(metadata.iter().cloned().collect::<HashMap<_, _>>()),
+    );
+    let properties = WriterProperties::builder()
+        .set_compression(Compression::ZSTD(
+            ZstdLevel::try_new(3).expect("3 is a valid zstd level"),
+        ))
+        .set_max_row_group_row_count(Some(65_536))
+        .set_key_value_metadata(Some(
+            metadata
+                .iter()
+                .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
+                .collect(),
+        ))
+        .build();
+    let batches: Vec<RecordBatch> = batches
+        .iter()
+        .map(|b| b.clone().with_schema(schema.clone()))
+        .collect::<Result<_, _>>()
+        .map_err(SweepError::arrow(path))?;
+    let file = File::create(&temporary).map_err(SweepError::io(&temporary))?;
+    let mut writer = ArrowWriter::try_new(file, schema.clone(), Some(properties))
+        .map_err(SweepError::parquet(&temporary))?;
+    for batch in &batches {
+        writer
+            .write(batch)
+            .map_err(SweepError::parquet(&temporary))?;
+    }
+    let file = writer
+        .into_inner()
+        .map_err(SweepError::parquet(&temporary))?;
+    file.sync_all().map_err(SweepError::io(&temporary))?;
+    drop(file);
+    std::fs::rename(&temporary, path).map_err(SweepError::io(path))?;
+    sync_dir(path);
+    Ok(())
+}
+
+/// Makes a rename in `path`'s folder durable where the platform allows it.
+fn sync_dir(path: &Path) {
+    if let Some(dir) = path.parent() {
+        let dir = if dir.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            dir
+        };
+        if let Ok(handle) = File::open(dir) {
+            let _ = handle.sync_all();
+        }
+    }
+}
+
+/// A table read back from a Parquet file.
+#[derive(Debug, Clone)]
+pub struct TableFile {
+    pub path: PathBuf,
+    pub metadata: HashMap<String, String>,
+    pub schema: SchemaRef,
+    pub batches: Vec<RecordBatch>,
+}
+
+impl TableFile {
+    pub fn get(&self, key: &str) -> Option<&str> {
+        self.metadata.get(key).map(String::as_str)
+    }
+
+    pub fn num_rows(&self) -> usize {
+        self.batches.iter().map(|b| b.num_rows()).sum()
+    }
+
+    /// Every `case_id` of the table, in file order.
+    pub fn case_ids(&self) -> Result<Vec<String>, SweepError> {
+        let mut ids = Vec::with_capacity(self.num_rows());
+        for batch in &self.batches {
+            let column = string_column(batch, "case_id").ok_or_else(|| {
+                SweepError::Refused(format!(
+                    "{}: not a bearing sweep table (no case_id column)",
+                    self.path.display()
+                ))
+            })?;
+            ids.extend(column.iter().map(|v| v.unwrap_or_default().to_string()));
+        }
+        Ok(ids)
+    }
+
+    /// The values of a text column, null as empty, in file order.
+    pub fn strings(&self, name: &str) -> Vec<String> {
+        self.batches
+            .iter()
+            .filter_map(|b| string_column(b, name))
+            .flat_map(|c| c.iter().map(|v| v.unwrap_or_default().to_string()))
+            .collect()
+    }
+}
+
+fn string_column<'a>(batch: &'a RecordBatch, name: &str) -> Option<&'a StringArray> {
+    batch
+        .column_by_name(name)
+        .and_then(|c| c.as_any().downcast_ref::<StringArray>())
+}
+
+/// Reads a whole Parquet table and its key-value metadata.
+pub fn read_table(path: &Path) -> Result<TableFile, SweepError> {
+    let file = File::open(path).map_err(SweepError::io(path))?;
+    let builder =
+        ParquetRecordBatchReaderBuilder::try_new(file).map_err(SweepError::parquet(path))?;
+    let metadata = builder
+        .metadata()
+        .file_metadata()
+        .key_value_metadata()
+        .map(|pairs| {
+            pairs
+                .iter()
+                .filter_map(|kv| Some((kv.key.clone(), kv.value.clone()?)))
+                .collect()
+        })
+        .unwrap_or_default();
+    let schema = builder.schema().clone();
+    let reader = builder.build().map_err(SweepError::parquet(path))?;
+    let batches = reader
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(SweepError::arrow(path))?;
+    Ok(TableFile {
+        path: path.to_path_buf(),
+        metadata,
+        schema,
+        batches,
+    })
+}
+
+/// A whole table as one record batch.
+pub fn read_batch(path: &Path) -> Result<RecordBatch, SweepError> {
+    let table = read_table(path)?;
+    arrow_select::concat::concat_batches(&table.schema, &table.batches)
+        .map_err(SweepError::arrow(path))
+}
+
+/// The part files of a parts folder, by sequence number. Leftover temp
+/// files (a write cut short) are removed.
+pub fn list_parts(dir: &Path) -> Result<Vec<(u64, PathBuf)>, SweepError> {
+    let mut parts = Vec::new();
+    let entries = match std::fs::read_dir(dir) {
+        Ok(entries) => entries,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(parts),
+        Err(e) => return Err(SweepError::io(dir)(e)),
+    };
+    for entry in entries {
+        let path = entry.map_err(SweepError::io(dir))?.path();
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default();
+        if name.ends_with(".tmp") {
+            std::fs::remove_file(&path).map_err(SweepError::io(&path))?;
+            continue;
+        }
+        let seq = name
+            .strip_prefix("part-")
+            .and_then(|rest| rest.strip_suffix(".parquet"))
+            .and_then(|digits| digits.parse::<u64>().ok());
+        if let Some(seq) = seq {
+            parts.push((seq, path));
+        }
+    }
+    parts.sort();
+    Ok(parts)
+}
+
+/// The name of part `seq` in a parts folder.
+pub fn part_path(dir: &Path, seq: u64) -> PathBuf {
+    dir.join(format!("part-{seq:06}.parquet"))
+}
+
+/// Rows of several tables with one schema, sorted by `case_index`, with
+/// one row per `case_id` (the first met wins). Returns the batch and the
+/// ids that were met more than once.
+pub fn combine(
+    schema: &SchemaRef,
+    tables: &[TableFile],
+) -> Result<(RecordBatch, Vec<String>), SweepError> {
+    let mut batches = Vec::new();
+    for table in tables {
+        check_columns(schema, table)?;
+        for batch in &table.batches {
+            batches.push(
+                RecordBatch::try_new(schema.clone(), batch.columns().to_vec())
+                    .map_err(SweepError::arrow(&table.path))?,
+            );
+        }
+    }
+    let all = arrow_select::concat::concat_batches(schema, &batches)
+        .map_err(|e| SweepError::Refused(format!("combining tables: {e}")))?;
+    let index = all
+        .column_by_name("case_index")
+        .and_then(|c| c.as_any().downcast_ref::<UInt64Array>())
+        .ok_or_else(|| SweepError::Refused("a table has no case_index column".into()))?;
+    let ids = string_column(&all, "case_id")
+        .ok_or_else(|| SweepError::Refused("a table has no case_id column".into()))?;
+    let mut order: Vec<usize> = (0..all.num_rows()).collect();
+    order.sort_by_key(|&row| (index.value(row), row));
+    let mut seen = HashSet::new();
+    let mut duplicates = Vec::new();
+    let mut keep = Vec::with_capacity(order.len());
+    for row in order {
+        let id = ids.value(row);
+        if seen.insert(id) {
+            keep.push(row as u64);
+        } else if !duplicates.iter().any(|d: &String| d == id) {
+            duplicates.push(id.to_string());
+        }
+    }
+    let keep = UInt64Array::from(keep);
+    let sorted = arrow_select::take::take_record_batch(&all, &keep)
+        .map_err(|e| SweepError::Refused(format!("sorting rows: {e}")))?;
+    Ok((sorted, duplicates))
+}
+
+/// A table must have exactly the plan's columns and types.
+fn check_columns(schema: &SchemaRef, table: &TableFile) -> Result<(), SweepError> {
+    let expected: Vec<(&str, &arrow_schema::DataType)> = schema
+        .fields()
+        .iter()
+        .map(|f| (f.name().as_str(), f.data_type()))
+        .collect();
+    let found: Vec<(&str, &arrow_schema::DataType)> = table
+        .schema
+        .fields()
+        .iter()
+        .map(|f| (f.name().as_str(), f.data_type()))
+        .collect();
+    if expected != found {
+        let missing: Vec<&str> = expected
+            .iter()
+            .filter(|e| !found.contains(e))
+            .map(|e| e.0)
+            .collect();
+        let extra: Vec<&str> = found
+            .iter()
+            .filter(|f| !expected.contains(f))
+            .map(|f| f.0)
+            .collect();
+        return Err(SweepError::Refused(format!(
+            "{}: its columns differ from this plan's (missing: [{}], extra: [{}]); it was written by another version of bearing",
+            table.path.display(),
+            missing.join(", "),
+            extra.join(", ")
+        )));
+    }
+    Ok(())
+}
+
+/// Removes a column from every batch, for comparisons that must ignore it
+/// (`wall_s`).
+pub fn without_column(batch: &RecordBatch, name: &str) -> RecordBatch {
+    let mut batch = batch.clone();
+    if let Ok(i) = batch.schema().index_of(name) {
+        batch.remove_column(i);
+    }
+    batch
+}
+
+/// Counts the rows whose `status` is not `ok`.
+pub fn failed_count(batch: &RecordBatch) -> usize {
+    string_column(batch, "status")
+        .map(|c| {
+            c.iter()
+                .filter(|v| *v != Some(crate::table::STATUS_OK))
+                .count()
+        })
+        .unwrap_or(0)
+}

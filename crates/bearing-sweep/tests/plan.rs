@@ -1,0 +1,369 @@
+//! The plan: pinned order and ids, duplicates, designs, shards, and how
+//! axis values are set in the base case.
+
+use crate::support::{plan, spec};
+use bearing_sweep::{FieldPath, Plan, Shard};
+use std::collections::HashSet;
+
+const FACTORIAL: &str = r#"
+[[axes]]
+path = "defects[0].kind"
+values = ["outer", "ball"]
+
+[[axes]]
+path = "defects[0].width_mm"
+values = [0.2, 0.4]
+
+[[axes]]
+path = "operating.speed_rpm"
+range = { start = 1000, stop = 2000, step = 1000 }
+"#;
+
+fn describe(plan: &Plan, i: usize) -> String {
+    plan.describe(&plan.cases()[i])
+        .into_iter()
+        .map(|(path, value)| format!("{path}={value}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The first axis varies slowest, the last fastest; ids are pinned: they
+/// change only if the resolved case or the case file's schema changes.
+#[test]
+fn factorial_order_and_case_ids_are_pinned() {
+    let plan = plan("", FACTORIAL);
+    assert_eq!(plan.len(), 8);
+    let rows: Vec<(String, String)> = (0..plan.len())
+        .map(|i| (plan.cases()[i].id.to_string(), describe(&plan, i)))
+        .collect();
+    let expected = [
+        (
+            "927cd8deb49dba87",
+            "defects[0].kind=\"outer\" defects[0].width_mm=0.2 operating.speed_rpm=1000",
+        ),
+        (
+            "2eddf4acee75b046",
+            "defects[0].kind=\"outer\" defects[0].width_mm=0.2 operating.speed_rpm=2000",
+        ),
+        (
+            "84e09512cbfdac19",
+            "defects[0].kind=\"outer\" defects[0].width_mm=0.4 operating.speed_rpm=1000",
+        ),
+        (
+            "ab993589a120244a",
+            "defects[0].kind=\"outer\" defects[0].width_mm=0.4 operating.speed_rpm=2000",
+        ),
+        (
+            "69832653082c7393",
+            "defects[0].kind=\"ball\" defects[0].width_mm=0.2 operating.speed_rpm=1000",
+        ),
+        (
+            "d1279c801940c6a8",
+            "defects[0].kind=\"ball\" defects[0].width_mm=0.2 operating.speed_rpm=2000",
+        ),
+        (
+            "a4bcee65a016ff8a",
+            "defects[0].kind=\"ball\" defects[0].width_mm=0.4 operating.speed_rpm=1000",
+        ),
+        (
+            "f244e6f482b6d40a",
+            "defects[0].kind=\"ball\" defects[0].width_mm=0.4 operating.speed_rpm=2000",
+        ),
+    ];
+    for (i, (row, (id, axes))) in rows.iter().zip(expected).enumerate() {
+        assert_eq!(row.1, axes, "case {i}");
+        assert_eq!(row.0, id, "case {i}: {}", row.1);
+        assert_eq!(plan.cases()[i].index, i as u64);
+    }
+}
+
+/// A case id depends on the resolved case only: not on the plan around it,
+/// nor on how the case was spelled.
+#[test]
+fn case_ids_do_not_depend_on_the_plan_or_the_spelling() {
+    let whole = plan("", FACTORIAL);
+    let one = plan(
+        "",
+        r#"
+[[axes]]
+path = "defects[0].radius_mm"
+values = [0.2]
+
+[[axes]]
+path = "operating.speed_rpm"
+values = [2000.0]
+"#,
+    );
+    // An outer defect of radius 0.2 mm is width 0.4 mm: case 3 above.
+    assert_eq!(one.cases()[0].id, whole.cases()[3].id);
+}
+
+/// A healthy bearing is one case whatever defect size the plan pairs it
+/// with: the duplicates are dropped and the plan positions close up.
+#[test]
+fn combinations_that_resolve_alike_are_one_case() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "defects[0].kind"
+values = ["none", "outer"]
+
+[[axes]]
+path = "defects[0].width_mm"
+values = [0.2, 0.4, 0.6]
+"#,
+    );
+    assert_eq!(plan.combinations(), 6);
+    assert_eq!(plan.len(), 4);
+    let combinations: Vec<u64> = plan.cases().iter().map(|c| c.combination).collect();
+    assert_eq!(combinations, [0, 3, 4, 5]);
+    let indices: Vec<u64> = plan.cases().iter().map(|c| c.index).collect();
+    assert_eq!(indices, [0, 1, 2, 3]);
+    let ids: HashSet<_> = plan.cases().iter().map(|c| c.id).collect();
+    assert_eq!(ids.len(), 4);
+}
+
+#[test]
+fn zip_pairs_values_by_position() {
+    let plan = plan(
+        "",
+        r#"
+[design]
+kind = "zip"
+
+[[axes]]
+path = "operating.speed_rpm"
+values = [600, 1200, 1800]
+
+[[axes]]
+path = "operating.radial_load_n"
+linspace = { start = 100, stop = 300, num = 3 }
+"#,
+    );
+    assert_eq!(plan.len(), 3);
+    assert_eq!(
+        describe(&plan, 2),
+        "operating.speed_rpm=1800 operating.radial_load_n=300.0"
+    );
+}
+
+fn value_at(plan: &Plan, case: usize, path: &str) -> toml::Value {
+    let value = plan.case_value(plan.cases()[case].combination);
+    FieldPath::parse(path).unwrap().get(&value).unwrap().clone()
+}
+
+/// Latin hypercube: along each continuous axis, each of the `samples`
+/// strata holds exactly one case (per combination of the discrete axes,
+/// which all get the same points); a log axis is stratified in the log.
+#[test]
+fn latin_hypercube_hits_every_stratum_once() {
+    let n = 40;
+    let plan = plan(
+        "",
+        &format!(
+            r#"
+[design]
+kind = "lhs"
+samples = {n}
+seed = 7
+
+[[axes]]
+path = "defects[0].kind"
+values = ["outer", "inner"]
+
+[[axes]]
+path = "defects[0].width_mm"
+uniform = {{ low = 0.1, high = 1.1 }}
+
+[[axes]]
+path = "operating.speed_rpm"
+log_uniform = {{ low = 300, high = 3000 }}
+"#
+        ),
+    );
+    assert_eq!(plan.len(), 2 * n);
+    for block in 0..2 {
+        let mut width_strata = vec![0; n];
+        let mut speed_strata = vec![0; n];
+        for s in 0..n {
+            let case = block * n + s;
+            let kind = value_at(&plan, case, "defects[0].kind");
+            assert_eq!(kind.as_str(), Some(["outer", "inner"][block]));
+            let w = value_at(&plan, case, "defects[0].width_mm")
+                .as_float()
+                .unwrap();
+            let v = value_at(&plan, case, "operating.speed_rpm")
+                .as_float()
+                .unwrap();
+            assert!((0.1..1.1).contains(&w) && (300.0..3000.0).contains(&v));
+            width_strata[((w - 0.1) / 1.0 * n as f64).floor() as usize] += 1;
+            speed_strata[((v / 300.0).ln() / 10f64.ln() * n as f64).floor() as usize] += 1;
+            if block == 1 {
+                let twin = value_at(&plan, s, "defects[0].width_mm")
+                    .as_float()
+                    .unwrap();
+                assert_eq!(w, twin, "the blocks share their points");
+            }
+        }
+        assert!(width_strata.iter().all(|&h| h == 1), "{width_strata:?}");
+        assert!(speed_strata.iter().all(|&h| h == 1), "{speed_strata:?}");
+    }
+}
+
+const RANDOM: &str = r#"
+[design]
+kind = "random"
+samples = 25
+seed = SEED
+
+[[axes]]
+path = "operating.radial_load_n"
+uniform = { low = 100, high = 2000 }
+"#;
+
+#[test]
+fn random_designs_are_seeded() {
+    let ids = |seed: &str| -> Vec<String> {
+        plan("", &RANDOM.replace("SEED", seed))
+            .cases()
+            .iter()
+            .map(|c| c.id.to_string())
+            .collect()
+    };
+    assert_eq!(ids("3"), ids("3"));
+    assert_ne!(ids("3"), ids("4"));
+    let p = plan("", &RANDOM.replace("SEED", "3"));
+    for case in 0..p.len() {
+        let load = value_at(&p, case, "operating.radial_load_n")
+            .as_float()
+            .unwrap();
+        assert!((100.0..2000.0).contains(&load), "{load}");
+    }
+}
+
+/// Shard K of N holds the cases whose index is K mod N: interleaved, so
+/// every shard gets a share of every region of the plan.
+#[test]
+fn shards_interleave_and_cover_the_plan() {
+    let plan = plan("", FACTORIAL);
+    let mut seen = Vec::new();
+    for k in 0..3 {
+        let shard: Shard = format!("{k}/3").parse().unwrap();
+        let indices: Vec<u64> = plan.shard_cases(shard).map(|c| c.index).collect();
+        assert!(indices.iter().all(|i| i % 3 == k));
+        seen.extend(indices);
+    }
+    seen.sort();
+    assert_eq!(seen, (0..8).collect::<Vec<u64>>());
+    assert!("3/3".parse::<Shard>().unwrap_err().contains("K is 0 to 2"));
+    assert!("1/0".parse::<Shard>().is_err());
+    assert!("x".parse::<Shard>().is_err());
+}
+
+/// Setting a defect's kind drops the placement keys the kind does not use;
+/// setting a width drops a radius; setting a bearing name takes the
+/// geometry from the catalogue.
+#[test]
+fn companion_fields_follow_the_swept_one() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "bearing.name"
+values = ["6205", "6203"]
+
+[[axes]]
+path = "defects[0].kind"
+values = ["outer", "ball"]
+"#,
+    );
+    assert_eq!(plan.len(), 4);
+    for case in plan.cases() {
+        let prepared = plan.prepare(case);
+        let resolved = prepared.resolved.unwrap_or_else(|e| panic!("{e}"));
+        let value = plan.case_value(case.combination);
+        let defect = &value["defects"][0];
+        if defect["kind"].as_str() == Some("ball") {
+            assert!(defect.get("angle_deg").is_none());
+        }
+        let name = resolved.user.bearing.name.as_deref().unwrap();
+        let expected = bearing_dynamics::catalogue::lookup(name)
+            .unwrap()
+            .ball_count;
+        assert_eq!(resolved.case.geometry.ball_count, expected, "{name}");
+    }
+}
+
+/// A combination that does not resolve is a case of the plan; running it
+/// gives a failed row with the message.
+#[test]
+fn a_combination_that_does_not_resolve_is_still_a_case() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "defects[0].width_mm"
+values = [0.5, 20.0]
+"#,
+    );
+    assert_eq!(plan.len(), 2);
+    let bad = plan.prepare(&plan.cases()[1]);
+    let message = bad.resolved.unwrap_err();
+    assert!(message.contains("defects[0].width_mm"), "{message}");
+    // Its row is still identified by the values as given.
+    assert!(
+        bad.params
+            .iter()
+            .any(|(k, v)| k == "defect0_width_mm" && *v == bearing_case::ColumnValue::F64(20.0)),
+        "{:?}",
+        bad.params
+    );
+    assert!(plan.columns().iter().any(|c| c.name == "defect0_width_mm"));
+}
+
+/// JSON specs are read with the same schema.
+#[test]
+fn json_specs_plan_like_toml() {
+    let toml_plan = plan("", FACTORIAL);
+    let base: toml::Value = toml::from_str(crate::support::BASE).unwrap();
+    let mut json = serde_json::to_value(&base).unwrap();
+    json["axes"] = serde_json::json!([
+        {"path": "defects[0].kind", "values": ["outer", "ball"]},
+        {"path": "defects[0].width_mm", "values": [0.2, 0.4]},
+        {"path": "operating.speed_rpm", "range": {"start": 1000, "stop": 2000, "step": 1000}},
+    ]);
+    let source = bearing_sweep::SpecSource {
+        name: "spec.json".into(),
+        text: serde_json::to_string_pretty(&json).unwrap(),
+        format: bearing_sweep::Format::Json,
+        base: None,
+    };
+    let json_plan = Plan::build(&source).unwrap();
+    let ids = |p: &Plan| p.cases().iter().map(|c| c.id).collect::<Vec<_>>();
+    assert_eq!(ids(&json_plan), ids(&toml_plan));
+    let _ = spec("", FACTORIAL);
+}
+
+/// An axis over a key the case's defect kind does not use is dropped for
+/// that case, and the cases that become one are one.
+#[test]
+fn a_placement_key_the_kind_does_not_use_is_dropped() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "defects[0].kind"
+values = ["outer", "ball"]
+
+[[axes]]
+path = "defects[0].angle_deg"
+values = [-90.0, 0.0]
+"#,
+    );
+    assert_eq!((plan.combinations(), plan.len()), (4, 3));
+    assert_eq!(
+        describe(&plan, 2),
+        "defects[0].kind=\"ball\" defects[0].angle_deg=(dropped)"
+    );
+}

@@ -1,0 +1,168 @@
+#!/usr/bin/env python3
+"""Reads a bearing-sweep results table with two real clients, pyarrow and
+DuckDB, and checks what docs/sweep-spec.md promises about it.
+
+    python3 check_table.py TABLE.parquet [--expect-rows N] [--expect-failed N]
+                           [--series DIR [--expect-series N]]
+
+Exits 0 when every check passes, 1 otherwise (each failure is printed).
+Needs `pip install pyarrow duckdb`.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+
+import duckdb
+import pyarrow
+import pyarrow.parquet as pq
+
+CHANNELS = ["shaft_x", "shaft_y", "shaft_z", "pedestal_x", "pedestal_y", "resonator_y"]
+QUANTITIES = ["displacement", "velocity", "acceleration"]
+STATS = ["peak", "rms", "p2p", "crest", "kurtosis"]
+STAT_COLUMNS = [f"{c}_{q}_{s}" for c in CHANNELS for q in QUANTITIES for s in STATS]
+RESULT_COLUMNS = STAT_COLUMNS + [
+    "envelope_peak_frequency_hz", "envelope_median", "envelope_ftf", "envelope_bpfo",
+    "envelope_bpfi", "envelope_bsf", "envelope_bsf2", "shaft_hz", "ftf_hz", "bpfo_hz",
+    "bpfi_hz", "bsf_hz", "static_max_ball_load_n",
+]
+REQUIRED = [
+    "case_index", "case_id", "status", "error", "defect_kind", "size_mm", "model",
+    "bearing_name", "speed_rpm", "radial_load_n", "axial_load_n", "defect0_kind",
+    "solver_steps", "solver_rejected_steps", "solver_rhs_evals", "wall_s",
+] + RESULT_COLUMNS
+METADATA = [
+    "bearing_sweep.spec", "bearing_sweep.spec_sha256", "bearing_sweep.version",
+    "bearing_sweep.model", "bearing_sweep.plan_cases", "bearing_sweep.shard",
+]
+
+failures = []
+
+
+def check(ok, message):
+    if not ok:
+        failures.append(message)
+    return ok
+
+
+def with_pyarrow(path, args):
+    table = pq.read_table(path)
+    names = set(table.schema.names)
+    for name in REQUIRED:
+        check(name in names, f"pyarrow: column {name} is missing")
+    metadata = {k.decode(): v.decode() for k, v in (pq.read_metadata(path).metadata or {}).items()}
+    schema_metadata = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+    for key in METADATA:
+        check(key in metadata, f"pyarrow: file metadata {key} is missing")
+        check(key in schema_metadata, f"pyarrow: schema metadata {key} is missing")
+    check(
+        table.schema.field("pedestal_y_acceleration_rms").metadata.get(b"unit") == b"m/s^2",
+        "pyarrow: pedestal_y_acceleration_rms has no unit m/s^2",
+    )
+    rows = table.to_pylist()
+    if args.expect_rows is not None:
+        check(len(rows) == args.expect_rows, f"pyarrow: {len(rows)} rows, expected {args.expect_rows}")
+    ids = [r["case_id"] for r in rows]
+    check(len(set(ids)) == len(ids), "pyarrow: duplicate case_id")
+    check(all(len(i) == 16 and all(c in "0123456789abcdef" for c in i) for i in ids),
+          "pyarrow: a case_id is not 16 hex digits")
+    index = [r["case_index"] for r in rows]
+    check(index == sorted(set(index)), "pyarrow: rows are not sorted by a unique case_index")
+    statuses = {r["status"] for r in rows}
+    check(statuses <= {"ok", "failed"}, f"pyarrow: unexpected status values {statuses - {'ok', 'failed'}}")
+    failed = 0
+    for r in rows:
+        if r["status"] == "ok":
+            check(r["error"] is None, f"pyarrow: ok case {r['case_id']} has an error")
+            for name in RESULT_COLUMNS:
+                v = r.get(name)
+                if not check(v is not None and math.isfinite(v),
+                             f"pyarrow: ok case {r['case_id']}: {name} = {v} is not finite"):
+                    break
+            check(r["solver_steps"] > 0, f"pyarrow: ok case {r['case_id']} took no step")
+        else:
+            failed += 1
+            check(bool(r["error"]), f"pyarrow: failed case {r['case_id']} has no message")
+            check(r["pedestal_y_acceleration_rms"] is None,
+                  f"pyarrow: failed case {r['case_id']} has statistics")
+    if args.expect_failed is not None:
+        check(failed == args.expect_failed, f"pyarrow: {failed} failed rows, expected {args.expect_failed}")
+    return len(rows), failed, metadata
+
+
+def with_duckdb(path, rows, failed):
+    con = duckdb.connect()
+    quoted = path.replace("'", "''")
+    con.execute(f"CREATE VIEW t AS SELECT * FROM read_parquet('{quoted}')")
+    n, distinct, ok, bad = con.execute(
+        "SELECT count(*), count(DISTINCT case_id), count(*) FILTER (status = 'ok'),"
+        " count(*) FILTER (status NOT IN ('ok', 'failed')) FROM t"
+    ).fetchone()
+    check(n == rows, f"duckdb: {n} rows, pyarrow read {rows}")
+    check(distinct == n, f"duckdb: {n - distinct} duplicate case ids")
+    check(ok == rows - failed, f"duckdb: {ok} ok rows, pyarrow counted {rows - failed}")
+    check(bad == 0, f"duckdb: {bad} rows with an unknown status")
+    not_finite = " OR ".join(f"NOT isfinite({c}) OR {c} IS NULL" for c in RESULT_COLUMNS)
+    (count,) = con.execute(f"SELECT count(*) FROM t WHERE status = 'ok' AND ({not_finite})").fetchone()
+    check(count == 0, f"duckdb: {count} ok rows with a null or non-finite result")
+    (mean,) = con.execute("SELECT avg(pedestal_y_acceleration_rms) FROM t WHERE status = 'ok'").fetchone()
+    check(ok == 0 or (mean is not None and mean > 0), f"duckdb: mean pedestal_y_acceleration_rms = {mean}")
+    keys = {
+        k.decode() if isinstance(k, bytes) else k
+        for (k,) in con.execute("SELECT key FROM parquet_kv_metadata(?)", [path]).fetchall()
+    }
+    check("bearing_sweep.spec_sha256" in keys, "duckdb: no bearing_sweep.spec_sha256 metadata")
+    by_kind = con.execute(
+        "SELECT defect_kind, count(*) FROM t WHERE status = 'ok' GROUP BY defect_kind ORDER BY 1"
+    ).fetchall()
+    return by_kind
+
+
+def check_series(directory, expected, spec_sha256):
+    files = sorted(f for f in os.listdir(directory) if f.endswith(".parquet"))
+    if expected is not None:
+        check(len(files) == expected, f"series: {len(files)} files in {directory}, expected {expected}")
+    for name in files:
+        path = os.path.join(directory, name)
+        table = pq.read_table(path)
+        metadata = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
+        check(metadata.get("bearing_sweep.case_id") == name[:-len(".parquet")],
+              f"series: {name}: case_id metadata does not match the file name")
+        labels = json.loads(metadata.get("bearing_sweep.labels", "{}"))
+        for key in ["defect_kind", "size_mm", "speed_rpm", "radial_load_n", "axial_load_n"]:
+            check(key in labels, f"series: {name}: label {key} is missing")
+        check(metadata.get("bearing_sweep.spec_sha256") == spec_sha256,
+              f"series: {name}: written by another spec")
+        check(table.schema.names[0] == "t_s" and table.num_columns > 1 and table.num_rows > 0,
+              f"series: {name}: expected t_s and at least one series")
+    return len(files)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("table")
+    parser.add_argument("--expect-rows", type=int)
+    parser.add_argument("--expect-failed", type=int)
+    parser.add_argument("--series", help="the folder of the sweep's series files")
+    parser.add_argument("--expect-series", type=int)
+    args = parser.parse_args()
+    rows, failed, metadata = with_pyarrow(args.table, args)
+    by_kind = with_duckdb(args.table, rows, failed)
+    series = None
+    if args.series:
+        series = check_series(args.series, args.expect_series, metadata.get("bearing_sweep.spec_sha256"))
+    for message in failures:
+        print(f"FAIL {message}", file=sys.stderr)
+    if failures:
+        return 1
+    kinds = ", ".join(f"{k}: {n}" for k, n in by_kind)
+    extra = f", {series} series files" if series is not None else ""
+    print(f"ok: {args.table}: {rows} rows ({failed} failed; ok by defect kind {kinds}){extra}; "
+          f"read by pyarrow {pyarrow.__version__} and duckdb {duckdb.__version__}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

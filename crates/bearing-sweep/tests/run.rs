@@ -1,0 +1,373 @@
+//! Running plans: threads and shards give the same table, failures are
+//! rows, resume continues without recomputing, series files are labelled.
+
+use crate::support::{comparable, plan, spec, table};
+use arrow_array::{Array, Float64Array, StringArray, UInt64Array};
+use bearing_dynamics::{Case, SampleSink, SimulationReport, Workspace};
+use bearing_sweep::progress::Quiet;
+use bearing_sweep::store::{keys, parts_dir, write_table};
+use bearing_sweep::{
+    CoreSimulator, Plan, RunOptions, Shard, Simulator, SweepError, merge, run_sweep, run_sweep_with,
+};
+use std::collections::HashSet;
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// 12 short cases: kinds x widths x speeds, healthy once.
+const SWEEP: &str = r#"
+[output]
+batch_cases = 3
+
+[[axes]]
+path = "defects[0].kind"
+values = ["none", "outer", "inner", "ball"]
+
+[[axes]]
+path = "defects[0].width_mm"
+values = [0.3, 0.6]
+
+[[axes]]
+path = "operating.speed_rpm"
+values = [1200, 2400]
+"#;
+
+fn options(out: &Path, threads: usize, shard: Shard) -> RunOptions {
+    RunOptions {
+        out: out.to_path_buf(),
+        threads,
+        shard,
+        resume: false,
+        force: false,
+    }
+}
+
+fn run(plan: &Plan, options: &RunOptions) -> bearing_sweep::SweepSummary {
+    run_sweep(plan, options, &mut Quiet).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn one_or_two_threads_and_two_shards_give_the_same_table() {
+    let plan = plan("", SWEEP);
+    assert_eq!(plan.len(), 14);
+    let dir = tempfile::tempdir().unwrap();
+    let one = dir.path().join("one.parquet");
+    let two = dir.path().join("two.parquet");
+    let s1 = run(&plan, &options(&one, 1, Shard::ALL));
+    run(&plan, &options(&two, 2, Shard::ALL));
+    assert_eq!((s1.rows, s1.failed, s1.computed), (14, 0, 14));
+    assert!(
+        !parts_dir(&one).exists(),
+        "the parts are removed at the end"
+    );
+    let whole = comparable(&one);
+    assert_eq!(whole, comparable(&two));
+
+    let shards: Vec<_> = (0..2)
+        .map(|k| {
+            let path = dir.path().join(format!("part-{k}.parquet"));
+            let summary = run(&plan, &options(&path, 2, Shard { index: k, count: 2 }));
+            assert_eq!(summary.rows, 7);
+            path
+        })
+        .collect();
+    let merged = dir.path().join("merged.parquet");
+    let report = merge(&shards, &merged).unwrap();
+    assert!(report.is_complete(), "{report:?}");
+    assert_eq!((report.rows, report.plan_cases), (14, 14));
+    assert_eq!(comparable(&merged), whole);
+
+    // Statistics are there and finite; ids are unique; rows in plan order.
+    let t = table(&one);
+    let batch = &t.batches[0];
+    let rms = batch
+        .column_by_name("pedestal_y_acceleration_rms")
+        .unwrap()
+        .as_any()
+        .downcast_ref::<Float64Array>()
+        .unwrap();
+    assert!(rms.iter().all(|v| v.is_some_and(f64::is_finite)));
+    let index = batch
+        .column_by_name("case_index")
+        .unwrap()
+        .as_any()
+        .downcast_ref::<UInt64Array>()
+        .unwrap();
+    assert_eq!(index.values().to_vec(), (0..14).collect::<Vec<u64>>());
+    let ids: HashSet<String> = t.case_ids().unwrap().into_iter().collect();
+    assert_eq!(ids.len(), 14);
+    assert_eq!(t.get(keys::SPEC_SHA256), Some(plan.spec_sha256()));
+    assert_eq!(t.get(keys::MODEL), Some("rigid-ring-6dof"));
+    assert_eq!(t.get(keys::PLAN_CASES), Some("14"));
+
+    // Merging one shard twice: the other's cases are missing, the
+    // repeated ones are reported.
+    let again = dir.path().join("again.parquet");
+    let report = merge(&[shards[0].clone(), shards[0].clone()], &again).unwrap();
+    assert_eq!(report.missing.len(), 7);
+    assert!(report.missing.iter().all(|(i, _)| i % 2 == 1));
+    assert_eq!(report.duplicates.len(), 7);
+    assert_eq!(report.rows, 7);
+}
+
+/// Fails one case and panics in another, by speed; runs the rest.
+struct Flaky;
+
+impl Simulator for Flaky {
+    fn simulate(
+        &self,
+        case: &Case,
+        workspace: &mut Workspace,
+        sink: &mut dyn SampleSink,
+    ) -> Result<SimulationReport, String> {
+        let rpm = case.operating.shaft_speed * 60.0 / (2.0 * std::f64::consts::PI);
+        if (rpm - 1300.0).abs() < 1e-6 {
+            return Err("diverged on purpose".into());
+        }
+        if (rpm - 1400.0).abs() < 1e-6 {
+            panic!("a bug on purpose");
+        }
+        CoreSimulator.simulate(case, workspace, sink)
+    }
+}
+
+fn strings(batch: &arrow_array::RecordBatch, name: &str) -> Vec<Option<String>> {
+    let c = batch
+        .column_by_name(name)
+        .unwrap()
+        .as_any()
+        .downcast_ref::<StringArray>()
+        .unwrap();
+    c.iter().map(|v| v.map(str::to_string)).collect()
+}
+
+#[test]
+fn failed_cases_are_rows_with_their_message() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "operating.speed_rpm"
+values = [1200, 1300, 1400]
+
+[[axes]]
+path = "defects[0].width_mm"
+values = [0.5, 20.0]
+"#,
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t.parquet");
+    let summary = run_sweep_with(&plan, &options(&out, 2, Shard::ALL), &mut Quiet, &Flaky).unwrap();
+    assert_eq!((summary.rows, summary.failed), (6, 5));
+    let t = table(&out);
+    let batch = &t.batches[0];
+    let status = strings(batch, "status");
+    let error = strings(batch, "error");
+    // Case 0: 1200 rpm, 0.5 mm: ok. Odd cases: 20 mm does not resolve.
+    assert_eq!(status[0].as_deref(), Some("ok"));
+    assert_eq!(error[0], None);
+    for i in [1, 3, 5] {
+        let e = error[i].as_deref().unwrap();
+        assert!(
+            e.starts_with("the case does not resolve: defects[0].width_mm"),
+            "{e}"
+        );
+    }
+    assert_eq!(error[2].as_deref(), Some("diverged on purpose"));
+    assert_eq!(error[4].as_deref(), Some("panicked: a bug on purpose"));
+    assert!(status[1..].iter().all(|s| s.as_deref() == Some("failed")));
+    // A failed row has no results but keeps its parameters.
+    let rms = batch
+        .column_by_name("pedestal_y_acceleration_rms")
+        .unwrap()
+        .as_any()
+        .downcast_ref::<Float64Array>()
+        .unwrap();
+    assert!(rms.is_valid(0) && (1..6).all(|i| rms.is_null(i)));
+    let width = batch
+        .column_by_name("defect0_width_mm")
+        .unwrap()
+        .as_any()
+        .downcast_ref::<Float64Array>()
+        .unwrap();
+    assert_eq!(width.value(1), 20.0);
+    assert_eq!(
+        strings(batch, "defect_kind")[1],
+        None,
+        "no labels without a resolved case"
+    );
+    assert_eq!(strings(batch, "defect_kind")[2].as_deref(), Some("outer"));
+    assert_eq!(summary.failures.len(), 5);
+}
+
+/// Counts the cases it runs.
+struct Counting(AtomicUsize);
+
+impl Simulator for Counting {
+    fn simulate(
+        &self,
+        case: &Case,
+        workspace: &mut Workspace,
+        sink: &mut dyn SampleSink,
+    ) -> Result<SimulationReport, String> {
+        self.0.fetch_add(1, Ordering::Relaxed);
+        CoreSimulator.simulate(case, workspace, sink)
+    }
+}
+
+/// A run cut short leaves part files; a resume computes only the rest and
+/// ends with the table an uninterrupted run writes.
+#[test]
+fn resume_computes_only_what_is_missing() {
+    let plan = plan("", SWEEP);
+    let dir = tempfile::tempdir().unwrap();
+    let whole = dir.path().join("whole.parquet");
+    run(&plan, &options(&whole, 2, Shard::ALL));
+
+    // What an interrupted run leaves: the first 5 rows in a part file.
+    let cut = dir.path().join("cut.parquet");
+    let t = table(&whole);
+    let metadata: Vec<(String, String)> = t
+        .metadata
+        .clone()
+        .into_iter()
+        .filter(|(k, _)| k != "ARROW:schema")
+        .collect();
+    std::fs::create_dir_all(parts_dir(&cut)).unwrap();
+    write_table(
+        &parts_dir(&cut).join("part-000000.parquet"),
+        t.schema.clone(),
+        &[t.batches[0].slice(0, 5)],
+        &metadata,
+    )
+    .unwrap();
+    std::fs::write(
+        parts_dir(&cut).join("part-000001.parquet.tmp"),
+        b"half a file",
+    )
+    .unwrap();
+
+    // A merge takes a parts folder too, and says what it lacks.
+    let partial = dir.path().join("partial.parquet");
+    let report = merge(&[parts_dir(&cut)], &partial).unwrap();
+    assert_eq!((report.rows, report.missing.len()), (5, 9));
+    assert_eq!(table(&partial).get(keys::SHARD), Some("partial"));
+
+    let counting = Counting(AtomicUsize::new(0));
+    let mut resume = options(&cut, 2, Shard::ALL);
+    resume.resume = true;
+    let summary = run_sweep_with(&plan, &resume, &mut Quiet, &counting).unwrap();
+    assert_eq!(counting.0.load(Ordering::Relaxed), 9);
+    assert_eq!(
+        (summary.already_done, summary.computed, summary.rows),
+        (5, 9, 14)
+    );
+    assert_eq!(comparable(&cut), comparable(&whole));
+
+    // Resuming a finished table does nothing.
+    let counting = Counting(AtomicUsize::new(0));
+    let summary = run_sweep_with(&plan, &resume, &mut Quiet, &counting).unwrap();
+    assert_eq!((counting.0.load(Ordering::Relaxed), summary.rows), (0, 14));
+}
+
+#[test]
+fn resume_refuses_another_spec_or_shard_and_outputs_are_not_overwritten() {
+    let plan = plan("", SWEEP);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t.parquet");
+    run(&plan, &options(&out, 2, Shard::ALL));
+
+    let again = run_sweep(&plan, &options(&out, 2, Shard::ALL), &mut Quiet).unwrap_err();
+    assert!(
+        again
+            .to_string()
+            .contains("already exists: --resume continues it, --force starts over"),
+        "{again}"
+    );
+
+    let edited = crate::support::plan("", &SWEEP.replace("2400", "2500"));
+    let mut resume = options(&out, 2, Shard::ALL);
+    resume.resume = true;
+    let e = run_sweep(&edited, &resume, &mut Quiet).unwrap_err();
+    assert!(matches!(e, SweepError::Refused(_)));
+    assert!(e.to_string().contains("written by a different spec"), "{e}");
+
+    let mut other_shard = resume.clone();
+    other_shard.shard = Shard { index: 1, count: 2 };
+    let e = run_sweep(&plan, &other_shard, &mut Quiet).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("holds shard all of the plan, and this run is shard 1/2"),
+        "{e}"
+    );
+
+    let mut force = options(&out, 2, Shard::ALL);
+    force.force = true;
+    assert_eq!(run(&edited, &force).rows, 14);
+}
+
+#[test]
+fn series_files_carry_their_labels() {
+    let text = format!(
+        "{SWEEP}\n[series]\nchannels = [\"pedestal_y_acceleration\", \"shaft_x\"]\nevery = 5\n"
+    );
+    let plan = plan("", &text);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t.parquet");
+    let summary = run(&plan, &options(&out, 2, Shard::ALL));
+    let series_dir = summary.series_dir.unwrap();
+    assert_eq!(series_dir, dir.path().join("series"));
+    let files: Vec<_> = std::fs::read_dir(&series_dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert_eq!(files.len(), 3, "cases 0, 5 and 10: {files:?}");
+    let case = &plan.cases()[5];
+    let s = table(&series_dir.join(format!("{}.parquet", case.id)));
+    let names: Vec<&str> = s
+        .schema
+        .fields()
+        .iter()
+        .map(|f| f.name().as_str())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "t_s",
+            "pedestal_y_acceleration",
+            "shaft_x_displacement",
+            "shaft_x_velocity",
+            "shaft_x_acceleration"
+        ]
+    );
+    assert_eq!(s.num_rows(), 2500);
+    let labels: serde_json::Value =
+        serde_json::from_str(s.get("bearing_sweep.labels").unwrap()).unwrap();
+    let resolved = plan.prepare(case).resolved.unwrap();
+    assert_eq!(labels["defect_kind"], resolved.labels.defect_kind.as_str());
+    assert_eq!(labels["size_mm"], resolved.labels.size_mm);
+    assert_eq!(labels["speed_rpm"], resolved.labels.speed_rpm);
+    assert_eq!(labels["radial_load_n"], 500.0);
+    assert_eq!(
+        s.get("bearing_sweep.case_id"),
+        Some(case.id.to_string().as_str())
+    );
+}
+
+/// Without `[series]` a sweep writes only its table.
+#[test]
+fn no_series_by_default() {
+    let plan = plan(
+        "",
+        "[[axes]]\npath = \"operating.speed_rpm\"\nvalues = [1000]\n",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t.parquet");
+    let summary = run(&plan, &options(&out, 1, Shard::ALL));
+    assert!(summary.series_dir.is_none());
+    let entries: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(entries, ["t.parquet"]);
+    let _ = spec("", "");
+}
