@@ -16,6 +16,15 @@ test:
 # Benchmarks: one converged case per model, then sweep throughput.
 bench:
     cargo bench -p bearing-dynamics --bench simulate
+    cargo bench -p bearing-sweep --bench throughput
+
+# The CI smoke sweep on 2 threads.
+smoke:
+    cargo run --release --locked -p bearing-cli -- sweep sweeps/smoke.toml --threads 2 --force --out results/scratch/smoke/smoke.parquet
+
+# Run or continue a shipped sweep, e.g. `just sweep doe-6205`.
+sweep NAME:
+    cargo run --release --locked -p bearing-cli -- sweep sweeps/{{NAME}}.toml --resume --out results/{{NAME}}.parquet
 
 # Simulate one case file, e.g. `just simulate sweeps/cases/cwru-6205-outer.toml`.
 simulate CASE:

@@ -320,7 +320,10 @@ fn shards_merge_into_the_whole_and_gaps_are_reported() {
     let run = bearing(&["merge", s(&parts[0]), s(&parts[0]), "--out", s(&gap)]);
     assert_eq!(run.status.code(), Some(1));
     let message = stderr(&run);
-    assert!(message.contains("2 missing, 3 duplicated"), "{message}");
+    assert!(
+        message.contains("2 missing, 3 duplicated, 0 unknown"),
+        "{message}"
+    );
     for id in case_ids(&parts[1]) {
         assert!(message.contains(&id), "missing {id} is listed: {message}");
     }

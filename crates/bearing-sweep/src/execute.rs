@@ -109,6 +109,21 @@ pub fn run_sweep_with(
         }
     }
     let shard_cases: Vec<&PlannedCase> = plan.shard_cases(options.shard).collect();
+    // Same spec, other cases: the table was written by a version with other
+    // defaults or another case schema, and its rows would sit beside the
+    // new ones under other ids.
+    let planned: HashSet<CaseId> = shard_cases.iter().map(|c| c.id).collect();
+    if let Some(foreign) = done.iter().find(|id| !planned.contains(id)) {
+        let version = existing
+            .iter()
+            .find_map(|t| t.get(crate::store::keys::VERSION))
+            .unwrap_or("an unknown version");
+        return Err(SweepError::Refused(format!(
+            "cannot resume {}: it holds case {foreign}, which this plan does not have; it was written by bearing {version} (this is {}), whose cases differ. Write to another --out, or start over with --force",
+            out.display(),
+            env!("CARGO_PKG_VERSION")
+        )));
+    }
     let todo: Vec<PlannedCase> = shard_cases
         .iter()
         .filter(|c| !done.contains(&c.id))

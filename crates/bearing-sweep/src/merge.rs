@@ -14,6 +14,7 @@ use crate::store::{
     TableFile, combine, failed_count, keys, list_parts, read_table, table_metadata, write_table,
 };
 use crate::table::TableLayout;
+use arrow_array::BooleanArray;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
@@ -29,6 +30,9 @@ pub struct MergeReport {
     pub missing: Vec<(u64, String)>,
     /// Case ids found in more than one row.
     pub duplicates: Vec<String>,
+    /// Case ids of the inputs that the plan does not have (a table written
+    /// by a version with other defaults); they are left out.
+    pub unknown: Vec<String>,
     pub failed: u64,
     /// Each input and its number of rows.
     pub inputs: Vec<(PathBuf, u64)>,
@@ -37,7 +41,7 @@ pub struct MergeReport {
 impl MergeReport {
     /// Whether every case is there exactly once.
     pub fn is_complete(&self) -> bool {
-        self.missing.is_empty() && self.duplicates.is_empty()
+        self.missing.is_empty() && self.duplicates.is_empty() && self.unknown.is_empty()
     }
 }
 
@@ -132,15 +136,27 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> 
     let layout = TableLayout::new(&plan);
     let schema = layout.schema();
     let (batch, duplicates) = combine(&schema, &tables)?;
-    let present: HashSet<String> = TableFile {
+    let planned: HashSet<String> = plan.cases().iter().map(|c| c.id.to_string()).collect();
+    let ids = TableFile {
         path: out.to_path_buf(),
         metadata: Default::default(),
         schema: schema.clone(),
         batches: vec![batch.clone()],
     }
-    .case_ids()?
-    .into_iter()
-    .collect();
+    .case_ids()?;
+    let unknown: Vec<String> = ids
+        .iter()
+        .filter(|id| !planned.contains(*id))
+        .cloned()
+        .collect();
+    let keep = BooleanArray::from(
+        ids.iter()
+            .map(|id| planned.contains(id))
+            .collect::<Vec<_>>(),
+    );
+    let batch = arrow_select::filter::filter_record_batch(&batch, &keep)
+        .map_err(|e| SweepError::Refused(format!("filtering rows: {e}")))?;
+    let present: HashSet<&String> = ids.iter().filter(|id| planned.contains(*id)).collect();
     let missing: Vec<(u64, String)> = plan
         .cases()
         .iter()
@@ -162,6 +178,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> 
         plan_cases: plan.len() as u64,
         missing,
         duplicates,
+        unknown,
         failed: failed_count(&batch) as u64,
         inputs: counts,
     })

@@ -371,3 +371,41 @@ fn no_series_by_default() {
     assert_eq!(entries, ["t.parquet"]);
     let _ = spec("", "");
 }
+
+/// A table of the same spec whose cases this plan does not have (written
+/// by a version with other defaults) is refused by a resume and left out
+/// by a merge.
+#[test]
+fn rows_of_other_cases_are_refused_by_resume_and_left_out_by_merge() {
+    let plan = plan("", SWEEP);
+    let other = crate::support::plan("", &SWEEP.replace("2400", "2500"));
+    let dir = tempfile::tempdir().unwrap();
+    let theirs = dir.path().join("theirs.parquet");
+    run(&other, &options(&theirs, 2, Shard::ALL));
+    let t = table(&theirs);
+
+    // Their rows under this plan's metadata, as a part of `cut`.
+    let cut = dir.path().join("cut.parquet");
+    std::fs::create_dir_all(parts_dir(&cut)).unwrap();
+    write_table(
+        &parts_dir(&cut).join("part-000000.parquet"),
+        t.schema.clone(),
+        &[t.batches[0].slice(0, 4)],
+        &bearing_sweep::store::table_metadata(&plan, Shard::ALL),
+    )
+    .unwrap();
+    let mut resume = options(&cut, 1, Shard::ALL);
+    resume.resume = true;
+    let e = run_sweep(&plan, &resume, &mut Quiet).unwrap_err();
+    assert!(
+        e.to_string().contains("which this plan does not have"),
+        "{e}"
+    );
+
+    let merged = dir.path().join("merged.parquet");
+    let report = merge(&[parts_dir(&cut)], &merged).unwrap();
+    // Cases 0 and 2 (1200 rpm) are common to both plans; 1 and 3 are not.
+    assert_eq!(report.unknown.len(), 2, "{report:?}");
+    assert_eq!(report.rows, 2);
+    assert!(!report.is_complete());
+}

@@ -1,7 +1,7 @@
 //! `bearing merge PARTS... --out FILE`: combine the tables of a sharded
 //! sweep. Exit code 0 when every case of the plan is there exactly once, 1
-//! when some are missing or duplicated (the merged table is still written),
-//! 2 when the inputs cannot be merged.
+//! when some are missing, duplicated or not in the plan (the merged table
+//! is still written), 2 when the inputs cannot be merged.
 
 use bearing_sweep::merge;
 use std::path::PathBuf;
@@ -30,12 +30,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             eprintln!("input: {} ({rows} rows)", path.display());
         }
         eprintln!(
-            "merged: {} rows of the plan's {} cases into {}; {} missing, {} duplicated, {} failed",
+            "merged: {} rows of the plan's {} cases into {}; {} missing, {} duplicated, {} unknown, {} failed",
             report.rows,
             report.plan_cases,
             report.out.display(),
             report.missing.len(),
             report.duplicates.len(),
+            report.unknown.len(),
             report.failed
         );
         if !report.missing.is_empty() {
@@ -45,6 +46,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             }
             if report.missing.len() > LISTED {
                 eprintln!("  ... and {} more", report.missing.len() - LISTED);
+            }
+        }
+        if !report.unknown.is_empty() {
+            eprintln!("case ids this plan does not have (left out; written by another version?):");
+            for id in report.unknown.iter().take(LISTED) {
+                eprintln!("  {id}");
+            }
+            if report.unknown.len() > LISTED {
+                eprintln!("  ... and {} more", report.unknown.len() - LISTED);
             }
         }
         if !report.duplicates.is_empty() {
