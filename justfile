@@ -41,3 +41,6 @@ paper:
     cargo run --release --locked -p bearing-cli -- sweep sweeps/paper-6307.toml --out target/paper-6307/paper-6307.parquet --force --quiet
     rm -rf results/paper-6307
     cargo run --release --locked -p bearing-cli -- report target/paper-6307/paper-6307.parquet --out results/paper-6307 --copy-table --compare paper-6307 --series 'defect_kind=none,defect_kind=outer&size_mm=1.2,defect_kind=ball&size_mm=1.2'
+    cargo run --release --locked -p bearing-cli -- sweep sweeps/paper-6307-ball-resolved.toml --out target/paper-6307-ball-resolved/paper-6307-ball-resolved.parquet --force --quiet
+    rm -rf results/paper-6307-ball-resolved
+    cargo run --release --locked -p bearing-cli -- report target/paper-6307-ball-resolved/paper-6307-ball-resolved.parquet --out results/paper-6307-ball-resolved --copy-table --compare paper-6307 --series 'defect_kind=none,defect_kind=outer&size_mm=1.2,defect_kind=ball&size_mm=1.2'

@@ -76,6 +76,18 @@ fn case_ids(path: &Path) -> Vec<String> {
     ids.iter().map(|v| v.unwrap().to_string()).collect()
 }
 
+/// The merge summary says every case is there once and `failed` failed
+/// (`merged: R rows of the plan's C cases into F; 0 missing, 0 duplicated,
+/// ..., N failed`).
+fn assert_merged(stderr: &str, failed: u64) {
+    let summary = stderr
+        .lines()
+        .rfind(|l| l.starts_with("merged: "))
+        .unwrap_or_else(|| panic!("no merge summary in\n{stderr}"));
+    assert!(summary.contains("; 0 missing, 0 duplicated,"), "{summary}");
+    assert!(summary.ends_with(&format!(" {failed} failed")), "{summary}");
+}
+
 fn assert_unique(ids: &[String]) {
     let unique: HashSet<&String> = ids.iter().collect();
     assert_eq!(unique.len(), ids.len(), "a case id is there twice");
@@ -174,7 +186,7 @@ fn the_scripts_run_as_a_node_runs_them_and_merge_into_the_local_table() {
     );
     let merged = bash(&dir.join("merge.sh"), &[]);
     ok(&merged);
-    assert!(text(&merged.stderr).contains("0 missing, 0 duplicated, 0 failed"));
+    assert_merged(&text(&merged.stderr), 0);
     let results = dir.join("results.parquet");
     assert_eq!(comparable(&results), comparable(&local));
     assert_unique(&case_ids(&results));
@@ -223,11 +235,7 @@ fn a_shard_with_failed_cases_is_a_successful_task_and_the_merge_counts_them() {
     );
     let merged = bash(&dir.join("merge.sh"), &[]);
     ok(&merged);
-    assert!(
-        text(&merged.stderr).contains("0 missing, 0 duplicated, 1 failed"),
-        "{}",
-        text(&merged.stderr)
-    );
+    assert_merged(&text(&merged.stderr), 1);
 }
 
 #[test]
@@ -655,10 +663,7 @@ fn issue_7_a_cancelled_task_resubmitted_computes_only_its_missing_cases() {
         merged.contains("375 rows of the plan's 375 cases"),
         "{merged}"
     );
-    assert!(
-        merged.contains("0 missing, 0 duplicated, 0 failed"),
-        "{merged}"
-    );
+    assert_merged(&merged, 0);
 
     let results = dir.join("results.parquet");
     assert_eq!(comparable(&results), comparable(&local));
