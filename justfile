@@ -44,3 +44,15 @@ paper:
     cargo run --release --locked -p bearing-cli -- sweep sweeps/paper-6307-ball-resolved.toml --out target/paper-6307-ball-resolved/paper-6307-ball-resolved.parquet --force --quiet
     rm -rf results/paper-6307-ball-resolved
     cargo run --release --locked -p bearing-cli -- report target/paper-6307-ball-resolved/paper-6307-ball-resolved.parquet --out results/paper-6307-ball-resolved --copy-table --compare paper-6307 --series 'defect_kind=none,defect_kind=outer&size_mm=1.2,defect_kind=ball&size_mm=1.2'
+
+# Cluster tests against a real single-node Slurm (root; scripts/slurm-local.sh starts and stops it).
+slurm-test:
+    #!/usr/bin/env bash
+    set -euo pipefail
+    trap 'scripts/slurm-local.sh stop' EXIT
+    scripts/slurm-local.sh start
+    cargo test -p bearing-cli --test slurm --locked -- --ignored --nocapture
+
+# Write the Slurm scripts of a sweep for review, e.g. `just slurm doe-6205 32 /scratch/me/doe`.
+slurm NAME SHARDS DIR:
+    cargo run --release --locked -p bearing-cli -- slurm sweeps/{{NAME}}.toml --shards {{SHARDS}} --out {{DIR}}

@@ -55,7 +55,7 @@ impl ArrayJob {
         let n = self.shards;
         let dir = self.dir.display();
         let mut s = String::new();
-        self.header(&mut s, &format!("Slurm job array, {n} shards,"));
+        self.header(&mut s, &format!("Slurm job array ({n} shards)"));
         let _ = write!(
             s,
             "\
