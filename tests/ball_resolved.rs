@@ -15,6 +15,7 @@ use bearing_dynamics::{
     Case, Channel, DefectLocation, ModelKind, NoSink, Quantity, SimulationReport, Workspace,
     simulate,
 };
+use bearing_tests::pedestal_change;
 use std::f64::consts::PI;
 
 fn rpm(value: f64) -> f64 {
@@ -293,42 +294,6 @@ fn ball_defect_opens_only_the_contact_it_faces() {
             }
         }
     }
-}
-
-/// The largest relative change of any pedestal peak or rms between two
-/// runs, values under MODEL.md's floors aside.
-fn pedestal_change(a: &SimulationReport, b: &SimulationReport) -> (f64, String) {
-    let floor = |q| match q {
-        Quantity::Displacement => 1e-12,
-        Quantity::Velocity => 1e-9,
-        Quantity::Acceleration => 1e-6,
-    };
-    let mut worst = (0.0, String::new());
-    for channel in [Channel::PedestalX, Channel::PedestalY] {
-        for quantity in Quantity::ALL {
-            let (sa, sb) = (
-                a.channels.get(channel, quantity),
-                b.channels.get(channel, quantity),
-            );
-            for (stat, va, vb) in [("peak", sa.peak, sb.peak), ("rms", sa.rms, sb.rms)] {
-                if va.abs() < floor(quantity) && vb.abs() < floor(quantity) {
-                    continue;
-                }
-                let change = (va - vb).abs() / vb.abs();
-                if change > worst.0 {
-                    worst = (
-                        change,
-                        format!(
-                            "{} {} {stat}: {va:.6e} vs {vb:.6e}",
-                            channel.name(),
-                            quantity.name()
-                        ),
-                    );
-                }
-            }
-        }
-    }
-    worst
 }
 
 fn run(case: &Case) -> SimulationReport {

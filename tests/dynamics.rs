@@ -10,48 +10,10 @@ use bearing_dynamics::{
     Case, Channel, DefectLocation, DefectProfile, NoSink, Quantity, SimulationReport, Workspace,
     simulate,
 };
+use bearing_tests::pedestal_change;
 
 fn run(case: &Case) -> SimulationReport {
     simulate(case, &mut Workspace::new(), &mut NoSink).unwrap()
-}
-
-/// Floors of MODEL.md section 6, under which a value counts as zero.
-fn floor(quantity: Quantity) -> f64 {
-    match quantity {
-        Quantity::Displacement => 1e-12,
-        Quantity::Velocity => 1e-9,
-        Quantity::Acceleration => 1e-6,
-    }
-}
-
-/// The largest relative change of any pedestal peak or rms between two runs.
-fn pedestal_change(a: &SimulationReport, b: &SimulationReport) -> (f64, String) {
-    let mut worst = (0.0, String::new());
-    for channel in [Channel::PedestalX, Channel::PedestalY] {
-        for quantity in Quantity::ALL {
-            let (sa, sb) = (
-                a.channels.get(channel, quantity),
-                b.channels.get(channel, quantity),
-            );
-            for (stat, va, vb) in [("peak", sa.peak, sb.peak), ("rms", sa.rms, sb.rms)] {
-                if va.abs() < floor(quantity) && vb.abs() < floor(quantity) {
-                    continue;
-                }
-                let change = (va - vb).abs() / vb.abs();
-                if change > worst.0 {
-                    worst = (
-                        change,
-                        format!(
-                            "{} {} {stat}: {va:.6e} vs {vb:.6e}",
-                            channel.name(),
-                            quantity.name()
-                        ),
-                    );
-                }
-            }
-        }
-    }
-    worst
 }
 
 fn zero_clearance_radial_case() -> Case {
