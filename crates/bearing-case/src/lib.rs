@@ -196,7 +196,9 @@ fn strip_json_position(e: &serde_json::Error) -> String {
 }
 
 /// A JSON document as a TOML value; `null` object members are dropped.
-fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value, CaseFileError> {
+/// `path` names the document's place in error messages (`""` for a whole
+/// file). The sweep crate reads JSON specs through it too.
+pub fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value, CaseFileError> {
     use serde_json::Value as J;
     let join = |key: &str| {
         if path.is_empty() {

@@ -160,7 +160,11 @@ pub(crate) fn document(text: &str, format: Format) -> Result<Located, SpecError>
                 line: Some(e.line()),
                 message: format!("not valid JSON: {e}"),
             })?;
-            let value = json_to_toml(&json, "")?;
+            let value = bearing_case::json_to_toml(&json, "").map_err(|e| SpecError {
+                field: e.field,
+                line: e.line,
+                message: e.message,
+            })?;
             let toml = match &value {
                 toml::Value::Table(table) => toml::to_string(table)
                     .map_err(|e| SpecError::new("", format!("cannot be read as a table: {e}")))?,
@@ -172,44 +176,4 @@ pub(crate) fn document(text: &str, format: Format) -> Result<Located, SpecError>
             })
         }
     }
-}
-
-fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value, SpecError> {
-    use serde_json::Value as J;
-    Ok(match json {
-        J::Null => {
-            return Err(SpecError::new(
-                path,
-                "null is only allowed as an object member (meaning absent)",
-            ));
-        }
-        J::Bool(b) => toml::Value::Boolean(*b),
-        J::Number(n) => match (n.as_i64(), n.as_f64()) {
-            (Some(i), _) => toml::Value::Integer(i),
-            (None, Some(f)) if !n.is_u64() => toml::Value::Float(f),
-            _ => return Err(SpecError::new(path, format!("{n} is out of range"))),
-        },
-        J::String(s) => toml::Value::String(s.clone()),
-        J::Array(items) => toml::Value::Array(
-            items
-                .iter()
-                .enumerate()
-                .map(|(i, item)| json_to_toml(item, &format!("{path}[{i}]")))
-                .collect::<Result<_, _>>()?,
-        ),
-        J::Object(members) => {
-            let mut table = toml::Table::new();
-            for (key, member) in members {
-                if !member.is_null() {
-                    let inner = if path.is_empty() {
-                        key.clone()
-                    } else {
-                        format!("{path}.{key}")
-                    };
-                    table.insert(key.clone(), json_to_toml(member, &inner)?);
-                }
-            }
-            toml::Value::Table(table)
-        }
-    })
 }
