@@ -62,45 +62,17 @@ pub fn exact_hertz_stiffness(inv_rx: f64, inv_ry: f64, reduced_modulus: f64) -> 
     deflection_per_load.powf(-1.5)
 }
 
-use bearing_dynamics::{Channel, Quantity, SimulationReport};
+use bearing_dynamics::simulate::comparison_floor;
+use bearing_dynamics::{PedestalStatistics, Quantity, SimulationReport, pedestal_deviation};
 
 /// Floors of MODEL.md section 6, under which a value counts as zero.
 pub fn floor(quantity: Quantity) -> f64 {
-    match quantity {
-        Quantity::Displacement => 1e-12,
-        Quantity::Velocity => 1e-9,
-        Quantity::Acceleration => 1e-6,
-    }
+    comparison_floor(quantity)
 }
 
 /// The largest relative change of any pedestal peak or rms between two
 /// runs, values under the floors aside, and which statistic it was: the
 /// measure of MODEL.md's 0.5 % convergence rule.
 pub fn pedestal_change(a: &SimulationReport, b: &SimulationReport) -> (f64, String) {
-    let mut worst = (0.0, String::new());
-    for channel in [Channel::PedestalX, Channel::PedestalY] {
-        for quantity in Quantity::ALL {
-            let (sa, sb) = (
-                a.channels.get(channel, quantity),
-                b.channels.get(channel, quantity),
-            );
-            for (stat, va, vb) in [("peak", sa.peak, sb.peak), ("rms", sa.rms, sb.rms)] {
-                if va.abs() < floor(quantity) && vb.abs() < floor(quantity) {
-                    continue;
-                }
-                let change = (va - vb).abs() / vb.abs();
-                if change > worst.0 {
-                    worst = (
-                        change,
-                        format!(
-                            "{} {} {stat}: {va:.6e} vs {vb:.6e}",
-                            channel.name(),
-                            quantity.name()
-                        ),
-                    );
-                }
-            }
-        }
-    }
-    worst
+    pedestal_deviation(a, b, PedestalStatistics::PeakAndRms)
 }

@@ -4,3 +4,4 @@ mod ball_resolved;
 mod check_values;
 mod dynamics;
 mod kinematics_contact;
+mod reference_path;

@@ -1,101 +1,162 @@
-//! `cargo bench -p bearing-dynamics --bench simulate`: the cost of one
-//! converged case of MODEL.md section 7, on one thread, in each model
-//! (`x_rigid`: wall time per simulated second over the rigid-ring model's
-//! on the same case).
+//! `cargo bench -p bearing-dynamics --bench simulate`: what one converged
+//! case costs on one thread, and how far its result is from the slow,
+//! obviously correct path.
 //!
 //! A bench binary rather than criterion: the figures that matter are wall
-//! seconds and right-hand-side evaluations per simulated second, next to
-//! the convergence check that makes them meaningful, printed in one table.
-//! Each case runs several times and the median wall time is reported; the
-//! machines are shared, so compare ratios from one run, not absolute times
-//! across runs.
+//! milliseconds, right-hand-side evaluations and steps per case, printed
+//! next to the two checks that make them meaningful: MODEL.md's convergence
+//! rule (`tol10`: the largest change of a pedestal peak or rms when every
+//! tolerance is divided by 10) and the deviation of every pedestal
+//! statistic (peak, rms, peak-to-peak, crest, kurtosis) from classical RK4
+//! at a fixed step of 1/32 of the sample interval (`vs_ref`). Each case runs
+//! several times and the median wall time is reported, with the fastest;
+//! the machines are shared, so compare ratios from one run, not absolute
+//! times across runs.
+//!
+//! Rows: the two MODEL.md cases in both models (`x_rigid` is the wall time
+//! over the rigid-ring model's on the same case), then every defect kind
+//! and profile on the cwru-6205-outer rig in the rigid-ring model.
 
 use bearing_dynamics::{
-    Case, Channel, ModelKind, NoSink, Quantity, SimulationReport, Workspace, simulate,
+    Case, Defect, DefectLocation, DefectProfile, Integrator, ModelKind, NoSink, PedestalStatistics,
+    SimulationReport, Workspace, pedestal_deviation, simulate, simulate_using,
 };
+use std::f64::consts::FRAC_PI_2;
 use std::time::Instant;
 
 const REPEATS: usize = 9;
+const REFERENCE: Integrator = Integrator::FixedRk4 {
+    steps_per_sample: 32,
+};
 
-fn pedestal_change(a: &SimulationReport, b: &SimulationReport) -> f64 {
-    let mut worst: f64 = 0.0;
-    for channel in [Channel::PedestalX, Channel::PedestalY] {
-        for quantity in Quantity::ALL {
-            let (x, y) = (
-                a.channels.get(channel, quantity),
-                b.channels.get(channel, quantity),
-            );
-            for (u, v) in [(x.peak, y.peak), (x.rms, y.rms)] {
-                if v.abs() > 0.0 {
-                    worst = worst.max((u - v).abs() / v.abs());
-                }
-            }
-        }
+struct Row {
+    median_ms: f64,
+    fastest_ms: f64,
+    report: SimulationReport,
+    tol10: f64,
+    versus_reference: f64,
+}
+
+fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
+    let mut walls = Vec::with_capacity(repeats);
+    let mut report = None;
+    for _ in 0..repeats {
+        let start = Instant::now();
+        let r = simulate(case, workspace, &mut NoSink).expect("benchmark case runs");
+        walls.push(start.elapsed().as_secs_f64() * 1e3);
+        report = Some(r);
     }
-    worst
+    let report = report.expect("at least one run");
+    walls.sort_by(f64::total_cmp);
+    let mut tight = case.clone();
+    tight.solver = case.solver.tightened(10.0);
+    let tight_report = simulate(&tight, workspace, &mut NoSink).expect("tight run");
+    let reference = simulate_using(case, REFERENCE, workspace, &mut NoSink).expect("reference run");
+    Row {
+        median_ms: walls[repeats / 2],
+        fastest_ms: walls[0],
+        tol10: pedestal_deviation(&report, &tight_report, PedestalStatistics::PeakAndRms).0,
+        versus_reference: pedestal_deviation(&report, &reference, PedestalStatistics::All).0,
+        report,
+    }
+}
+
+fn header() {
+    println!(
+        "{:<22} {:<16} {:>9} {:>8} {:>8} {:>8} {:>7} {:>8} {:>8} {:>8}",
+        "case",
+        "model",
+        "median_ms",
+        "min_ms",
+        "x_rigid",
+        "rhs",
+        "steps",
+        "rejected",
+        "tol10",
+        "vs_ref"
+    );
+}
+
+fn print_row(name: &str, model: ModelKind, row: &Row, x_rigid: f64) {
+    println!(
+        "{:<22} {:<16} {:>9.2} {:>8.2} {:>8.2} {:>8} {:>7} {:>8} {:>7.3}% {:>7.3}%",
+        name,
+        model.name(),
+        row.median_ms,
+        row.fastest_ms,
+        x_rigid,
+        row.report.solver.rhs_evals,
+        row.report.solver.steps,
+        row.report.solver.rejected_steps,
+        100.0 * row.tol10,
+        100.0 * row.versus_reference,
+    );
 }
 
 fn main() {
-    println!(
-        "{:<18} {:<16} {:>9} {:>14} {:>8} {:>14} {:>9} {:>9} {:>12}",
-        "case",
-        "model",
-        "wall_ms",
-        "wall_s/sim_s",
-        "x_rigid",
-        "rhs/sim_s",
-        "steps",
-        "rejected",
-        "tol10_change"
-    );
     let mut workspace = Workspace::new();
-    let mut rigid_cost = f64::NAN;
-    let cases = [
+    println!("The MODEL.md cases (0.55 s simulated, 50 kHz samples):");
+    header();
+    for (name, base) in [
         ("cwru-6205-outer", Case::cwru_6205_outer()),
         ("paper-6307-ball", Case::paper_6307_ball()),
-    ];
-    for ((name, base), model) in cases
-        .iter()
-        .flat_map(|c| [ModelKind::RigidRing6Dof, ModelKind::BallResolved].map(|model| (c, model)))
-    {
-        let case = Case {
-            model,
-            ..base.clone()
-        };
-        let simulated = case.recording.settle_time + case.recording.record_time;
-        let mut walls = Vec::with_capacity(REPEATS);
-        let mut report = None;
-        for _ in 0..REPEATS {
-            let start = Instant::now();
-            let r = simulate(&case, &mut workspace, &mut NoSink).expect("benchmark case runs");
-            walls.push(start.elapsed().as_secs_f64());
-            report = Some(r);
+    ] {
+        let mut rigid_ms = f64::NAN;
+        for model in [ModelKind::RigidRing6Dof, ModelKind::BallResolved] {
+            let case = Case {
+                model,
+                ..base.clone()
+            };
+            let repeats = if model == ModelKind::RigidRing6Dof {
+                REPEATS
+            } else {
+                3
+            };
+            let row = measure(&case, &mut workspace, repeats);
+            if model == ModelKind::RigidRing6Dof {
+                rigid_ms = row.median_ms;
+            }
+            print_row(name, model, &row, row.median_ms / rigid_ms);
         }
-        let report = report.expect("at least one run");
-        walls.sort_by(f64::total_cmp);
-        let wall = walls[REPEATS / 2];
-        let mut tight = case.clone();
-        tight.solver = case.solver.tightened(10.0);
-        let tight_report = simulate(&tight, &mut workspace, &mut NoSink).expect("tight run");
-        let cost = wall / simulated;
-        // The rigid-ring row of each case comes first.
-        if model == ModelKind::RigidRing6Dof {
-            rigid_cost = cost;
+    }
+
+    println!(
+        "\nEvery defect kind and profile on the cwru-6205-outer rig (w = 0.5 mm, H = 0.1 mm):"
+    );
+    header();
+    for (kind, location) in [
+        ("outer", DefectLocation::Outer { angle: -FRAC_PI_2 }),
+        ("inner", DefectLocation::Inner { angle: 0.0 }),
+        (
+            "ball",
+            DefectLocation::Ball {
+                ball: 0,
+                spin_phase: FRAC_PI_2,
+            },
+        ),
+    ] {
+        for profile in [
+            DefectProfile::Rectangular,
+            DefectProfile::HalfSine,
+            DefectProfile::Pivot,
+        ] {
+            let mut case = Case::cwru_6205_outer();
+            case.defects = vec![Defect {
+                location,
+                width: 0.5e-3,
+                depth: 0.1e-3,
+                profile,
+            }];
+            let row = measure(&case, &mut workspace, REPEATS);
+            print_row(
+                &format!("{kind} {}", profile.name()),
+                ModelKind::RigidRing6Dof,
+                &row,
+                1.0,
+            );
         }
-        println!(
-            "{:<18} {:<16} {:>9.2} {:>14.4} {:>8.2} {:>14.3e} {:>9} {:>9} {:>11.4}%",
-            name,
-            model.name(),
-            wall * 1e3,
-            cost,
-            cost / rigid_cost,
-            report.solver.rhs_evals as f64 / simulated,
-            report.solver.steps,
-            report.solver.rejected_steps,
-            100.0 * pedestal_change(&report, &tight_report),
-        );
     }
     println!(
-        "\nwall_ms: median of {REPEATS} runs, one thread; tol10_change: largest change of a pedestal peak or rms when every tolerance is divided by 10 (MODEL.md's rule: at most 0.5 %)."
+        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
     );
 }

@@ -7,7 +7,7 @@
 
 use crate::geometry::BearingGeometry;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::{FRAC_1_PI, FRAC_PI_2, PI};
 
 /// Where a defect sits.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -94,10 +94,26 @@ fn round_to_integer(x: f64) -> f64 {
     (x + 0.5f64.copysign(x)) as i64 as f64
 }
 
+/// `profile_clearance` for a ball that may be outside the defect: the
+/// common case, answered by one comparison.
+#[inline]
+fn clearance_if_inside(
+    profile: DefectProfile,
+    width: f64,
+    depth: f64,
+    rho_rel: f64,
+    u: f64,
+) -> Option<f64> {
+    (u.abs() <= 0.5 * width).then(|| profile_clearance(profile, width, depth, rho_rel, u))
+}
+
 /// `wrap` of MODEL.md: an angle mapped to `(-pi, pi]`.
 #[inline]
 pub fn wrap_angle(angle: f64) -> f64 {
-    let wrapped = angle - 2.0 * PI * round_to_integer(angle / (2.0 * PI));
+    // A multiplication by 1/(2 pi) rather than a division: the quotient
+    // only picks the whole turns to remove, and a last-bit difference there
+    // moves the result between -pi and pi, which the test below settles.
+    let wrapped = angle - 2.0 * PI * round_to_integer(angle * (0.5 * FRAC_1_PI));
     // `round` leaves [-pi, pi]; move -pi to +pi so the interval is half-open.
     if wrapped <= -PI {
         wrapped + 2.0 * PI
@@ -216,6 +232,61 @@ impl ResolvedDefect {
         let steps = round_to_integer((centre - theta_first) / spacing);
         let ball = (steps as i64).rem_euclid(ball_count as i64) as usize;
         (ball, theta_first + spacing * ball as f64)
+    }
+
+    /// The ball in this defect at time `t` and its clearance, or `None` when
+    /// no ball is in it: [`candidate_ball`](Self::candidate_ball) and
+    /// [`clearance`](Self::clearance) in one, for the right-hand side.
+    ///
+    /// Most evaluations find the defect empty, so this is arranged to say so
+    /// early and cheaply: the nearest ball's offset from a raceway defect's
+    /// centre, `spacing (n - x)` with `x` the centre in ball spacings from
+    /// ball 0 and `n = round(x)`, is already wrapped, so the emptiness test
+    /// needs one rounding and no division; the ball index (a remainder) is
+    /// only formed for a ball that is inside.
+    #[inline]
+    pub fn touching_ball(
+        &self,
+        theta_first: f64,
+        spacing: f64,
+        ball_count: usize,
+        t: f64,
+        shaft_speed: f64,
+    ) -> Option<(usize, f64)> {
+        let Defect {
+            width,
+            depth,
+            profile,
+            location,
+        } = self.defect;
+        let (centre, radius, rho) = match location {
+            DefectLocation::Outer { angle } => (angle, self.outer_radius, self.outer_rho),
+            DefectLocation::Inner { angle } => {
+                (angle + shaft_speed * t, self.inner_radius, self.inner_rho)
+            }
+            DefectLocation::Ball { ball, spin_phase } => {
+                let phase_outer = wrap_angle(spin_phase + self.spin_rate * t);
+                // wrap(phi - pi) from wrap(phi), without a second rounding.
+                let phase_inner = if phase_outer > 0.0 {
+                    phase_outer - PI
+                } else {
+                    phase_outer + PI
+                };
+                let (u_outer, u_inner) = (
+                    self.ball_radius * phase_outer,
+                    self.ball_radius * phase_inner,
+                );
+                return clearance_if_inside(profile, width, depth, self.outer_rho, u_outer)
+                    .or_else(|| clearance_if_inside(profile, width, depth, self.inner_rho, u_inner))
+                    .map(|lambda| (ball, lambda));
+            }
+        };
+        let spacings = (centre - theta_first) * spacing.recip();
+        let nearest = round_to_integer(spacings);
+        let u = radius * spacing * (nearest - spacings);
+        let lambda = clearance_if_inside(profile, width, depth, rho, u)?;
+        let ball = (nearest as i64).rem_euclid(ball_count as i64) as usize;
+        Some((ball, lambda))
     }
 
     /// Clearance `lambda` added to ball `ball` at orbital angle `theta` (rad)
@@ -343,6 +414,76 @@ mod tests {
             );
             assert!(got > -PI && got <= PI);
         }
+    }
+
+    #[test]
+    fn touching_ball_agrees_with_the_reference_path() {
+        let geometry = crate::catalogue::lookup("6205")
+            .expect("catalogued")
+            .geometry();
+        let (shaft_speed, spin_rate) = (188.0, 443.0);
+        let cage_speed = 75.3;
+        let spacing = 2.0 * PI / geometry.ball_count as f64;
+        let mut touched = 0;
+        for location in [
+            DefectLocation::Outer { angle: -FRAC_PI_2 },
+            DefectLocation::Inner { angle: 0.3 },
+            DefectLocation::Ball {
+                ball: 4,
+                spin_phase: FRAC_PI_2,
+            },
+        ] {
+            for profile in [
+                DefectProfile::Rectangular,
+                DefectProfile::HalfSine,
+                DefectProfile::Pivot,
+            ] {
+                let defect = ResolvedDefect::new(
+                    Defect {
+                        location,
+                        width: 1e-3,
+                        depth: 1e-4,
+                        profile,
+                    },
+                    &geometry,
+                    spin_rate,
+                );
+                for k in 0..200_000 {
+                    let t = k as f64 * 2.5e-6;
+                    let theta_first = 0.1 + cage_speed * t;
+                    let (ball, theta) = defect.candidate_ball(
+                        theta_first,
+                        spacing,
+                        geometry.ball_count,
+                        t,
+                        shaft_speed,
+                    );
+                    let reference = defect.clearance(ball, theta, t, shaft_speed);
+                    let fast = defect.touching_ball(
+                        theta_first,
+                        spacing,
+                        geometry.ball_count,
+                        t,
+                        shaft_speed,
+                    );
+                    match fast {
+                        Some((fast_ball, lambda)) => {
+                            touched += 1;
+                            assert_eq!(fast_ball, ball, "{location:?} {profile:?} t={t}");
+                            assert!(
+                                (lambda - reference).abs() <= 1e-12 * defect.effective_depth(),
+                                "{location:?} {profile:?} t={t}: {lambda} vs {reference}"
+                            );
+                        }
+                        None => assert!(
+                            reference <= 1e-12 * defect.effective_depth(),
+                            "{location:?} {profile:?} t={t}: missed {reference}"
+                        ),
+                    }
+                }
+            }
+        }
+        assert!(touched > 1000, "the scan must cross the defects: {touched}");
     }
 
     #[test]

@@ -21,6 +21,7 @@ pub mod case;
 pub mod catalogue;
 pub mod contact;
 pub mod defect;
+pub mod fastmath;
 pub mod geometry;
 pub mod kinematics;
 pub mod model;
@@ -38,7 +39,8 @@ pub use geometry::BearingGeometry;
 pub use kinematics::FaultFrequencies;
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{
-    Channel, ChannelTable, NoSink, Quantity, Sample, SampleSink, SimulationError, SimulationReport,
-    SolverStats, Workspace, simulate,
+    Channel, ChannelTable, Integrator, NoSink, PedestalStatistics, Quantity, Sample, SampleSink,
+    SimulationError, SimulationReport, SolverStats, Workspace, pedestal_deviation, simulate,
+    simulate_using,
 };
 pub use statics::StaticSolution;

@@ -7,9 +7,14 @@
 //! and a resonator on the pedestal carry the dynamics.
 //!
 //! Everything a right-hand-side evaluation needs is resolved once in
-//! [`RigidRingModel::new`]; the evaluation itself allocates nothing and calls
-//! `sin_cos` once per evaluation, advancing the ball angles by a fixed
-//! rotation.
+//! [`RigidRingModel::new`]; the evaluation itself allocates nothing and
+//! takes one sine and cosine, of the cage angle. [`RigidRingModel::contact_forces`]
+//! is the hot path and is written for the vectoriser: the relative
+//! displacement is turned into ball 0's frame once, every ball then needs
+//! only its fixed offset angle's cosine and sine (a table), and a ball out of
+//! contact contributes `max(delta, 0) = 0` instead of taking a branch. The
+//! plain per-ball walk of section 3 ([`RigidRingModel::ball_loads`], the
+//! static Jacobian) is kept beside it and the tests hold the two together.
 
 use crate::case::{Case, Support};
 use crate::contact::ContactStiffness;
@@ -32,6 +37,10 @@ pub const STATE_LEN: usize = 2 * DOF;
 /// the stack).
 pub const MAX_DEFECTS: usize = 8;
 
+/// Balls evaluated together by the contact kernel; ball tables are padded
+/// to a multiple of it with weightless balls.
+const LANES: usize = 2;
+
 /// Contact force components on the inner ring (N); the outer ring gets
 /// `-fx, -fy` and the axial reaction goes to ground.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -46,8 +55,6 @@ pub struct ContactForces {
 pub struct RigidRingModel {
     ball_count: usize,
     ball_spacing: f64,
-    spacing_cos: f64,
-    spacing_sin: f64,
     cage_angle: f64,
     cage_speed: f64,
     shaft_speed: f64,
@@ -57,8 +64,15 @@ pub struct RigidRingModel {
     radial_offset: f64,
     /// `K_n` (N/m^1.5).
     stiffness: f64,
+    /// `cos(2 pi j / Z)`, `sin(2 pi j / Z)`, and 1 for a real ball or 0 for
+    /// padding, per ball `j`, padded to a multiple of [`LANES`].
+    offset_cos: Vec<f64>,
+    offset_sin: Vec<f64>,
+    lane_weight: Vec<f64>,
     defects: Vec<ResolvedDefect>,
     support: Support,
+    /// `1 / m_s`, `1 / m_p`, `1 / m_r`: the equations of motion multiply.
+    inverse_masses: [f64; 3],
     radial_load: f64,
     axial_load: f64,
 }
@@ -88,23 +102,38 @@ impl RigidRingModel {
         let spin_rate = 2.0 * std::f64::consts::PI * frequencies.bsf;
         let ball_spacing = 2.0 * std::f64::consts::PI / geometry.ball_count as f64;
         let a0 = geometry.curvature_centre_distance();
+        let padded = geometry.ball_count.div_ceil(LANES) * LANES;
+        let real = |j: usize| j < geometry.ball_count;
+        let offset = |j: usize| ball_spacing * j as f64;
         Self {
             ball_count: geometry.ball_count,
             ball_spacing,
-            spacing_cos: ball_spacing.cos(),
-            spacing_sin: ball_spacing.sin(),
             cage_angle: case.cage_angle,
             cage_speed: cage_speed(geometry, shaft_speed),
             shaft_speed,
             a0,
             radial_offset: a0 - geometry.diametral_clearance / 2.0,
             stiffness: ContactStiffness::new(geometry).combined,
+            offset_cos: (0..padded)
+                .map(|j| if real(j) { offset(j).cos() } else { 0.0 })
+                .collect(),
+            offset_sin: (0..padded)
+                .map(|j| if real(j) { offset(j).sin() } else { 0.0 })
+                .collect(),
+            lane_weight: (0..padded)
+                .map(|j| if real(j) { 1.0 } else { 0.0 })
+                .collect(),
             defects: case
                 .defects
                 .iter()
                 .map(|d| ResolvedDefect::new(*d, geometry, spin_rate))
                 .collect(),
             support: case.support,
+            inverse_masses: [
+                1.0 / case.support.shaft_mass,
+                1.0 / case.support.pedestal_mass,
+                1.0 / case.support.resonator_mass,
+            ],
             radial_load: case.operating.radial_load,
             axial_load: case.operating.axial_load,
         }
@@ -158,9 +187,31 @@ impl RigidRingModel {
         self.cage_angle + self.ball_spacing * ball as f64 + self.cage_speed * t
     }
 
+    /// The balls that sit in a defect at time `t` with ball 0 at
+    /// `theta_first`, and their clearances; at most one ball per defect.
+    #[inline(always)]
+    fn touched_balls(&self, theta_first: f64, t: f64) -> ([(usize, f64); MAX_DEFECTS], usize) {
+        let mut touched = [(usize::MAX, 0.0); MAX_DEFECTS];
+        let mut count = 0;
+        for defect in &self.defects {
+            if let Some(contact) = defect.touching_ball(
+                theta_first,
+                self.ball_spacing,
+                self.ball_count,
+                t,
+                self.shaft_speed,
+            ) {
+                touched[count] = contact;
+                count += 1;
+            }
+        }
+        (touched, count)
+    }
+
     /// Visits every ball's contact geometry at time `t` for the relative
     /// displacement `(dx, dy, dz)`; with `with_defects` false the defect
     /// clearances are left out (the healthy bearing of the static start).
+    /// The plain reading of section 3, one ball after the other.
     #[inline]
     fn for_each_ball(
         &self,
@@ -171,34 +222,22 @@ impl RigidRingModel {
     ) {
         let [dx, dy, dz] = relative;
         let theta_first = self.ball_angle(0, t);
-        let (mut sin_theta, mut cos_theta) = theta_first.sin_cos();
-        // Each defect touches at most one ball at a time: find it and its
-        // clearance once, then add it in the loop.
-        let mut touched = [(usize::MAX, 0.0); MAX_DEFECTS];
-        if with_defects {
-            for (slot, defect) in touched.iter_mut().zip(&self.defects) {
-                let (ball, theta) = defect.candidate_ball(
-                    theta_first,
-                    self.ball_spacing,
-                    self.ball_count,
-                    t,
-                    self.shaft_speed,
-                );
-                *slot = (ball, defect.clearance(ball, theta, t, self.shaft_speed));
-            }
-        }
-        let touched = &touched[..if with_defects { self.defects.len() } else { 0 }];
+        let (touched, touched_count) = if with_defects {
+            self.touched_balls(theta_first, t)
+        } else {
+            ([(usize::MAX, 0.0); MAX_DEFECTS], 0)
+        };
+        let touched = &touched[..touched_count];
         for ball in 0..self.ball_count {
+            let theta = self.ball_angle(ball, t);
+            let (sin_theta, cos_theta) = theta.sin_cos();
             let radial = self.radial_offset + dx * cos_theta + dy * sin_theta;
-            // Plain sqrt, not hypot: A_r and dz are millimetres, far from
-            // overflow, and hypot costs several times as much.
             let distance = (radial * radial + dz * dz).sqrt();
-            let mut clearance = 0.0;
-            for &(touched_ball, lambda) in touched {
-                if touched_ball == ball {
-                    clearance += lambda;
-                }
-            }
+            let clearance: f64 = touched
+                .iter()
+                .filter(|(touched_ball, _)| *touched_ball == ball)
+                .map(|(_, lambda)| lambda)
+                .sum();
             visit(
                 ball,
                 BallContact {
@@ -209,30 +248,85 @@ impl RigidRingModel {
                     deflection: distance - self.a0 - clearance,
                 },
             );
-            // Advance to the next ball by a fixed rotation instead of a new
-            // sin_cos: Z rotations lose far less than the tolerances need.
-            let next_cos = cos_theta * self.spacing_cos - sin_theta * self.spacing_sin;
-            sin_theta = sin_theta * self.spacing_cos + cos_theta * self.spacing_sin;
-            cos_theta = next_cos;
         }
     }
 
     /// Contact forces on the inner ring, MODEL.md section 3.
+    ///
+    /// With ball 0 at angle `theta_0` and ball `j` at `theta_0 + phi_j`, the
+    /// radial distance is `A_r = A0 - P_d/2 + p cos(phi_j) + q sin(phi_j)`
+    /// with `p = dx cos(theta_0) + dy sin(theta_0)` and
+    /// `q = dy cos(theta_0) - dx sin(theta_0)`, and the force sums turn back
+    /// by `theta_0` at the end: one sine and cosine per evaluation, and a
+    /// loop over balls with nothing but arithmetic in it.
     #[inline]
     pub fn contact_forces(&self, t: f64, relative: [f64; 3], with_defects: bool) -> ContactForces {
-        let mut forces = ContactForces::default();
-        self.for_each_ball(t, relative, with_defects, |_, c| {
-            if c.deflection > 0.0 {
-                let load = self.stiffness * c.deflection * c.deflection.sqrt();
-                // Q cos(alpha) = Q A_r / A, Q sin(alpha) = Q A_a / A.
-                let per_distance = load / c.distance;
-                let radial_load = per_distance * c.radial;
-                forces.fx -= radial_load * c.cos_theta;
-                forces.fy -= radial_load * c.sin_theta;
-                forces.fz -= per_distance * relative[2];
+        let [dx, dy, dz] = relative;
+        let theta_first = self.ball_angle(0, t);
+        let (touched, touched_count) = if with_defects {
+            self.touched_balls(theta_first, t)
+        } else {
+            ([(usize::MAX, 0.0); MAX_DEFECTS], 0)
+        };
+        let touched = &touched[..touched_count];
+        let (sin_first, cos_first) = crate::fastmath::sin_cos(theta_first);
+        let p = dx * cos_first + dy * sin_first;
+        let q = dy * cos_first - dx * sin_first;
+        // Per lane: sum of Q cos(alpha) cos(phi_j), Q cos(alpha) sin(phi_j),
+        // Q sin(alpha) / dz.
+        let mut along = [0.0; LANES];
+        let mut across = [0.0; LANES];
+        let mut axial = [0.0; LANES];
+        let chunks = self
+            .offset_cos
+            .chunks_exact(LANES)
+            .zip(self.offset_sin.chunks_exact(LANES))
+            .zip(self.lane_weight.chunks_exact(LANES));
+        for (chunk, ((offset_cos, offset_sin), weight)) in chunks.enumerate() {
+            let mut clearance = [0.0; LANES];
+            for &(ball, lambda) in touched {
+                for (lane, c) in clearance.iter_mut().enumerate() {
+                    if chunk * LANES + lane == ball {
+                        *c += lambda;
+                    }
+                }
             }
-        });
-        forces
+            if dz == 0.0 {
+                // Grooves aligned (no axial load): A = A_r, alpha = 0, and
+                // the kernel needs one square root per ball, no division.
+                for lane in 0..LANES {
+                    let radial = self.radial_offset + p * offset_cos[lane] + q * offset_sin[lane];
+                    let deflection = (radial.abs() - self.a0 - clearance[lane]).max(0.0);
+                    let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
+                    let radial_load = load.copysign(radial);
+                    along[lane] += radial_load * offset_cos[lane];
+                    across[lane] += radial_load * offset_sin[lane];
+                }
+                continue;
+            }
+            for lane in 0..LANES {
+                let radial = self.radial_offset + p * offset_cos[lane] + q * offset_sin[lane];
+                // Plain sqrt, not hypot: A_r and dz are millimetres, far
+                // from overflow, and hypot costs several times as much.
+                let distance = (radial * radial + dz * dz).sqrt();
+                let deflection = (distance - self.a0 - clearance[lane]).max(0.0);
+                let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
+                // Q cos(alpha) = Q A_r / A, Q sin(alpha) = Q A_a / A.
+                let per_distance = load / distance;
+                let radial_load = per_distance * radial;
+                along[lane] += radial_load * offset_cos[lane];
+                across[lane] += radial_load * offset_sin[lane];
+                axial[lane] += per_distance;
+            }
+        }
+        let along: f64 = along.iter().sum();
+        let across: f64 = across.iter().sum();
+        let axial: f64 = axial.iter().sum();
+        ContactForces {
+            fx: -(along * cos_first - across * sin_first),
+            fy: -(along * sin_first + across * cos_first),
+            fz: -axial * dz,
+        }
     }
 
     /// Each ball's load `Q_j` (N) into `loads` (length `Z`).
@@ -296,27 +390,89 @@ impl RigidRingModel {
         ];
         let f = self.contact_forces(t, relative, true);
         let s = &self.support;
+        let [shaft, pedestal, resonator] = self.inverse_masses;
         let resonator_spring = s.resonator_damping * (v[PEDESTAL_Y] - v[RESONATOR_Y])
             + s.resonator_stiffness * (q[PEDESTAL_Y] - q[RESONATOR_Y]);
         [
-            (f.fx - s.shaft_damping * v[SHAFT_X] - s.shaft_stiffness * q[SHAFT_X]) / s.shaft_mass,
+            (f.fx - s.shaft_damping * v[SHAFT_X] - s.shaft_stiffness * q[SHAFT_X]) * shaft,
             (f.fy
                 - self.radial_load
                 - s.shaft_damping * v[SHAFT_Y]
                 - s.shaft_stiffness * q[SHAFT_Y])
-                / s.shaft_mass,
+                * shaft,
             (f.fz + self.axial_load
                 - s.shaft_damping * v[SHAFT_Z]
                 - s.shaft_stiffness * q[SHAFT_Z])
-                / s.shaft_mass,
+                * shaft,
             (-f.fx - s.pedestal_damping * v[PEDESTAL_X] - s.pedestal_stiffness * q[PEDESTAL_X])
-                / s.pedestal_mass,
+                * pedestal,
             (-f.fy
                 - s.pedestal_damping * v[PEDESTAL_Y]
                 - s.pedestal_stiffness * q[PEDESTAL_Y]
                 - resonator_spring)
-                / s.pedestal_mass,
-            resonator_spring / s.resonator_mass,
+                * pedestal,
+            resonator_spring * resonator,
         ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The forces of section 3 summed ball by ball, for checking the kernel.
+    fn reference_forces(
+        model: &RigidRingModel,
+        t: f64,
+        relative: [f64; 3],
+        with_defects: bool,
+    ) -> ContactForces {
+        let mut forces = ContactForces::default();
+        model.for_each_ball(t, relative, with_defects, |_, c| {
+            if c.deflection > 0.0 {
+                let load = model.stiffness * c.deflection.powf(1.5);
+                let cos_alpha = c.radial / c.distance;
+                let sin_alpha = relative[2] / c.distance;
+                forces.fx -= load * cos_alpha * c.cos_theta;
+                forces.fy -= load * cos_alpha * c.sin_theta;
+                forces.fz -= load * sin_alpha;
+            }
+        });
+        forces
+    }
+
+    #[test]
+    fn contact_kernel_matches_the_ball_by_ball_sum() {
+        for case in [Case::cwru_6205_outer(), Case::paper_6307_ball()] {
+            let model = RigidRingModel::new(&case);
+            let statics = crate::statics::solve_static(&model).expect("static start");
+            let [xs, ys, zs, xp, yp, _] = statics.positions;
+            let mut in_defect = 0;
+            for k in 0..20_000 {
+                let t = k as f64 * 2.7e-5;
+                // Wander around the equilibrium by up to a micron.
+                let wobble = 1e-6 * (0.37 * k as f64).sin();
+                let relative = [xs - xp + wobble, ys - yp - 0.5 * wobble, zs + 0.3 * wobble];
+                let (_, touched) = model.touched_balls(model.ball_angle(0, t), t);
+                in_defect += touched;
+                let kernel = model.contact_forces(t, relative, true);
+                let reference = reference_forces(&model, t, relative, true);
+                let scale = reference.fx.abs() + reference.fy.abs() + reference.fz.abs();
+                for (got, want) in [
+                    (kernel.fx, reference.fx),
+                    (kernel.fy, reference.fy),
+                    (kernel.fz, reference.fz),
+                ] {
+                    assert!(
+                        (got - want).abs() <= 1e-12 * scale,
+                        "t = {t}: {kernel:?} vs {reference:?}"
+                    );
+                }
+            }
+            assert!(
+                in_defect > 100,
+                "the scan must pass the defect: {in_defect}"
+            );
+        }
     }
 }

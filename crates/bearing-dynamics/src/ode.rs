@@ -16,6 +16,8 @@
 // loops read like the tableau they implement.
 #![allow(clippy::needless_range_loop)]
 
+use crate::fastmath::controller_power;
+
 /// Storage for a state: a fixed-size array or a `Vec`.
 pub trait StateVector: Clone {
     /// A zero vector of the same length.
@@ -390,10 +392,10 @@ impl<V: StateVector> Dopri5<V> {
                 self.rejected_last = true;
                 continue;
             }
-            let growth_error = err.powf(EXPONENT);
+            let growth_error = controller_power(err, EXPONENT);
             if err <= 1.0 {
                 // Accepted: PI control of the next step.
-                let factor = (growth_error / self.previous_error.powf(BETA) / SAFETY)
+                let factor = (growth_error / controller_power(self.previous_error, BETA) / SAFETY)
                     .clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
                 let mut h_next = h / factor;
                 if self.rejected_last {

@@ -15,8 +15,9 @@ use crate::kinematics::FaultFrequencies;
 use crate::model::{DOF, RigidRingModel, STATE_LEN};
 use crate::ode::{
     Dopri5, OdeError, OdeStats, OdeSystem, StateVector, StepLimits, Tolerances, dopri5_stable_step,
+    rk4_step,
 };
-use crate::signal::{ChannelStats, EnvelopeAnalyzer, EnvelopeSummary, RunningStats, summarize};
+use crate::signal::{BlockStats, ChannelStats, EnvelopeAnalyzer, EnvelopeSummary, summarize};
 use crate::statics::{StaticError, StaticSolution, solve_static};
 use serde::{Deserialize, Serialize};
 
@@ -198,6 +199,78 @@ pub enum SimulationError {
     },
 }
 
+/// Floors of MODEL.md section 6: a value under its quantity's floor counts
+/// as zero in comparisons (m, m/s, m/s^2).
+pub fn comparison_floor(quantity: Quantity) -> f64 {
+    match quantity {
+        Quantity::Displacement => 1e-12,
+        Quantity::Velocity => 1e-9,
+        Quantity::Acceleration => 1e-6,
+    }
+}
+
+/// Which pedestal statistics [`pedestal_deviation`] compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PedestalStatistics {
+    /// Peak and rms: MODEL.md's convergence rule.
+    PeakAndRms,
+    /// Peak, rms, peak-to-peak, crest factor and kurtosis.
+    All,
+}
+
+/// The largest relative difference of a pedestal statistic (`x_p`, `y_p`;
+/// displacement, velocity, acceleration) of `a` from `b`, and a description
+/// of it. Series whose rms is under the floor in both runs are left out, and
+/// so is a peak or peak-to-peak under the floor in both: MODEL.md counts
+/// those as zero.
+pub fn pedestal_deviation(
+    a: &SimulationReport,
+    b: &SimulationReport,
+    statistics: PedestalStatistics,
+) -> (f64, String) {
+    let mut worst = (0.0, String::new());
+    for channel in [Channel::PedestalX, Channel::PedestalY] {
+        for quantity in Quantity::ALL {
+            let floor = comparison_floor(quantity);
+            let (sa, sb) = (
+                a.channels.get(channel, quantity),
+                b.channels.get(channel, quantity),
+            );
+            if sa.rms < floor && sb.rms < floor {
+                continue;
+            }
+            let mut compared = vec![
+                ("peak", sa.peak, sb.peak, true),
+                ("rms", sa.rms, sb.rms, true),
+            ];
+            if statistics == PedestalStatistics::All {
+                compared.extend([
+                    ("p2p", sa.p2p, sb.p2p, true),
+                    ("crest", sa.crest, sb.crest, false),
+                    ("kurtosis", sa.kurtosis, sb.kurtosis, false),
+                ]);
+            }
+            for (name, va, vb, dimensional) in compared {
+                if dimensional && va.abs() < floor && vb.abs() < floor {
+                    continue;
+                }
+                let change = (va - vb).abs() / vb.abs();
+                if change > worst.0 || change.is_nan() {
+                    worst = (
+                        change,
+                        format!(
+                            "{} {} {name}: {va:.6e} vs {vb:.6e}",
+                            channel.name(),
+                            quantity.name()
+                        ),
+                    );
+                }
+            }
+        }
+    }
+    worst
+}
+
 /// Buffers reused from one simulation to the next by a worker.
 #[derive(Default)]
 pub struct Workspace {
@@ -361,10 +434,34 @@ pub fn tolerances(case: &Case) -> Tolerances<[f64; STATE_LEN]> {
     }
 }
 
+/// How the equations of motion are integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Integrator {
+    /// Dormand-Prince 5(4) with error control and dense output: the
+    /// production path.
+    #[default]
+    Adaptive,
+    /// Classical Runge-Kutta 4 at a fixed step of `1 / (f_sample
+    /// steps_per_sample)`, landing on every sample time: the slow,
+    /// obviously correct path that the adaptive one is held to in tests and
+    /// benchmarks.
+    FixedRk4 { steps_per_sample: usize },
+}
+
 /// Runs one case: validates it, finds the static equilibrium, integrates,
 /// and returns the statistics; every sample also goes to `sink`.
 pub fn simulate(
     case: &Case,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
+    simulate_using(case, Integrator::Adaptive, workspace, sink)
+}
+
+/// [`simulate`] with a chosen integrator.
+pub fn simulate_using(
+    case: &Case,
+    integrator: Integrator,
     workspace: &mut Workspace,
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
@@ -377,9 +474,87 @@ pub fn simulate(
                 model: &model,
                 equilibrium: statics.positions,
             };
-            integrate(&system, statics, case, workspace, sink)
+            integrate(&system, statics, case, integrator, workspace, sink)
         }
-        ModelKind::BallResolved => crate::ball_resolved::simulate(case, workspace, sink),
+        ModelKind::BallResolved => crate::ball_resolved::simulate_using(
+            case,
+            crate::ball_resolved::BallResolvedOptions::default(),
+            integrator,
+            workspace,
+            sink,
+        ),
+    }
+}
+
+/// Advances a model's state from sample time to sample time.
+trait Stepper<D: Dynamics> {
+    /// Integrates up to `t` and writes the state at `t` into `y`.
+    fn advance_to(&mut self, dynamics: &D, t: f64, y: &mut D::State)
+    -> Result<(), SimulationError>;
+    fn stats(&self) -> OdeStats;
+}
+
+struct AdaptiveStepper<D: Dynamics> {
+    dopri5: Dopri5<D::State>,
+    t_last: f64,
+}
+
+impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
+    fn advance_to(
+        &mut self,
+        dynamics: &D,
+        t: f64,
+        y: &mut D::State,
+    ) -> Result<(), SimulationError> {
+        while self.dopri5.time() < t {
+            self.dopri5.step(dynamics, self.t_last)?;
+            check_divergence(self.dopri5.time(), self.dopri5.state().as_slice())?;
+        }
+        self.dopri5.interpolate(t, y);
+        Ok(())
+    }
+
+    fn stats(&self) -> OdeStats {
+        self.dopri5.stats()
+    }
+}
+
+struct FixedStepper<V> {
+    t: f64,
+    y: V,
+    nominal_step: f64,
+    steps: usize,
+}
+
+impl<D: Dynamics> Stepper<D> for FixedStepper<D::State> {
+    fn advance_to(
+        &mut self,
+        dynamics: &D,
+        t: f64,
+        y: &mut D::State,
+    ) -> Result<(), SimulationError> {
+        // Equal steps that land on `t` exactly.
+        let span = t - self.t;
+        if span > 0.0 {
+            let count = ((span / self.nominal_step).round() as usize).max(1);
+            let h = span / count as f64;
+            for k in 0..count {
+                rk4_step(dynamics, self.t + k as f64 * h, &mut self.y, h);
+                check_divergence(self.t + (k + 1) as f64 * h, self.y.as_slice())?;
+            }
+            self.steps += count;
+            self.t = t;
+        }
+        y.as_mut_slice().copy_from_slice(self.y.as_slice());
+        Ok(())
+    }
+
+    fn stats(&self) -> OdeStats {
+        OdeStats {
+            accepted_steps: self.steps,
+            rejected_steps: 0,
+            rhs_evals: 4 * self.steps,
+        }
     }
 }
 
@@ -389,29 +564,56 @@ pub fn integrate<D: Dynamics>(
     dynamics: &D,
     statics: StaticSolution,
     case: &Case,
+    integrator: Integrator,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
+    match integrator {
+        Integrator::Adaptive => {
+            let recording = case.recording;
+            let t_last = recording.sample_time(recording.sample_count() - 1);
+            let automatic = dynamics.max_step().min(1e-3);
+            let max_step = case.solver.max_step.map_or(automatic, |h| h.min(automatic));
+            let dopri5 = Dopri5::new(
+                dynamics,
+                0.0,
+                dynamics.initial_state(),
+                Tolerances {
+                    relative: case.solver.relative_tolerance,
+                    absolute: dynamics.absolute_tolerances(&case.solver),
+                },
+                StepLimits {
+                    max_step,
+                    max_steps: case.solver.max_steps,
+                },
+            );
+            let mut stepper = AdaptiveStepper { dopri5, t_last };
+            record(dynamics, &mut stepper, statics, case, workspace, sink)
+        }
+        Integrator::FixedRk4 { steps_per_sample } => {
+            let mut stepper = FixedStepper {
+                t: 0.0,
+                y: dynamics.initial_state(),
+                nominal_step: 1.0 / (case.recording.sample_rate * steps_per_sample.max(1) as f64),
+                steps: 0,
+            };
+            record(dynamics, &mut stepper, statics, case, workspace, sink)
+        }
+    }
+}
+
+/// The sampling loop shared by every integrator.
+fn record<D: Dynamics>(
+    dynamics: &D,
+    stepper: &mut impl Stepper<D>,
+    statics: StaticSolution,
+    case: &Case,
     workspace: &mut Workspace,
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
     let recording = case.recording;
     let sample_count = recording.sample_count();
-    let t_last = recording.sample_time(sample_count - 1);
-    let automatic = dynamics.max_step().min(1e-3);
-    let max_step = case.solver.max_step.map_or(automatic, |h| h.min(automatic));
-    let mut stepper = Dopri5::new(
-        dynamics,
-        0.0,
-        dynamics.initial_state(),
-        Tolerances {
-            relative: case.solver.relative_tolerance,
-            absolute: dynamics.absolute_tolerances(&case.solver),
-        },
-        StepLimits {
-            max_step,
-            max_steps: case.solver.max_steps,
-        },
-    );
-
-    let mut stats: [RunningStats; SERIES_COUNT] = std::array::from_fn(|_| RunningStats::new());
+    let mut stats = BlockStats::<SERIES_COUNT>::new();
     workspace.envelope_signal.clear();
     workspace.envelope_signal.reserve(sample_count);
     let envelope_series = series_index(Channel::ResonatorY, Quantity::Acceleration);
@@ -421,15 +623,9 @@ pub fn integrate<D: Dynamics>(
     };
     for k in 0..sample_count {
         let t = recording.sample_time(k);
-        while stepper.time() < t {
-            stepper.step(dynamics, t_last)?;
-            check_divergence(stepper.time(), stepper.state().as_slice())?;
-        }
-        stepper.interpolate(t, &mut y);
+        stepper.advance_to(dynamics, t, &mut y)?;
         dynamics.sample(t, &y, &mut sample);
-        for (s, value) in stats.iter_mut().zip(sample.values) {
-            s.push(value);
-        }
+        stats.push(&sample.values);
         workspace
             .envelope_signal
             .push(sample.values[envelope_series]);
@@ -457,7 +653,7 @@ pub fn integrate<D: Dynamics>(
         stiffness: ContactStiffness::new(&case.geometry),
         statics,
         channels: ChannelTable {
-            stats: std::array::from_fn(|i| stats[i].summary()),
+            stats: stats.summaries(),
         },
         envelope,
         envelope_band,

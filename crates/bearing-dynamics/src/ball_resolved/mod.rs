@@ -39,7 +39,9 @@ pub use statics::BallResolvedStatics;
 pub use system::BallResolvedSystem;
 
 use crate::case::Case;
-use crate::simulate::{SampleSink, SimulationError, SimulationReport, Workspace, integrate};
+use crate::simulate::{
+    Integrator, SampleSink, SimulationError, SimulationReport, Workspace, integrate,
+};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the ball-resolved model that the case format does not
@@ -106,9 +108,20 @@ pub fn simulate_with(
     workspace: &mut Workspace,
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
+    simulate_using(case, options, Integrator::Adaptive, workspace, sink)
+}
+
+/// [`simulate_with`] with a chosen integrator.
+pub fn simulate_using(
+    case: &Case,
+    options: BallResolvedOptions,
+    integrator: Integrator,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
     case.validate()?;
     let model = BallResolvedModel::new(case, options);
     let statics = model.solve_static()?;
     let system = BallResolvedSystem::new(&model, &statics);
-    integrate(&system, statics.solution, case, workspace, sink)
+    integrate(&system, statics.solution, case, integrator, workspace, sink)
 }

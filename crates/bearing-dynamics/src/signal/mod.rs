@@ -17,7 +17,7 @@ pub mod envelope;
 pub mod stats;
 
 pub use envelope::{EnvelopeAnalyzer, EnvelopeSummary, SEARCH_BAND_HZ, amplitude_at, summarize};
-pub use stats::{ChannelStats, RunningStats};
+pub use stats::{BlockStats, ChannelStats, RunningStats};
 
 /// Deterministic test noise shared by the submodules' tests.
 #[cfg(test)]

@@ -151,6 +151,110 @@ impl RunningStats {
     }
 }
 
+/// Rows of samples per block of [`BlockStats`]: large enough that the
+/// per-block merge is negligible, small enough that a block of every series
+/// stays in the first-level cache.
+const BLOCK_ROWS: usize = 256;
+
+/// Statistics of `K` series pushed together, one row of `K` values per
+/// sample time, in blocks.
+///
+/// Per-sample Welford updates cost a division and a dependent chain of
+/// moment updates per value; a simulation pushes 18 series at 50 kHz, and
+/// that was a fifth of its time. Here each block of rows is summarised by
+/// an exact two-pass computation (its mean, then the central sums), which
+/// the compiler vectorises across the `K` series, and folded into the
+/// running totals with [`RunningStats::merge`]. The two-pass block is at
+/// least as accurate as Welford under a large static offset.
+#[derive(Debug, Clone)]
+pub struct BlockStats<const K: usize> {
+    rows: Vec<[f64; K]>,
+    totals: [RunningStats; K],
+}
+
+impl<const K: usize> Default for BlockStats<K> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const K: usize> BlockStats<K> {
+    pub fn new() -> Self {
+        Self {
+            rows: Vec::with_capacity(BLOCK_ROWS),
+            totals: std::array::from_fn(|_| RunningStats::new()),
+        }
+    }
+
+    /// Adds one sample of every series.
+    #[inline]
+    pub fn push(&mut self, row: &[f64; K]) {
+        self.rows.push(*row);
+        if self.rows.len() == BLOCK_ROWS {
+            self.flush();
+        }
+    }
+
+    /// The statistics of every series pushed so far.
+    pub fn summaries(&mut self) -> [ChannelStats; K] {
+        self.flush();
+        std::array::from_fn(|k| self.totals[k].summary())
+    }
+
+    /// The running totals of every series pushed so far.
+    pub fn totals(&mut self) -> &[RunningStats; K] {
+        self.flush();
+        &self.totals
+    }
+
+    /// Forgets all samples, keeping the buffers for reuse.
+    pub fn reset(&mut self) {
+        self.rows.clear();
+        self.totals.iter_mut().for_each(RunningStats::reset);
+    }
+
+    fn flush(&mut self) {
+        if self.rows.is_empty() {
+            return;
+        }
+        let n = self.rows.len() as f64;
+        let mut mean = [0.0; K];
+        let mut min = self.rows[0];
+        let mut max = self.rows[0];
+        for row in &self.rows {
+            for k in 0..K {
+                mean[k] += row[k];
+                min[k] = min[k].min(row[k]);
+                max[k] = max[k].max(row[k]);
+            }
+        }
+        mean.iter_mut().for_each(|m| *m /= n);
+        let (mut m2, mut m3, mut m4) = ([0.0; K], [0.0; K], [0.0; K]);
+        for row in &self.rows {
+            for k in 0..K {
+                let d = row[k] - mean[k];
+                let d2 = d * d;
+                m2[k] += d2;
+                m3[k] += d2 * d;
+                m4[k] += d2 * d2;
+            }
+        }
+        for k in 0..K {
+            let block = RunningStats {
+                count: self.rows.len() as u64,
+                mean: mean[k],
+                m2: m2[k],
+                m3: m3[k],
+                m4: m4[k],
+                min: min[k],
+                max: max[k],
+            };
+            self.totals[k].merge(&block);
+        }
+        self.rows.clear();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -267,6 +371,30 @@ mod tests {
         empty.merge(&whole);
         empty.merge(&RunningStats::new());
         assert_stats_close(empty.summary(), whole.summary(), 0.0);
+    }
+
+    #[test]
+    fn blocks_agree_with_one_pass_on_every_series() {
+        // Three series of different scale and offset, with a length that
+        // leaves a partial last block.
+        let s = skewed_samples();
+        let series: [Vec<f64>; 3] = [
+            s.clone(),
+            s.iter().map(|x| 1e-5 + 1e-9 * x).collect(),
+            s.iter().map(|x| -3.0 * x).collect(),
+        ];
+        let mut blocks = BlockStats::<3>::new();
+        for ((a, b), c) in series[0].iter().zip(&series[1]).zip(&series[2]) {
+            blocks.push(&[*a, *b, *c]);
+        }
+        let summaries = blocks.summaries();
+        for (k, values) in series.iter().enumerate() {
+            assert_eq!(blocks.totals()[k].count(), s.len() as u64);
+            assert_stats_close(summaries[k], two_pass(values), 1e-10);
+            assert_stats_close(summaries[k], one_pass(values).summary(), 1e-10);
+        }
+        blocks.reset();
+        assert_eq!(blocks.summaries(), [ChannelStats::default(); 3]);
     }
 
     #[test]

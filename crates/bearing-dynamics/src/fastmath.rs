@@ -1,0 +1,144 @@
+//! Inlined elementary functions for the hot paths, each tested against the
+//! library's.
+//!
+//! [`sin_cos`]: every right-hand-side evaluation needs the cage angle's sine and cosine;
+//! the library's `sin_cos` is an out-of-line call with a general argument
+//! reduction and sat at a tenth of a simulation's profile. Orbital angles
+//! stay far below 2^20 pi/2 rad (a cage at 10^4 rad/s reaches that after
+//! half an hour of simulated time), where a three-part Cody-Waite reduction
+//! by pi/2 is exact enough and the kernels on [-pi/4, pi/4] are fdlibm's
+//! minimax polynomials (error under 2^-58). Larger arguments go to the
+//! library.
+//!
+//! [`controller_power`]: the step-size controller raises the error norm to
+//! fractional powers twice per step, and `powf` was 4 % of a simulation. A
+//! step factor needs six digits, not sixteen.
+
+// The constants are written as fdlibm publishes them, digits beyond f64's
+// precision included, so they can be checked against its source.
+#![allow(clippy::excessive_precision)]
+
+use std::f64::consts::FRAC_2_PI;
+
+/// pi/2 in three parts: the first two carry 33 bits each, so `k * part` is
+/// exact for `|k| < 2^20`.
+const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
+const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
+const PIO2_3: f64 = 2.022_266_248_795_950_631_54e-21;
+
+const ROUNDING_SHIFT: f64 = 1.5 * (1u64 << 52) as f64;
+
+/// Beyond this the reduction's products are no longer exact.
+const REDUCTION_LIMIT: f64 = (1u64 << 20) as f64 * std::f64::consts::FRAC_PI_2;
+
+const S1: f64 = -1.666_666_666_666_663_243_48e-1;
+const S2: f64 = 8.333_333_333_322_489_461_24e-3;
+const S3: f64 = -1.984_126_982_985_794_931_34e-4;
+const S4: f64 = 2.755_731_370_707_006_767_89e-6;
+const S5: f64 = -2.505_076_025_340_686_341_95e-8;
+const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+
+const C1: f64 = 4.166_666_666_666_660_190_37e-2;
+const C2: f64 = -1.388_888_888_887_410_957_49e-3;
+const C3: f64 = 2.480_158_728_947_672_941_78e-5;
+const C4: f64 = -2.755_731_435_139_066_330_35e-7;
+const C5: f64 = 2.087_572_321_298_174_827_90e-9;
+const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+
+/// `(sin x, cos x)`, within a few units in the last place of the library's.
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    // NaN fails the comparison and goes to the library too.
+    if x.abs() >= REDUCTION_LIMIT || x.is_nan() {
+        return x.sin_cos();
+    }
+    // Adding and removing 1.5 * 2^52 rounds to the nearest integer in the
+    // FPU's own rounding: `round` is a library call on baseline x86-64.
+    let quadrant = (x * FRAC_2_PI + ROUNDING_SHIFT) - ROUNDING_SHIFT;
+    let r = ((x - quadrant * PIO2_1) - quadrant * PIO2_2) - quadrant * PIO2_3;
+    let z = r * r;
+    let sin = r + z * r * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
+    let cos = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    match (quadrant as i64) & 3 {
+        0 => (sin, cos),
+        1 => (cos, -sin),
+        2 => (-sin, -cos),
+        _ => (-cos, sin),
+    }
+}
+
+/// `x^p` for `x > 0` to a relative error under 1e-6 (the caller
+/// clamps the result to a range of step factors, so `x` is a positive,
+/// finite error norm): `exp(p ln x)` with `ln` from the exponent bits and an
+/// atanh series on the mantissa, `exp` by a Taylor polynomial on the
+/// reduced argument.
+#[inline]
+pub fn controller_power(x: f64, p: f64) -> f64 {
+    if x <= f64::MIN_POSITIVE || x >= f64::MAX || x.is_nan() {
+        return x.powf(p);
+    }
+    use std::f64::consts::{LN_2, SQRT_2};
+    let bits = x.to_bits();
+    let mut exponent = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let mut mantissa = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    // Centre the mantissa on 1 so the series argument stays below 0.172.
+    if mantissa > SQRT_2 {
+        mantissa *= 0.5;
+        exponent += 1;
+    }
+    let s = (mantissa - 1.0) / (mantissa + 1.0);
+    let s2 = s * s;
+    let ln_mantissa =
+        2.0 * s * (1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 / 9.0))));
+    let y = p * (exponent as f64 * LN_2 + ln_mantissa);
+    let k = (y / LN_2 + ROUNDING_SHIFT) - ROUNDING_SHIFT;
+    let r = y - k * LN_2;
+    let exp_r = 1.0
+        + r * (1.0
+            + r * (0.5
+                + r * (1.0 / 6.0
+                    + r * (1.0 / 24.0
+                        + r * (1.0 / 120.0 + r * (1.0 / 720.0 + r * (1.0 / 5040.0)))))));
+    let k = k as i64;
+    if !(-1000..=1000).contains(&k) {
+        return x.powf(p);
+    }
+    exp_r * f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn controller_power_is_good_to_six_digits() {
+        let mut worst: f64 = 0.0;
+        for k in 0..100_000 {
+            let x = 10f64.powf(-12.0 + 24.0 * k as f64 / 100_000.0);
+            for p in [0.2, 0.17, 0.04, -0.2, 1.5] {
+                let want = x.powf(p);
+                worst = worst.max((controller_power(x, p) - want).abs() / want);
+            }
+        }
+        assert!(worst < 1e-6, "worst relative error {worst:e}");
+        assert_eq!(controller_power(0.0, 0.2), 0.0);
+        assert!(controller_power(f64::INFINITY, 0.2).is_infinite());
+    }
+
+    #[test]
+    fn agrees_with_the_library() {
+        let mut worst: f64 = 0.0;
+        // Dense near zero and the quadrant edges, then out to large angles.
+        for k in -200_000..200_000 {
+            for x in [k as f64 * 1e-4, k as f64 * 0.0137, k as f64 * 7.31] {
+                let (s, c) = sin_cos(x);
+                let (s_ref, c_ref) = x.sin_cos();
+                worst = worst.max((s - s_ref).abs()).max((c - c_ref).abs());
+            }
+        }
+        assert!(worst <= 4.0 * f64::EPSILON, "worst error {worst:e}");
+        let huge = 1e12;
+        assert_eq!(sin_cos(huge), huge.sin_cos());
+        assert!(sin_cos(f64::NAN).0.is_nan());
+    }
+}
