@@ -139,14 +139,14 @@ pub struct SolverOptions {
 impl Default for SolverOptions {
     fn default() -> Self {
         Self {
-            // Three times looser than the first defaults (1e-5, 1e-12 m,
-            // 1e-9 m/s): 19-21 % fewer steps on the MODEL.md cases, and
-            // every pedestal statistic of every defect kind and profile
-            // stays within 0.15 % of the fixed-step reference
-            // (tests/reference_path.rs, docs/performance.md).
-            relative_tolerance: 3e-5,
-            displacement_tolerance: 3e-12,
-            velocity_tolerance: 3e-9,
+            // Ten times looser than the first defaults (1e-5, 1e-12 m,
+            // 1e-9 m/s), which became affordable once steps end on every
+            // defect edge: every pedestal statistic of every defect kind and
+            // profile stays within 0.3 % of the fixed-step reference
+            // (tests/reference_path.rs; docs/performance.md has the scan).
+            relative_tolerance: 1e-4,
+            displacement_tolerance: 1e-11,
+            velocity_tolerance: 1e-8,
             max_step: None,
             max_steps: 5_000_000,
         }

@@ -85,6 +85,9 @@ pub fn inner_relative_curvature(geometry: &BearingGeometry) -> f64 {
     2.0 / geometry.ball_diameter + 1.0 / geometry.inner_race_radius()
 }
 
+/// Kinks closer together in time than this (s) are one event.
+pub const EVENT_RESOLUTION: f64 = 1e-11;
+
 /// Rounds half away from zero, as `f64::round`, by a truncating conversion:
 /// `round` is a library call on baseline x86-64 and sat at 5 % of a
 /// simulation's profile. Exact for `|x| < 2^52`, which every angle count
@@ -190,6 +193,89 @@ impl ResolvedDefect {
         self.defect
             .depth
             .min(self.defect.width * self.defect.width / 8.0 * rho)
+    }
+
+    /// The first time after `t` (s) at which some ball's contact reaches a
+    /// point where this defect's clearance is not smooth: an edge (every
+    /// profile; the rectangular one jumps there, the others kink), the
+    /// centre of a pivot pit, or where a pivot path meets the depth cap.
+    /// Ball 0 sits at `cage_angle` at `t = 0`; `INFINITY` if no contact
+    /// ever moves relative to the defect.
+    ///
+    /// An integrator that ends a step on each of these never straddles a
+    /// discontinuity, so its error estimate is not spent on locating it.
+    pub fn next_kink_time(
+        &self,
+        t: f64,
+        cage_angle: f64,
+        cage_speed: f64,
+        spacing: f64,
+        shaft_speed: f64,
+    ) -> f64 {
+        let Defect {
+            width,
+            depth,
+            profile,
+            location,
+        } = self.defect;
+        // Each contact's position relative to the defect is a phase
+        // `start + rate t` (rad), repeating every `period`; kinks sit at
+        // arc lengths `u` from the centre, i.e. phases `u / radius`.
+        let (start, rate, period, tracks): (f64, f64, f64, &[(f64, f64, f64)]) = match location {
+            DefectLocation::Outer { angle } => (
+                cage_angle - angle,
+                cage_speed,
+                spacing,
+                &[(0.0, self.outer_radius, self.outer_rho)],
+            ),
+            DefectLocation::Inner { angle } => (
+                cage_angle - angle,
+                cage_speed - shaft_speed,
+                spacing,
+                &[(0.0, self.inner_radius, self.inner_rho)],
+            ),
+            DefectLocation::Ball { spin_phase, .. } => (
+                spin_phase,
+                self.spin_rate,
+                2.0 * PI,
+                // The outer contact at phase 0, the inner one at pi.
+                &[
+                    (0.0, self.ball_radius, self.outer_rho),
+                    (PI, self.ball_radius, self.inner_rho),
+                ],
+            ),
+        };
+        if rate == 0.0 {
+            return f64::INFINITY;
+        }
+        let half_width = 0.5 * width;
+        let phase_now = start + rate * t;
+        let mut next = f64::INFINITY;
+        for &(track, radius, rho) in tracks {
+            let mut kinks = [half_width, f64::NAN, f64::NAN];
+            if profile == DefectProfile::Pivot {
+                kinks[1] = 0.0;
+                // 0.5 rho (w/2 - |u|)^2 = H inside the pit.
+                let capped = half_width - (2.0 * depth / rho).sqrt();
+                if capped > 0.0 {
+                    kinks[2] = capped;
+                }
+            }
+            for u in kinks.into_iter().filter(|u| !u.is_nan()) {
+                for kink in [track + u / radius, track - u / radius] {
+                    // Phase still to travel to the kink, forwards in the
+                    // direction of motion, within one period.
+                    let ahead = ((kink - phase_now) * rate.signum()).rem_euclid(period);
+                    let mut wait = ahead / rate.abs();
+                    // A kink reached (to round-off) is behind us.
+                    if wait < EVENT_RESOLUTION {
+                        wait += period / rate.abs();
+                    }
+                    next = next.min(t + wait);
+                }
+            }
+        }
+        next
     }
 
     /// Time a contact takes to cross the defect, for a shaft turning at

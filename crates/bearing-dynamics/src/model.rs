@@ -77,6 +77,23 @@ pub struct RigidRingModel {
     axial_load: f64,
 }
 
+/// The relative displacement in ball 0's frame: `p` along ball 0's
+/// direction, `q` across it, `dz` axial (m).
+struct BallFrame {
+    p: f64,
+    q: f64,
+    dz: f64,
+}
+
+/// Sums over balls of `Q cos(alpha) cos(phi_j)`, `Q cos(alpha) sin(phi_j)`
+/// and `Q / A` (ball `j` at `phi_j` from ball 0).
+#[derive(Debug, Clone, Copy, Default)]
+struct ForceSums {
+    along: f64,
+    across: f64,
+    axial: f64,
+}
+
 /// Per-ball geometry of one contact evaluation.
 #[derive(Debug, Clone, Copy)]
 struct BallContact {
@@ -139,6 +156,15 @@ impl RigidRingModel {
         }
     }
 
+    /// The same model with `K_n` multiplied by `factor`: for stability
+    /// estimates of a stiffer contact.
+    pub fn with_contact_stiffness_scaled(&self, factor: f64) -> Self {
+        Self {
+            stiffness: self.stiffness * factor,
+            ..self.clone()
+        }
+    }
+
     pub fn ball_count(&self) -> usize {
         self.ball_count
     }
@@ -167,6 +193,11 @@ impl RigidRingModel {
         self.cage_speed
     }
 
+    /// `2 pi / Z` (rad).
+    pub fn ball_spacing(&self) -> f64 {
+        self.ball_spacing
+    }
+
     /// `A0` (m).
     pub fn a0(&self) -> f64 {
         self.a0
@@ -189,7 +220,7 @@ impl RigidRingModel {
 
     /// The balls that sit in a defect at time `t` with ball 0 at
     /// `theta_first`, and their clearances; at most one ball per defect.
-    #[inline(always)]
+    #[inline]
     fn touched_balls(&self, theta_first: f64, t: f64) -> ([(usize, f64); MAX_DEFECTS], usize) {
         let mut touched = [(usize::MAX, 0.0); MAX_DEFECTS];
         let mut count = 0;
@@ -258,58 +289,95 @@ impl RigidRingModel {
     /// with `p = dx cos(theta_0) + dy sin(theta_0)` and
     /// `q = dy cos(theta_0) - dx sin(theta_0)`, and the force sums turn back
     /// by `theta_0` at the end: one sine and cosine per evaluation, and a
-    /// loop over balls with nothing but arithmetic in it.
+    /// loop over balls with nothing but arithmetic in it. The loop sees the
+    /// healthy bearing; a ball in a defect then has its healthy contribution
+    /// swapped for the one with its clearance, which most evaluations never
+    /// need.
     #[inline]
     pub fn contact_forces(&self, t: f64, relative: [f64; 3], with_defects: bool) -> ContactForces {
         let [dx, dy, dz] = relative;
         let theta_first = self.ball_angle(0, t);
-        let (touched, touched_count) = if with_defects {
-            self.touched_balls(theta_first, t)
-        } else {
-            ([(usize::MAX, 0.0); MAX_DEFECTS], 0)
-        };
-        let touched = &touched[..touched_count];
         let (sin_first, cos_first) = crate::fastmath::sin_cos(theta_first);
-        let p = dx * cos_first + dy * sin_first;
-        let q = dy * cos_first - dx * sin_first;
-        // Per lane: sum of Q cos(alpha) cos(phi_j), Q cos(alpha) sin(phi_j),
-        // Q sin(alpha) / dz.
-        let mut along = [0.0; LANES];
-        let mut across = [0.0; LANES];
-        let mut axial = [0.0; LANES];
-        let chunks = self
+        let frame = BallFrame {
+            p: dx * cos_first + dy * sin_first,
+            q: dy * cos_first - dx * sin_first,
+            dz,
+        };
+        let mut sums = if dz == 0.0 {
+            self.healthy_sums_aligned(&frame)
+        } else {
+            self.healthy_sums(&frame)
+        };
+        if with_defects {
+            for (index, defect) in self.defects.iter().enumerate() {
+                let Some((ball, lambda)) = self.touching(defect, theta_first, t) else {
+                    continue;
+                };
+                // Clearance that earlier defects already gave this ball, so
+                // two defects on one ball add up exactly.
+                let earlier: f64 = self.defects[..index]
+                    .iter()
+                    .filter_map(|d| self.touching(d, theta_first, t))
+                    .filter(|(b, _)| *b == ball)
+                    .map(|(_, l)| l)
+                    .sum();
+                let before = self.ball_sums(ball, &frame, earlier);
+                let after = self.ball_sums(ball, &frame, earlier + lambda);
+                sums.along += after.along - before.along;
+                sums.across += after.across - before.across;
+                sums.axial += after.axial - before.axial;
+            }
+        }
+        ContactForces {
+            fx: -(sums.along * cos_first - sums.across * sin_first),
+            fy: -(sums.along * sin_first + sums.across * cos_first),
+            fz: -sums.axial * dz,
+        }
+    }
+
+    #[inline(always)]
+    fn touching(&self, defect: &ResolvedDefect, theta_first: f64, t: f64) -> Option<(usize, f64)> {
+        defect.touching_ball(
+            theta_first,
+            self.ball_spacing,
+            self.ball_count,
+            t,
+            self.shaft_speed,
+        )
+    }
+
+    /// One ball's share of [`ForceSums`] with clearance `clearance`.
+    #[inline]
+    fn ball_sums(&self, ball: usize, frame: &BallFrame, clearance: f64) -> ForceSums {
+        let (offset_cos, offset_sin) = (self.offset_cos[ball], self.offset_sin[ball]);
+        let radial = self.radial_offset + frame.p * offset_cos + frame.q * offset_sin;
+        let distance = (radial * radial + frame.dz * frame.dz).sqrt();
+        let deflection = (distance - self.a0 - clearance).max(0.0);
+        let per_distance = self.stiffness * deflection * deflection.sqrt() / distance;
+        ForceSums {
+            along: per_distance * radial * offset_cos,
+            across: per_distance * radial * offset_sin,
+            axial: per_distance,
+        }
+    }
+
+    /// The force sums of the healthy bearing, every ball at once.
+    #[inline]
+    fn healthy_sums(&self, frame: &BallFrame) -> ForceSums {
+        let (mut along, mut across, mut axial) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        for ((offset_cos, offset_sin), weight) in self
             .offset_cos
             .chunks_exact(LANES)
             .zip(self.offset_sin.chunks_exact(LANES))
-            .zip(self.lane_weight.chunks_exact(LANES));
-        for (chunk, ((offset_cos, offset_sin), weight)) in chunks.enumerate() {
-            let mut clearance = [0.0; LANES];
-            for &(ball, lambda) in touched {
-                for (lane, c) in clearance.iter_mut().enumerate() {
-                    if chunk * LANES + lane == ball {
-                        *c += lambda;
-                    }
-                }
-            }
-            if dz == 0.0 {
-                // Grooves aligned (no axial load): A = A_r, alpha = 0, and
-                // the kernel needs one square root per ball, no division.
-                for lane in 0..LANES {
-                    let radial = self.radial_offset + p * offset_cos[lane] + q * offset_sin[lane];
-                    let deflection = (radial.abs() - self.a0 - clearance[lane]).max(0.0);
-                    let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
-                    let radial_load = load.copysign(radial);
-                    along[lane] += radial_load * offset_cos[lane];
-                    across[lane] += radial_load * offset_sin[lane];
-                }
-                continue;
-            }
+            .zip(self.lane_weight.chunks_exact(LANES))
+        {
             for lane in 0..LANES {
-                let radial = self.radial_offset + p * offset_cos[lane] + q * offset_sin[lane];
+                let radial =
+                    self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];
                 // Plain sqrt, not hypot: A_r and dz are millimetres, far
                 // from overflow, and hypot costs several times as much.
-                let distance = (radial * radial + dz * dz).sqrt();
-                let deflection = (distance - self.a0 - clearance[lane]).max(0.0);
+                let distance = (radial * radial + frame.dz * frame.dz).sqrt();
+                let deflection = (distance - self.a0).max(0.0);
                 let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
                 // Q cos(alpha) = Q A_r / A, Q sin(alpha) = Q A_a / A.
                 let per_distance = load / distance;
@@ -319,13 +387,38 @@ impl RigidRingModel {
                 axial[lane] += per_distance;
             }
         }
-        let along: f64 = along.iter().sum();
-        let across: f64 = across.iter().sum();
-        let axial: f64 = axial.iter().sum();
-        ContactForces {
-            fx: -(along * cos_first - across * sin_first),
-            fy: -(along * sin_first + across * cos_first),
-            fz: -axial * dz,
+        ForceSums {
+            along: along.iter().sum(),
+            across: across.iter().sum(),
+            axial: axial.iter().sum(),
+        }
+    }
+
+    /// [`Self::healthy_sums`] with the grooves aligned (`dz = 0`, no axial
+    /// load): `A = A_r > 0`, `alpha = 0`, one square root per ball and no
+    /// division.
+    #[inline]
+    fn healthy_sums_aligned(&self, frame: &BallFrame) -> ForceSums {
+        let (mut along, mut across) = ([0.0; LANES], [0.0; LANES]);
+        for ((offset_cos, offset_sin), weight) in self
+            .offset_cos
+            .chunks_exact(LANES)
+            .zip(self.offset_sin.chunks_exact(LANES))
+            .zip(self.lane_weight.chunks_exact(LANES))
+        {
+            for lane in 0..LANES {
+                let radial =
+                    self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];
+                let deflection = (radial - self.a0).max(0.0);
+                let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
+                along[lane] += load * offset_cos[lane];
+                across[lane] += load * offset_sin[lane];
+            }
+        }
+        ForceSums {
+            along: along.iter().sum(),
+            across: across.iter().sum(),
+            axial: 0.0,
         }
     }
 

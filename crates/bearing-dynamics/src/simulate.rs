@@ -11,6 +11,7 @@
 
 use crate::case::{Case, CaseError, ModelKind, SolverOptions};
 use crate::contact::ContactStiffness;
+use crate::defect::EVENT_RESOLUTION;
 use crate::kinematics::FaultFrequencies;
 use crate::model::{DOF, RigidRingModel, STATE_LEN};
 use crate::ode::{
@@ -315,6 +316,12 @@ pub trait Dynamics: OdeSystem<Self::State> {
     fn absolute_tolerances(&self, solver: &SolverOptions) -> Self::State;
     /// The model's own step limit (defect passages, stability).
     fn max_step(&self) -> f64;
+    /// The first time after `t` at which the right-hand side is not smooth
+    /// (a ball reaching a defect's edge): the adaptive integrator ends a
+    /// step there. `INFINITY` for none.
+    fn next_event(&self, _t: f64) -> f64 {
+        f64::INFINITY
+    }
     /// The recorded channels of state `y` at time `t`.
     fn sample(&self, t: f64, y: &Self::State, sample: &mut Sample);
 }
@@ -336,6 +343,30 @@ impl DeviationSystem<'_> {
         (q, v, a)
     }
 }
+
+impl DeviationSystem<'_> {
+    /// The largest stable step, from the eigenvalues of the model linearised
+    /// at its static equilibrium with the contact stiffened by
+    /// [`CONTACT_STIFFENING`]: Hertz stiffness rises as `Q^(1/3)`, so a ball
+    /// carrying several times its static load at a defect's exit stiffens
+    /// its mode. The supports and the resonator are linear and need no such
+    /// allowance; on the MODEL.md rigs the resonator's mode sets the limit.
+    pub fn stable_step(&self) -> f64 {
+        let stiffened = self.model.with_contact_stiffness_scaled(CONTACT_STIFFENING);
+        let system = DeviationSystem {
+            model: &stiffened,
+            equilibrium: self.equilibrium,
+        };
+        RIGID_STABILITY_MARGIN * dopri5_stable_step(&linearised_eigenvalues(&system))
+    }
+}
+
+/// Contact stiffening allowed for in [`DeviationSystem::stable_step`]: 1.5,
+/// the stiffness of a ball under 3.4 times its load.
+const CONTACT_STIFFENING: f64 = 1.5;
+
+/// Fraction of the stiffened linearised limit a rigid-ring step may use.
+const RIGID_STABILITY_MARGIN: f64 = 0.95;
 
 impl OdeSystem<[f64; STATE_LEN]> for DeviationSystem<'_> {
     #[inline]
@@ -366,7 +397,26 @@ impl Dynamics for DeviationSystem<'_> {
             .iter()
             .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
             .fold(f64::INFINITY, f64::min);
-        (passage / 4.0).min(stable_step(self))
+        // Steps end on every defect edge (`next_event`), so no step can
+        // jump a defect; half a passage only keeps a few steps inside it.
+        (passage / 2.0).min(self.stable_step())
+    }
+
+    fn next_event(&self, t: f64) -> f64 {
+        let model = self.model;
+        model
+            .defects()
+            .iter()
+            .map(|d| {
+                d.next_kink_time(
+                    t,
+                    model.ball_angle(0, 0.0),
+                    model.cage_speed(),
+                    model.ball_spacing(),
+                    model.shaft_speed(),
+                )
+            })
+            .fold(f64::INFINITY, f64::min)
     }
 
     #[inline]
@@ -497,6 +547,8 @@ trait Stepper<D: Dynamics> {
 struct AdaptiveStepper<D: Dynamics> {
     dopri5: Dopri5<D::State>,
     t_last: f64,
+    /// The next defect-edge event, where a step must end.
+    next_event: f64,
 }
 
 impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
@@ -507,7 +559,11 @@ impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
         y: &mut D::State,
     ) -> Result<(), SimulationError> {
         while self.dopri5.time() < t {
-            self.dopri5.step(dynamics, self.t_last)?;
+            if self.dopri5.time() >= self.next_event - EVENT_RESOLUTION {
+                self.next_event = dynamics.next_event(self.dopri5.time());
+            }
+            self.dopri5
+                .step(dynamics, self.t_last.min(self.next_event))?;
             check_divergence(self.dopri5.time(), self.dopri5.state().as_slice())?;
         }
         self.dopri5.interpolate(t, y);
@@ -587,7 +643,11 @@ pub fn integrate<D: Dynamics>(
                     max_steps: case.solver.max_steps,
                 },
             );
-            let mut stepper = AdaptiveStepper { dopri5, t_last };
+            let mut stepper = AdaptiveStepper {
+                dopri5,
+                t_last,
+                next_event: dynamics.next_event(0.0),
+            };
             record(dynamics, &mut stepper, statics, case, workspace, sink)
         }
         Integrator::FixedRk4 { steps_per_sample } => {
