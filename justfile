@@ -34,15 +34,17 @@ simulate CASE:
 ci:
     bash .ci/run
 
-# The seed paper's study, regenerated: run sweeps/paper-6307.toml (its series
-# files stay in target/) and report into results/paper-6307/, which is
-# committed (docs/report.md).
+# The seed paper's study, regenerated: run sweeps/paper-6307.toml (rigid-ring
+# model) and sweeps/paper-6307-ball-resolved.toml (their series files stay in
+# target/), then report the rigid-ring table with the ball-resolved one beside
+# it into results/paper-6307/, and the ball-resolved table on its own (with its
+# own figures) into results/paper-6307-ball-resolved/; both are committed
+# (docs/report.md).
 paper:
     cargo run --release --locked -p bearing-cli -- sweep sweeps/paper-6307.toml --out target/paper-6307/paper-6307.parquet --force --quiet
-    rm -rf results/paper-6307
-    cargo run --release --locked -p bearing-cli -- report target/paper-6307/paper-6307.parquet --out results/paper-6307 --copy-table --compare paper-6307 --series 'defect_kind=none,defect_kind=outer&size_mm=1.2,defect_kind=ball&size_mm=1.2'
     cargo run --release --locked -p bearing-cli -- sweep sweeps/paper-6307-ball-resolved.toml --out target/paper-6307-ball-resolved/paper-6307-ball-resolved.parquet --force --quiet
-    rm -rf results/paper-6307-ball-resolved
+    rm -rf results/paper-6307 results/paper-6307-ball-resolved
+    cargo run --release --locked -p bearing-cli -- report target/paper-6307/paper-6307.parquet --out results/paper-6307 --copy-table --compare paper-6307 --beside target/paper-6307-ball-resolved/paper-6307-ball-resolved.parquet --series 'defect_kind=none,defect_kind=outer&size_mm=1.2,defect_kind=ball&size_mm=1.2'
     cargo run --release --locked -p bearing-cli -- report target/paper-6307-ball-resolved/paper-6307-ball-resolved.parquet --out results/paper-6307-ball-resolved --copy-table --compare paper-6307 --series 'defect_kind=none,defect_kind=outer&size_mm=1.2,defect_kind=ball&size_mm=1.2'
 
 # Cluster tests against a real single-node Slurm (root; scripts/slurm-local.sh starts and stops it).

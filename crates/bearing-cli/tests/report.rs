@@ -15,16 +15,21 @@ fn bearing() -> Command {
 /// outer, ball x width 0.4, 0.8 mm (the healthy case is planned once).
 /// `extra` adds axes.
 fn spec(dir: &Path, extra: &str) -> PathBuf {
+    spec_in(dir, "rigid-ring-6dof", 3000.0, extra)
+}
+
+/// The same study in another model or at another speed.
+fn spec_in(dir: &Path, model: &str, speed_rpm: f64, extra: &str) -> PathBuf {
     let text = format!(
         r#"
 name = "report-test"
 
 [base]
-model = "rigid-ring-6dof"
+model = "{model}"
 [base.bearing]
 name = "6307"
 [base.operating]
-speed_rpm = 3000
+speed_rpm = {speed_rpm}
 radial_load_n = 2000
 axial_load_n = 3000
 [[base.defects]]
@@ -52,10 +57,15 @@ values = [0.4, 0.8]
 }
 
 fn sweep(dir: &Path, extra: &str) -> PathBuf {
+    sweep_spec(dir, spec(dir, extra))
+}
+
+/// Runs a spec into `dir/results.parquet`.
+fn sweep_spec(dir: &Path, spec: PathBuf) -> PathBuf {
     let table = dir.join("results.parquet");
     let status = bearing()
         .arg("sweep")
-        .arg(spec(dir, extra))
+        .arg(spec)
         .arg("--out")
         .arg(&table)
         .args(["--threads", "2", "--quiet"])
@@ -316,4 +326,269 @@ fn bad_options_name_the_flag() {
         assert!(stderr.contains(message), "{args:?}: {stderr}");
     }
     assert!(!out.join("report.md").exists());
+}
+
+/// The report's own study in `dir/rigid/` and the same study in the
+/// ball-resolved model in `dir/ball/`, both tables named `results.parquet`.
+fn two_models(dir: &Path) -> (PathBuf, PathBuf) {
+    let (rigid, ball) = (dir.join("rigid"), dir.join("ball"));
+    std::fs::create_dir_all(&rigid).unwrap();
+    std::fs::create_dir_all(&ball).unwrap();
+    (
+        sweep(&rigid, ""),
+        sweep_spec(&ball, spec_in(&ball, "ball-resolved", 3000.0, "")),
+    )
+}
+
+/// The row of (kind, width) in a table's columns.
+fn row_of(kinds: &[Option<String>], sizes: &[Option<f64>], kind: &str, width: f64) -> usize {
+    (0..kinds.len())
+        .find(|&r| kinds[r].as_deref() == Some(kind) && sizes[r] == Some(width))
+        .unwrap_or_else(|| panic!("no row {kind} {width}"))
+}
+
+fn close(shown: &str, expected: f64, what: &str) {
+    let shown: f64 = shown
+        .parse()
+        .unwrap_or_else(|_| panic!("{what}: `{shown}` is not a number"));
+    assert!(
+        (shown - expected).abs() <= 1e-3 * expected.abs(),
+        "{what}: the report shows {shown}, the table says {expected}"
+    );
+}
+
+#[test]
+fn a_report_beside_another_model_shows_both_models_tables() {
+    let dir = tempfile::tempdir().unwrap();
+    let (rigid, ball) = two_models(dir.path());
+    assert!(
+        read_text(&ball, "model")
+            .iter()
+            .all(|m| m.as_deref() == Some("ball-resolved")),
+        "the beside table's `model` column names its model"
+    );
+    let out = dir.path().join("report");
+    let output = bearing()
+        .arg("report")
+        .arg(&rigid)
+        .arg("--out")
+        .arg(&out)
+        .args(["--compare", "paper-6307", "--beside"])
+        .arg(&ball)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        md.contains(
+            "Beside it, in the comparison with the seed paper and under \"Models side by side\": \
+             `results.parquet`, model `ball-resolved`, 5 cases, 5 ran, 0 failed."
+        ),
+        "{md}"
+    );
+
+    // Each model's seed table, headed by its model, the beside one right
+    // after the report's own, each with its own table's numbers.
+    let heading = "### Maximum pedestal (outer ring) velocity and acceleration: ";
+    let own = md
+        .find(&format!("{heading}`rigid-ring-6dof`"))
+        .expect("the rigid-ring table");
+    let other = md
+        .find(&format!("{heading}`ball-resolved`"))
+        .expect("the ball-resolved table");
+    let ratios = md.find("### Ratios to the healthy bearing").unwrap();
+    assert!(own < other && other < ratios, "{md}");
+    let stats = [
+        (3, "pedestal_x_velocity_peak"),
+        (5, "pedestal_y_velocity_peak"),
+        (7, "pedestal_x_acceleration_peak"),
+        (9, "pedestal_y_acceleration_peak"),
+    ];
+    for (model, table) in [("rigid-ring-6dof", &rigid), ("ball-resolved", &ball)] {
+        let rows = markdown_table(&md, &format!("{heading}`{model}`"));
+        assert_eq!(rows.len(), 1 + 5, "{model}");
+        let kinds = read_text(table, "defect_kind");
+        let sizes = read_column(table, "size_mm");
+        for row in &rows[1..] {
+            let width = match row[1].as_str() {
+                "—" => 0.0,
+                radius => 2.0 * radius.parse::<f64>().unwrap(),
+            };
+            let r = row_of(&kinds, &sizes, &row[0], width);
+            for (i, stat) in stats {
+                let expected = read_column(table, stat)[r].unwrap() * 1e3;
+                close(&row[i], expected, &format!("{model} {row:?} {stat}"));
+            }
+        }
+    }
+    assert!(out.join("seed-values.csv").exists());
+    assert!(out.join("seed-values-ball-resolved.csv").exists());
+    assert!(out.join("seed-comparison-ball-resolved.png").exists());
+
+    // The findings, one verdict per model.
+    let findings = markdown_table(&md, "### The seed's findings on our data");
+    assert_eq!(
+        findings[0][2..],
+        [
+            "ours: `rigid-ring-6dof`",
+            "comparisons",
+            "failing",
+            "ours: `ball-resolved`",
+            "comparisons",
+            "failing"
+        ]
+    );
+    assert_eq!(findings.len(), 1 + 3);
+    assert!(md.contains("In `rigid-ring-6dof`:\n") && md.contains("In `ball-resolved`:\n"));
+
+    // The side-by-side table: both tables' numbers and their ratio.
+    let rows = markdown_table(&md, "### `ball-resolved` beside `rigid-ring-6dof`");
+    assert_eq!(rows.len(), 1 + 5 * 2, "a row per group and axis");
+    assert_eq!(
+        rows[0][..6],
+        [
+            "defect_kind",
+            "size_mm",
+            "axis",
+            "peak velocity: rigid-ring-6dof (mm/s)",
+            "ball-resolved (mm/s)",
+            "ratio"
+        ]
+    );
+    let (kinds_a, sizes_a) = (
+        read_text(&rigid, "defect_kind"),
+        read_column(&rigid, "size_mm"),
+    );
+    let (kinds_b, sizes_b) = (
+        read_text(&ball, "defect_kind"),
+        read_column(&ball, "size_mm"),
+    );
+    let mut ratios_checked = 0;
+    for row in &rows[1..] {
+        let width: f64 = row[1].parse().unwrap();
+        let ra = row_of(&kinds_a, &sizes_a, &row[0], width);
+        let rb = row_of(&kinds_b, &sizes_b, &row[0], width);
+        for (j, measure) in [
+            "velocity_peak",
+            "velocity_rms",
+            "acceleration_peak",
+            "acceleration_rms",
+        ]
+        .iter()
+        .enumerate()
+        {
+            let (quantity, stat) = measure.split_once('_').unwrap();
+            let column = format!("pedestal_{}_{quantity}_{stat}", row[2]);
+            let a = read_column(&rigid, &column)[ra].unwrap();
+            let b = read_column(&ball, &column)[rb].unwrap();
+            let what = format!("{row:?} {column}");
+            close(&row[3 + 3 * j], a * 1e3, &what);
+            close(&row[4 + 3 * j], b * 1e3, &what);
+            let floor = if quantity == "velocity" { 1e-9 } else { 1e-6 };
+            if a.abs() < floor || b.abs() < floor {
+                assert_eq!(row[5 + 3 * j], "n/a (at round-off)", "{what}");
+            } else {
+                let shown: f64 = row[5 + 3 * j].parse().unwrap();
+                assert!(
+                    (shown - b / a).abs() <= 5e-3 * b / a,
+                    "{what}: {shown} vs {}",
+                    b / a
+                );
+                ratios_checked += 1;
+            }
+        }
+    }
+    assert!(
+        ratios_checked >= 16,
+        "the defect cases' ratios: {ratios_checked}"
+    );
+    assert!(out.join("beside-ball-resolved.csv").exists());
+}
+
+#[test]
+fn bad_beside_tables_are_refused_naming_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let (rigid, ball) = two_models(dir.path());
+    let other_speed = dir.path().join("slow");
+    std::fs::create_dir_all(&other_speed).unwrap();
+    let slow = sweep_spec(
+        &other_speed,
+        spec_in(&other_speed, "ball-resolved", 1500.0, ""),
+    );
+    let missing = dir.path().join("missing.parquet");
+    let not_parquet = dir.path().join("notes.parquet");
+    std::fs::write(&not_parquet, "not a table\n").unwrap();
+    // A time series, not a sweep's table.
+    let series = dir.path().join("series.parquet");
+    let case =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps/cases/cwru-6205-outer.toml");
+    let status = bearing()
+        .arg("simulate")
+        .arg(&case)
+        .arg("--series")
+        .arg(&series)
+        .output()
+        .unwrap();
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+
+    let out = dir.path().join("report");
+    let name = |p: &Path| p.display().to_string();
+    let cases: Vec<(Vec<String>, String)> = vec![
+        (
+            vec!["--beside".into(), name(&missing)],
+            format!("error: --beside: {}: No such file", name(&missing)),
+        ),
+        (
+            vec!["--beside".into(), name(&not_parquet)],
+            format!(
+                "error: --beside: {}: not a readable Parquet table",
+                name(&not_parquet)
+            ),
+        ),
+        (
+            vec!["--beside".into(), name(&series)],
+            format!(
+                "error: --beside: {}: not a results table of `bearing sweep`: it has no column `case_id`, `status`",
+                name(&series)
+            ),
+        ),
+        (
+            vec!["--beside".into(), name(&slow)],
+            format!(
+                "error: --beside: {}: not the same study as `results.parquet`: `speed_rpm` is 3000 in `results.parquet` but 1500 in `results.parquet`",
+                name(&slow)
+            ),
+        ),
+        (
+            vec!["--beside".into(), name(&ball), "--copy-table".into()],
+            format!(
+                "error: --copy-table: {} and {} are both named `results.parquet`",
+                name(&rigid),
+                name(&ball)
+            ),
+        ),
+    ];
+    for (args, message) in cases {
+        let output = bearing()
+            .arg("report")
+            .arg(&rigid)
+            .arg("--out")
+            .arg(&out)
+            .args(["--compare", "paper-6307"])
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(output.status.code(), Some(2), "{args:?}");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(stderr.contains(&message), "{args:?}: {stderr}");
+        assert!(!out.exists(), "{args:?}: nothing is written");
+    }
 }

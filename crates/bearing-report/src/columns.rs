@@ -16,14 +16,16 @@ pub const ID_COLUMNS: [&str; 4] = ["case_index", "case_id", "status", "error"];
 pub const KIND: &str = "defect_kind";
 pub const SIZE: &str = "size_mm";
 
-/// Outputs of a simulation that are not `{channel}_{quantity}_{stat}`.
-const OUTPUT_COLUMNS: [&str; 6] = [
+/// Outputs of a simulation that are not `{channel}_{quantity}_{stat}`,
+/// `envelope_*` or `static_*` (the static equilibrium).
+const OUTPUT_COLUMNS: [&str; 7] = [
     "shaft_hz",
     "ftf_hz",
     "bpfo_hz",
     "bpfi_hz",
     "bsf_hz",
-    "static_max_ball_load_n",
+    "contact_stiffness_n_per_m1_5",
+    "sample_count",
 ];
 
 pub const QUANTITIES: [&str; 3] = ["displacement", "velocity", "acceleration"];
@@ -134,7 +136,10 @@ pub fn role(name: &str) -> Role {
         Role::Id
     } else if StatColumn::parse(name).is_some() {
         Role::Stat
-    } else if name.starts_with("envelope_") || OUTPUT_COLUMNS.contains(&name) {
+    } else if name.starts_with("envelope_")
+        || name.starts_with("static_")
+        || OUTPUT_COLUMNS.contains(&name)
+    {
         Role::Output
     } else if name.starts_with("solver_") || name == "wall_s" {
         Role::Solver
@@ -212,6 +217,8 @@ mod tests {
         assert!(StatColumn::parse("velocity_peak").is_none());
         assert_eq!(role("solver_steps"), Role::Solver);
         assert_eq!(role("bpfo_hz"), Role::Output);
+        assert_eq!(role("static_dz_m"), Role::Output);
+        assert_eq!(role("sample_count"), Role::Output);
         assert_eq!(role("speed_rpm"), Role::Parameter);
     }
 

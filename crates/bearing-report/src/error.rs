@@ -4,17 +4,17 @@ use std::path::PathBuf;
 
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    #[error("{path}: {source}")]
+    // The cause is part of the message and not also a `source()`, so that
+    // a caller printing the error chain does not print it twice.
+    #[error("{path}: {cause}")]
     Io {
         path: PathBuf,
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
-    #[error("{path}: not a readable Parquet table: {source}")]
+    #[error("{path}: not a readable Parquet table: {cause}")]
     Parquet {
         path: PathBuf,
-        #[source]
-        source: parquet::errors::ParquetError,
+        cause: parquet::errors::ParquetError,
     },
     #[error("{path}: {message}")]
     Table { path: PathBuf, message: String },
@@ -32,10 +32,10 @@ pub enum ReportError {
 }
 
 impl ReportError {
-    pub(crate) fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+    pub(crate) fn io(path: impl Into<PathBuf>, cause: std::io::Error) -> Self {
         ReportError::Io {
             path: path.into(),
-            source,
+            cause,
         }
     }
 

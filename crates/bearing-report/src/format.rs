@@ -50,6 +50,8 @@ pub fn tick(x: f64) -> String {
 /// What a ratio cell says when there is no number.
 pub const ROUND_OFF: &str = "n/a (healthy at round-off)";
 pub const NO_HEALTHY: &str = "— (no healthy case)";
+/// A ratio of two tables' values where one of them is under the floor.
+pub const AT_ROUND_OFF: &str = "n/a (at round-off)";
 
 /// One cell.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,6 +64,9 @@ pub enum Cell {
     },
     /// A dimensionless ratio, shown with 3 significant digits.
     Ratio(Ratio),
+    /// A ratio between two values of which one is under the round-off
+    /// floor: [`AT_ROUND_OFF`].
+    AtRoundOff,
     Empty,
 }
 
@@ -81,6 +86,7 @@ impl Cell {
             Cell::Ratio(Ratio::Value(r)) => significant(*r, 3),
             Cell::Ratio(Ratio::HealthyAtRoundOff) => ROUND_OFF.to_string(),
             Cell::Ratio(Ratio::NoHealthy) => NO_HEALTHY.to_string(),
+            Cell::AtRoundOff => AT_ROUND_OFF.to_string(),
             Cell::Ratio(Ratio::NoData) | Cell::Empty => "—".to_string(),
         }
     }
@@ -91,6 +97,7 @@ impl Cell {
             Cell::Num { value, .. } => format!("{value:e}"),
             Cell::Ratio(Ratio::Value(r)) => format!("{r:e}"),
             Cell::Ratio(Ratio::HealthyAtRoundOff) => "n/a-healthy-at-round-off".to_string(),
+            Cell::AtRoundOff => "n/a-at-round-off".to_string(),
             Cell::Ratio(Ratio::NoHealthy | Ratio::NoData) | Cell::Empty => String::new(),
         }
     }

@@ -6,8 +6,9 @@
 //! velocity and acceleration and their ratios to the matching healthy case,
 //! main-effect plots, a heat map, the failed cases, and optionally
 //! time-series figures and envelope spectra of re-simulated cases and a
-//! comparison with the seed paper ([`seed`]). The `bearing report`
-//! command is a thin wrapper around it.
+//! comparison with the seed paper ([`seed`]), and tables of the same
+//! study in other models beside the report's own ([`beside`]). The
+//! `bearing report` command is a thin wrapper around it.
 //!
 //! The crate computes from the table only, so a report is reproducible from
 //! the file; the one exception is [`series::simulate_series`], which re-runs
@@ -29,6 +30,7 @@
 //! ```
 
 pub mod axes;
+pub mod beside;
 pub mod columns;
 pub mod effects;
 mod error;
@@ -40,7 +42,8 @@ pub mod series;
 pub mod summary;
 pub mod table;
 
+pub use beside::BesideTable;
 pub use error::ReportError;
-pub use report::{DEFAULT_HEATMAP_STAT, ReportOptions, ReportOutput, write_report};
+pub use report::{DEFAULT_HEATMAP_STAT, ReportOptions, ReportOutput, check_options, write_report};
 pub use seed::SeedStudy;
 pub use table::{Column, Table, Value};

@@ -1,6 +1,7 @@
 //! Assembles `report.md` and writes it with its CSV tables and figures.
 
 use crate::axes;
+use crate::beside::{self, BesideTable, Labelled};
 use crate::columns::{self, StatColumn};
 use crate::effects::{self, value_cell};
 use crate::error::ReportError;
@@ -34,6 +35,10 @@ pub struct ReportOptions {
     pub series: Vec<CaseSeries>,
     /// A published study to compare with.
     pub seed: Option<SeedStudy>,
+    /// Tables of the same study run another way (another model), reported
+    /// beside this one: labelled by model in the seed comparison, and
+    /// compared group by group in "Models side by side".
+    pub beside: Vec<BesideTable>,
 }
 
 /// What was written.
@@ -74,8 +79,10 @@ impl Writer<'_> {
     }
 }
 
-/// Checks the options against the table before anything is written.
-fn validate(table: &Table, options: &ReportOptions) -> Result<(), ReportError> {
+/// Checks the options against the table, and the tables beside it against
+/// it, as [`write_report`] does before it writes anything; a caller with
+/// slow work to do first (simulating `--series` cases) calls it earlier.
+pub fn check_options(table: &Table, options: &ReportOptions) -> Result<(), ReportError> {
     let parameters: Vec<&String> = table
         .names()
         .iter()
@@ -127,6 +134,17 @@ fn validate(table: &Table, options: &ReportOptions) -> Result<(), ReportError> {
             ));
         }
     }
+    let by = options
+        .by
+        .clone()
+        .unwrap_or_else(|| axes::swept_axes(table));
+    let stats = columns::summary_stats(table);
+    for other in &options.beside {
+        beside::check(table, &options.source, other, &by, &stats)?;
+    }
+    if let Some(seed) = &options.seed {
+        seed.comparisons(&beside::labelled(table, &options.source, &options.beside))?;
+    }
     Ok(())
 }
 
@@ -136,7 +154,7 @@ pub fn write_report(
     options: &ReportOptions,
     out: &Path,
 ) -> Result<ReportOutput, ReportError> {
-    validate(table, options)?;
+    check_options(table, options)?;
     std::fs::create_dir_all(out).map_err(|e| ReportError::io(out, e))?;
     let mut w = Writer {
         out,
@@ -171,6 +189,33 @@ pub fn write_report(
     {
         let _ = writeln!(w.md, "Model: `{model}`.");
     }
+    let mut tables = beside::labelled(table, &options.source, &options.beside);
+    tables[0].healthy_series = options.series.iter().any(|s| {
+        (0..table.rows()).any(|r| {
+            table.text(columns::KIND, r).as_deref() == Some("none")
+                && table.text("case_id", r).as_deref() == Some(s.label.as_str())
+        })
+    });
+    for t in &tables[1..] {
+        let ok = (0..t.table.rows())
+            .filter(|&r| columns::row_ok(t.table, r))
+            .count();
+        let _ = writeln!(
+            w.md,
+            "Beside it, {}: `{}`, model `{}`, {} cases, {ok} ran, {} failed. The other \
+             sections are of `{}` only.",
+            match options.seed {
+                Some(_) =>
+                    "in the comparison with the seed paper and under \"Models side by side\"",
+                None => "under \"Models side by side\"",
+            },
+            t.source,
+            t.model,
+            t.table.rows(),
+            t.table.rows() - ok,
+            options.source
+        );
+    }
     let _ = writeln!(
         w.md,
         "\nUnits: velocity in mm/s, acceleration in mm/s², as the seed paper prints them \
@@ -182,10 +227,11 @@ pub fn write_report(
     axes_section(&mut w, table, &swept)?;
     // A comparison with a study is what such a report is for: it comes first.
     if let Some(seed) = &options.seed {
-        let section = seed.section(table, out)?;
+        let section = seed.section(&tables, out)?;
         w.md += &section.markdown;
         w.files.extend(section.files);
     }
+    models_section(&mut w, &tables, &by, &stats)?;
     let summary = summarize(table, &by, &stats);
     summary_section(&mut w, &summary)?;
     effects_section(&mut w, table, &swept, &stats)?;
@@ -244,6 +290,46 @@ fn stat_header(stat: &StatColumn, suffix: &str) -> Header {
             format!("{}_{suffix}", stat.name),
         ),
     }
+}
+
+fn models_section(
+    w: &mut Writer,
+    tables: &[Labelled],
+    by: &[String],
+    stats: &[StatColumn],
+) -> Result<(), ReportError> {
+    let Some((own, others)) = tables.split_first() else {
+        return Ok(());
+    };
+    if others.is_empty() || stats.is_empty() {
+        return Ok(());
+    }
+    w.md += "## Models side by side\n\n";
+    for other in others {
+        let _ = writeln!(
+            w.md,
+            "### `{}` beside `{}`\n\nPer group of {}, the mean over the cases that ran in \
+             `{}` (`{}`) and in `{}` (`{}`), and their ratio `{}` / `{}`; \"{}\" where either \
+             value is under the round-off floor.",
+            other.label,
+            own.label,
+            match by.is_empty() {
+                true => "nothing (one group)".to_string(),
+                false => by.join(", "),
+            },
+            own.source,
+            own.label,
+            other.source,
+            other.label,
+            other.label,
+            own.label,
+            crate::format::AT_ROUND_OFF
+        );
+        let s = beside::side_by_side(own, other, by, stats);
+        let _ = writeln!(w.md, "\n{}\n", s.summary);
+        w.table(&format!("beside{}", other.suffix), &s.table)?;
+    }
+    Ok(())
 }
 
 fn summary_section(w: &mut Writer, summary: &Summary) -> Result<(), ReportError> {

@@ -162,9 +162,9 @@ impl Table {
 
     /// Reads every column of a Parquet file.
     pub fn read_parquet(path: &Path) -> Result<Table, ReportError> {
-        let parquet_error = |source| ReportError::Parquet {
+        let parquet_error = |cause| ReportError::Parquet {
             path: path.to_path_buf(),
-            source,
+            cause,
         };
         let file = std::fs::File::open(path).map_err(|e| ReportError::io(path, e))?;
         let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(parquet_error)?;
@@ -239,9 +239,9 @@ impl Table {
         let properties = WriterProperties::builder()
             .set_key_value_metadata(Some(key_values))
             .build();
-        let parquet_error = |source| ReportError::Parquet {
+        let parquet_error = |cause| ReportError::Parquet {
             path: path.to_path_buf(),
-            source,
+            cause,
         };
         let file = std::fs::File::create(path).map_err(|e| ReportError::io(path, e))?;
         let mut writer =

@@ -1,6 +1,6 @@
 //! The seed paper's three findings, tested on the committed study
 //! (`results/paper-6307/`, made by `just paper`), and the committed report
-//! against its own table.
+//! against its own table and against the ball-resolved table beside it.
 //!
 //! Each finding is checked twice: from the raw table columns here, and
 //! through `bearing_report::seed`, which writes the report's verdicts. Where
@@ -19,8 +19,17 @@ fn results_dir() -> PathBuf {
 }
 
 fn committed() -> Table {
-    let path = results_dir().join("paper-6307.parquet");
-    Table::read_parquet(&path).unwrap_or_else(|e| panic!("{e}: run `just paper` to make it"))
+    read(&results_dir().join("paper-6307.parquet"))
+}
+
+/// The ball-resolved table the report has beside it (`--beside`, copied
+/// there by `--copy-table`).
+fn committed_beside() -> Table {
+    read(&results_dir().join("paper-6307-ball-resolved.parquet"))
+}
+
+fn read(path: &Path) -> Table {
+    Table::read_parquet(path).unwrap_or_else(|e| panic!("{e}: run `just paper` to make it"))
 }
 
 /// Peak statistic `stat` of the case (kind, radius in mm); radius 0 is the
@@ -183,6 +192,77 @@ fn the_committed_report_shows_the_committed_table() {
 }
 
 #[test]
+fn the_committed_report_has_the_ball_resolved_study_beside_the_rigid_ring_one() {
+    let (own, beside) = (committed(), committed_beside());
+    assert_eq!(
+        beside
+            .metadata
+            .get("bearing_sweep.spec_name")
+            .map(String::as_str),
+        Some("sweeps/paper-6307-ball-resolved.toml")
+    );
+    for (table, model) in [(&own, "rigid-ring-6dof"), (&beside, "ball-resolved")] {
+        assert!(
+            (0..table.rows()).all(|r| table.text("model", r).as_deref() == Some(model)),
+            "every row of the {model} table ran in it"
+        );
+    }
+    let md = std::fs::read_to_string(results_dir().join("report.md")).unwrap();
+    let heading = "### Maximum pedestal (outer ring) velocity and acceleration: ";
+    let rigid = md.find(&format!("{heading}`rigid-ring-6dof`")).unwrap();
+    let ball = md.find(&format!("{heading}`ball-resolved`")).unwrap();
+    assert!(rigid < ball, "the ball-resolved table comes right after");
+    let rows = markdown_table(&md, &format!("{heading}`ball-resolved`"));
+    assert_eq!(rows.len(), 1 + 7);
+    for row in &rows[1..] {
+        let radius = row[1].parse().unwrap_or(0.0);
+        for (i, stat) in [3, 5, 7, 9].into_iter().zip(SEED_STATS) {
+            let expected = peak(&beside, &row[0], radius, stat) * 1e3;
+            let shown: f64 = row[i].parse().unwrap();
+            assert!(
+                (shown - expected).abs() <= 1e-3 * expected,
+                "ball-resolved {row:?} {stat}: {shown} vs {expected}"
+            );
+        }
+    }
+    // The findings of each model, as bearing_report::seed finds them.
+    let findings = markdown_table(&md, "### The seed's findings on our data");
+    let verdict = |holds: bool| if holds { "holds" } else { "disagrees" };
+    for (column, table) in [(2, &own), (5, &beside)] {
+        let c = compare(table).unwrap();
+        for (row, f) in findings[1..].iter().zip(&c.findings) {
+            assert_eq!(row[column], verdict(f.holds), "{}", f.claim);
+            assert_eq!(row[column + 1], f.evidence.len().to_string(), "{}", f.claim);
+        }
+    }
+    // The side-by-side table, its ratio from the two tables.
+    let rows = markdown_table(&md, "### `ball-resolved` beside `rigid-ring-6dof`");
+    assert_eq!(rows.len(), 1 + 7 * 2);
+    for row in &rows[1..] {
+        let radius: f64 = row[1].parse::<f64>().unwrap() / 2.0;
+        let stat = format!("pedestal_{}_acceleration_peak", row[2]);
+        let (a, b) = (
+            peak(&own, &row[0], radius, &stat),
+            peak(&beside, &row[0], radius, &stat),
+        );
+        let (shown_a, shown_b): (f64, f64) = (row[9].parse().unwrap(), row[10].parse().unwrap());
+        assert!((shown_a - a * 1e3).abs() <= 1e-3 * a * 1e3, "{row:?}");
+        assert!((shown_b - b * 1e3).abs() <= 1e-3 * b * 1e3, "{row:?}");
+        match row[0].as_str() {
+            "none" => assert_eq!(row[11], "n/a (at round-off)"),
+            _ => {
+                let ratio: f64 = row[11].parse().unwrap();
+                assert!(
+                    (ratio - b / a).abs() <= 5e-3 * b / a,
+                    "{row:?}: {ratio} vs {}",
+                    b / a
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn the_committed_figures_are_valid_and_the_folder_is_small() {
     let dir = results_dir();
     let mut total = 0;
@@ -208,8 +288,8 @@ fn the_committed_figures_are_valid_and_the_folder_is_small() {
         }
     }
     assert_eq!(
-        figures, 10,
-        "2 main effects, a heat map, 3 time series, 3 spectra, the comparison"
+        figures, 11,
+        "2 main effects, a heat map, 3 time series, 3 spectra, the comparison in each model"
     );
     assert!(total < 2_000_000, "results/paper-6307 is {total} bytes");
 }

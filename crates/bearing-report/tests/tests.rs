@@ -2,6 +2,7 @@
 //! the committed `results/paper-6307/` study. One test binary, a module
 //! per area.
 
+mod beside;
 mod figures;
 mod paper;
 mod support;

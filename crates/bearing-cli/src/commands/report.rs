@@ -4,12 +4,13 @@
 //! The report itself is `bearing_report::write_report`; this file reads the
 //! options and finds the cases that `--series` asks to draw: a case of the
 //! sweep is planned again from the spec stored in the table's metadata and
-//! simulated, a `--series-case` file is simulated as it is.
+//! simulated, a `--series-case` file is simulated as it is. `--beside`
+//! tables are read and checked before any case is simulated.
 
 use anyhow::{Context, bail};
 use bearing_case::{ResolvedCase, load_case};
 use bearing_report::series::simulate_series;
-use bearing_report::{ReportOptions, SeedStudy, Table, write_report};
+use bearing_report::{BesideTable, ReportOptions, SeedStudy, Table, check_options, write_report};
 use bearing_sweep::store::keys;
 use bearing_sweep::{BaseSource, Format, Plan, SpecSource};
 use std::path::{Path, PathBuf};
@@ -44,8 +45,14 @@ pub struct Args {
     /// Compare with a published study: `paper-6307` (the seed paper).
     #[arg(long, value_name = "STUDY", value_parser = parse_study)]
     compare: Option<SeedStudy>,
-    /// Copy the results table into DIR too, so the report travels with
-    /// its data.
+    /// The results table of the same study run another way (another
+    /// model), to report beside this one: with --compare its seed
+    /// comparison next to this table's, each headed by its model, and a
+    /// group-by-group table of both (repeatable).
+    #[arg(long, value_name = "OTHER.parquet")]
+    beside: Vec<PathBuf>,
+    /// Copy the results table (and the --beside tables) into DIR too, so
+    /// the report travels with its data.
     #[arg(long)]
     copy_table: bool,
     /// The report's heading [default: the spec's name].
@@ -73,14 +80,32 @@ fn parse_study(text: &str) -> Result<SeedStudy, String> {
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let table = Table::read_parquet(&args.results)?;
-    let mut series = Vec::new();
+    let beside = args
+        .beside
+        .iter()
+        .map(|path| BesideTable::read(path).context("--beside"))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let source = file_name(&args.results);
+    let copies = table_copies(&args, &source)?;
+    let mut options = ReportOptions {
+        title: args.title.clone(),
+        source: source.clone(),
+        by: (!args.by.is_empty()).then(|| args.by.clone()),
+        heatmap: args.heatmap.clone(),
+        heatmap_stat: args.heatmap_stat.clone(),
+        series: Vec::new(),
+        seed: args.compare,
+        beside,
+    };
+    // Refuse bad options before the slow part, simulating the series.
+    check_options(&table, &options)?;
     let ids = series_ids(&table, &args.series)?;
     if !ids.is_empty() {
         let plan = replan(&table).context("--series: the cases are planned again from the spec in the table; use --series-case FILE.toml to draw a case file instead")?;
         for id in ids {
             let case = planned_case(&plan, &id)?;
             eprintln!("simulating {id} for its figures");
-            series.push(simulate_series(&id, &case)?);
+            options.series.push(simulate_series(&id, &case)?);
         }
     }
     for path in &args.series_case {
@@ -91,28 +116,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .to_string_lossy()
             .to_string();
         eprintln!("simulating {} for its figures", path.display());
-        series.push(simulate_series(&label, &case)?);
+        options.series.push(simulate_series(&label, &case)?);
     }
-    let source = args
-        .results
-        .file_name()
-        .unwrap_or_default()
-        .to_string_lossy()
-        .to_string();
-    let options = ReportOptions {
-        title: args.title.clone(),
-        source: source.clone(),
-        by: (!args.by.is_empty()).then(|| args.by.clone()),
-        heatmap: args.heatmap.clone(),
-        heatmap_stat: args.heatmap_stat.clone(),
-        series,
-        seed: args.compare,
-    };
     let output = write_report(&table, &options, &args.out)?;
-    if args.copy_table {
-        let copy = args.out.join(&source);
-        if !same_file(&args.results, &copy) {
-            std::fs::copy(&args.results, &copy)
+    for (from, name) in copies {
+        let copy = args.out.join(&name);
+        if !same_file(&from, &copy) {
+            std::fs::copy(&from, &copy)
                 .with_context(|| format!("copying the table to {}", copy.display()))?;
         }
     }
@@ -122,6 +132,38 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         output.files.len()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .to_string()
+}
+
+/// The tables `--copy-table` copies into DIR and their names there; two
+/// tables of one name are refused, as one copy would overwrite the other.
+fn table_copies(args: &Args, source: &str) -> anyhow::Result<Vec<(PathBuf, String)>> {
+    if !args.copy_table {
+        return Ok(Vec::new());
+    }
+    let mut copies = vec![(args.results.clone(), source.to_string())];
+    for path in &args.beside {
+        let name = file_name(path);
+        if copies.iter().any(|(from, _)| same_file(from, path)) {
+            continue;
+        }
+        if let Some((first, _)) = copies.iter().find(|(_, n)| *n == name) {
+            bail!(
+                "--copy-table: {} and {} are both named `{name}`, and one copy in {} would overwrite the other; rename one",
+                first.display(),
+                path.display(),
+                args.out.display()
+            );
+        }
+        copies.push((path.clone(), name));
+    }
+    Ok(copies)
 }
 
 fn same_file(a: &Path, b: &Path) -> bool {

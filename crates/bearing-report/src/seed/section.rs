@@ -5,10 +5,10 @@ use super::{
     ComparisonRow, SEED_STATS, SHORT, SeedComparison, SeedStudy, SeedValue, compare, outcome,
     seed_values,
 };
+use crate::beside::Labelled;
 use crate::error::ReportError;
 use crate::format::{Cell, Header, TextTable};
 use crate::summary::Ratio;
-use crate::table::Table;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -19,8 +19,25 @@ pub struct SeedSection {
 }
 
 impl SeedStudy {
-    pub fn section(&self, table: &Table, out: &Path) -> Result<SeedSection, ReportError> {
-        let comparison = compare(table).map_err(|m| ReportError::option("--compare", m))?;
+    /// Each table laid out as the seed's study; the first error names the
+    /// table's file.
+    pub fn comparisons(&self, tables: &[Labelled]) -> Result<Vec<SeedComparison>, ReportError> {
+        tables
+            .iter()
+            .map(|t| {
+                compare(t.table)
+                    .map_err(|m| ReportError::option("--compare", format!("{}: {m}", t.source)))
+            })
+            .collect()
+    }
+
+    /// The section for the report's own table and those beside it: each
+    /// table of the comparison once per table, right after one another and
+    /// headed by the table's model, then one table of the findings with a
+    /// verdict per model, and a figure and a discussion per model.
+    pub fn section(&self, tables: &[Labelled], out: &Path) -> Result<SeedSection, ReportError> {
+        let comparisons = self.comparisons(tables)?;
+        let pairs: Vec<(&Labelled, &SeedComparison)> = tables.iter().zip(&comparisons).collect();
         let mut md = String::new();
         let mut files = Vec::new();
         let mut write = |stem: &str, t: &TextTable, md: &mut String| -> Result<(), ReportError> {
@@ -32,35 +49,83 @@ impl SeedStudy {
             Ok(())
         };
         md += "## Comparison with the seed paper\n\n";
-        md += super::text::INTRO;
-        md += "\n### Maximum pedestal (outer ring) velocity and acceleration\n\n";
-        write("seed-values", &values_table(&comparison), &mut md)?;
+        md += &super::text::intro(tables);
+        for (t, c) in &pairs {
+            let _ = writeln!(
+                md,
+                "\n### Maximum pedestal (outer ring) velocity and acceleration: `{}`\n",
+                t.label
+            );
+            write(
+                &format!("seed-values{}", t.suffix),
+                &values_table(c),
+                &mut md,
+            )?;
+        }
         md += super::text::VALUES_NOTE;
-        md += "\n### Ratios to the healthy bearing\n\n";
-        write("seed-ratios", &ratios_table(&comparison), &mut md)?;
-        md += "\n### Rolling element over outer ring, same radius\n\n";
-        write("seed-ball-over-outer", &ball_table(&comparison), &mut md)?;
+        for (t, c) in &pairs {
+            let _ = writeln!(md, "\n### Ratios to the healthy bearing: `{}`\n", t.label);
+            write(
+                &format!("seed-ratios{}", t.suffix),
+                &ratios_table(c),
+                &mut md,
+            )?;
+        }
+        for (t, c) in &pairs {
+            let _ = writeln!(
+                md,
+                "\n### Rolling element over outer ring, same radius: `{}`\n",
+                t.label
+            );
+            write(
+                &format!("seed-ball-over-outer{}", t.suffix),
+                &ball_table(c),
+                &mut md,
+            )?;
+        }
         md += "\n### The seed's findings on our data\n\n";
-        write("seed-findings", &findings_table(&comparison), &mut md)?;
-        for f in &comparison.findings {
-            let _ = writeln!(md, "- **{}**: {}.", f.claim, outcome(f));
-            for line in f.evidence.iter().take(f.failures.max(2)) {
-                let _ = writeln!(md, "  - {line}");
+        write("seed-findings", &findings_table(&pairs), &mut md)?;
+        for (t, c) in &pairs {
+            if pairs.len() > 1 {
+                let _ = writeln!(md, "In `{}`:\n", t.label);
+            }
+            for f in &c.findings {
+                let _ = writeln!(md, "- **{}**: {}.", f.claim, outcome(f));
+                for line in f.evidence.iter().take(f.failures.max(2)) {
+                    let _ = writeln!(md, "  - {line}");
+                }
+            }
+            if pairs.len() > 1 {
+                md += "\n";
             }
         }
         md += "\n### Our magnitudes over the seed's\n\n";
         md += super::text::MAGNITUDES_NOTE;
-        write(
-            "seed-magnitudes",
-            &super::text::magnitudes_table(&comparison),
-            &mut md,
-        )?;
-        md += "\n### Figure\n\n";
-        let paths = crate::plot::render(&comparison_figure(&comparison), out, "seed-comparison")?;
-        md += "![ours and the seed's maxima against the defect radius](seed-comparison.png)\n\n([SVG](seed-comparison.svg))\n\n";
-        files.extend(paths);
-        md += "### Discussion\n\n";
-        md += &super::text::discussion(&comparison, table);
+        for (t, c) in &pairs {
+            if pairs.len() > 1 {
+                let _ = writeln!(md, "`{}`:\n", t.label);
+            }
+            write(
+                &format!("seed-magnitudes{}", t.suffix),
+                &super::text::magnitudes_table(c),
+                &mut md,
+            )?;
+        }
+        for (t, c) in &pairs {
+            let _ = writeln!(md, "\n### Figure: `{}`\n", t.label);
+            let stem = format!("seed-comparison{}", t.suffix);
+            let paths = crate::plot::render(&comparison_figure(c, &t.label), out, &stem)?;
+            let _ = writeln!(
+                md,
+                "![ours ({}) and the seed's maxima against the defect radius]({stem}.png)\n\n([SVG]({stem}.svg))\n",
+                t.label
+            );
+            files.extend(paths);
+        }
+        for (t, c) in &pairs {
+            let _ = writeln!(md, "### Discussion: `{}`\n", t.label);
+            md += &super::text::discussion(c, t);
+        }
         Ok(SeedSection {
             markdown: md,
             files,
@@ -70,7 +135,7 @@ impl SeedStudy {
 
 /// Our maxima against the radius, per kind and axis, with the seed's
 /// printed values as dotted pairs (healthy to 0.6 mm).
-fn comparison_figure(c: &SeedComparison) -> crate::plot::PanelFigure {
+fn comparison_figure(c: &SeedComparison, label: &str) -> crate::plot::PanelFigure {
     use crate::plot::{Line, Panel, PanelFigure};
     let mut panels = Vec::new();
     for (quantity, stats, unit) in [
@@ -129,9 +194,9 @@ fn comparison_figure(c: &SeedComparison) -> crate::plot::PanelFigure {
         panels.push(panel);
     }
     PanelFigure {
-        title:
-            "Maximum pedestal (outer ring) response: ours (thick) and the seed's (thin, as printed)"
-                .into(),
+        title: format!(
+            "Maximum pedestal response, ours in {label} (thick), the seed's (thin, as printed)"
+        ),
         grid: (1, 2),
         size: (900, 500),
         panels,
@@ -283,22 +348,37 @@ fn ball_table(c: &SeedComparison) -> TextTable {
     t
 }
 
-fn findings_table(c: &SeedComparison) -> TextTable {
-    let mut t = TextTable::new(vec![
-        Header::same("finding"),
-        Header::same("seed"),
-        Header::same("ours"),
-        Header::same("comparisons"),
-        Header::same("failing"),
-    ]);
-    for f in &c.findings {
-        t.push(vec![
-            Cell::text(f.claim),
-            Cell::text("holds"),
-            Cell::text(if f.holds { "holds" } else { "disagrees" }),
-            Cell::text(f.evidence.len().to_string()),
-            Cell::text(f.failures.to_string()),
-        ]);
+/// One row per finding: the seed's verdict, then each table's.
+fn findings_table(pairs: &[(&Labelled, &SeedComparison)]) -> TextTable {
+    let mut headers = vec![Header::same("finding"), Header::same("seed")];
+    for (t, _) in pairs {
+        match pairs.len() {
+            1 => headers.extend(["ours", "comparisons", "failing"].map(Header::same)),
+            _ => headers.extend([
+                Header::new(
+                    format!("ours: `{}`", t.label),
+                    format!("ours_{}", t.column()),
+                ),
+                Header::new("comparisons", format!("comparisons_{}", t.column())),
+                Header::new("failing", format!("failing_{}", t.column())),
+            ]),
+        }
+    }
+    let mut t = TextTable::new(headers);
+    let Some((_, first)) = pairs.first() else {
+        return t;
+    };
+    for (i, f) in first.findings.iter().enumerate() {
+        let mut row = vec![Cell::text(f.claim), Cell::text("holds")];
+        for (_, c) in pairs {
+            let f = &c.findings[i];
+            row.extend([
+                Cell::text(if f.holds { "holds" } else { "disagrees" }),
+                Cell::text(f.evidence.len().to_string()),
+                Cell::text(f.failures.to_string()),
+            ]);
+        }
+        t.push(row);
     }
     t
 }

@@ -3,21 +3,69 @@
 //! text stays true when the model or the sweep changes.
 
 use super::{SeedComparison, seed_values};
+use crate::beside::Labelled;
 use crate::format::{Cell, Header, TextTable, number, plain, significant};
 use crate::table::Table;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-pub const INTRO: &str = "The seed paper simulates a 6307 deep-groove ball bearing at \
+const INTRO_STUDY: &str = "The seed paper simulates a 6307 deep-groove ball bearing at \
 3000 rpm under 2000 N radial and 3000 N axial load, with localized defects of radius \
 0.2, 0.4 and 0.6 mm on the outer ring and on a rolling element, and reports the maximum \
-velocity and acceleration of the outer ring in x and y. Our sweep \
-(`sweeps/paper-6307.toml`) runs the same study in the `rigid-ring-6dof` model of \
-MODEL.md: the outer ring is the pedestal, a round pit of radius `a` has width `2a` along \
-the rolling direction, and the ratios are taken to the healthy case of the same sweep. \
-The seed prints numbers only for the healthy bearing and the 0.6 mm defects; the other \
-cells are its figures, which we do not digitize. Nothing in the model or the sweep was \
-adjusted to approach the seed's numbers.\n";
+velocity and acceleration of the outer ring in x and y.";
+
+const INTRO_END: &str = "the outer ring is the pedestal, a round pit of radius `a` has \
+width `2a` along the rolling direction, and the ratios are taken to the healthy case of the \
+same sweep. The seed prints numbers only for the healthy bearing and the 0.6 mm defects; the \
+other cells are its figures, which we do not digitize. Nothing in the model or the sweep was \
+adjusted to approach the seed's numbers.";
+
+/// A model as the introduction names it, with where it is described.
+fn model_phrase(model: &str) -> String {
+    match model {
+        "rigid-ring-6dof" => "the `rigid-ring-6dof` model of MODEL.md".to_string(),
+        "ball-resolved" => "the `ball-resolved` model (every ball a body with its own inner and \
+                            outer Hertz contacts, docs/ball-resolved-model.md)"
+            .to_string(),
+        other => format!("the `{other}` model"),
+    }
+}
+
+/// The spec a table was made from, as the sweep stored it, else its file.
+fn spec_name(t: &Labelled) -> String {
+    t.table
+        .metadata
+        .get("bearing_sweep.spec_name")
+        .cloned()
+        .unwrap_or_else(|| t.source.clone())
+}
+
+/// The section's first paragraph: the seed's study, and which of our
+/// sweeps ran it in which model.
+pub fn intro(tables: &[Labelled]) -> String {
+    let runs: Vec<String> = tables
+        .iter()
+        .map(|t| format!("`{}` in {}", spec_name(t), model_phrase(&t.model)))
+        .collect();
+    match runs.as_slice() {
+        [one] => {
+            let (spec, model) = one.split_once(" in ").expect("`spec` in model");
+            format!(
+                "{INTRO_STUDY} Our sweep ({spec}) runs the same study in {model}: {INTRO_END}\n"
+            )
+        }
+        _ => {
+            let (last, first) = runs.split_last().expect("two runs or more");
+            format!(
+                "{INTRO_STUDY} Our sweeps run the same study in {} models, and each table below \
+                 is headed by the model it ran with: {} and {}. In each, {INTRO_END}\n",
+                runs.len(),
+                first.join(", "),
+                last
+            )
+        }
+    }
+}
 
 pub const VALUES_NOTE: &str = "\nThe seed writes \"increases from A to B\" for the defects \
 from 0.2 to 0.6 mm. Its outer-ring and rolling-element sentences start from the same A \
@@ -132,7 +180,8 @@ fn drop_sentence(c: &SeedComparison, table: &Table) -> Option<String> {
 }
 
 /// The discussion: where and why our numbers differ from the seed's.
-pub fn discussion(c: &SeedComparison, table: &Table) -> String {
+pub fn discussion(c: &SeedComparison, t: &Labelled) -> String {
+    let table = t.table;
     let mut md = String::new();
     let mm = |v: Option<f64>| v.map_or("—".to_string(), |v| number(v * 1e3));
 
@@ -192,20 +241,28 @@ pub fn discussion(c: &SeedComparison, table: &Table) -> String {
                 md,
                 " In {} that is under the round-off floor of MODEL.md section 6 (1e-9 m/s, \
                  1e-6 m/s²), which counts it as zero. Under 3000 N of axial load every ball \
-                 of the 6307 is in contact all the way round, so in the rigid-ring model the \
+                 of the 6307 is in contact all the way round, so in the `{}` model the \
                  bearing's force on the ring barely changes as the cage turns.",
-                at_floor.join(", ")
+                at_floor.join(", "),
+                t.model
             );
             let bpfo = (0..table.rows()).find_map(|r| table.num("bpfo_hz", r));
             match (equivalent_hz(c, "none", 0.0, 1), bpfo) {
                 (Some(f), Some(bpfo)) if (f / bpfo - 1.0).abs() < 0.1 => {
+                    let what = match t.healthy_series {
+                        true => "the healthy time series below is a clean oscillation with",
+                        false => {
+                            "the healthy response's peak acceleration over its peak \
+                                  velocity gives"
+                        }
+                    };
                     let _ = write!(
                         md,
-                        " What is left is not noise: the healthy time series below is a clean \
-                         oscillation with a/(2π v) = {f:.0} Hz, the ball-pass frequency BPFO \
-                         ({bpfo:.1} Hz), the varying compliance of a ball set that is loaded \
-                         almost evenly. The floor treats that level as zero because at it \
-                         the model's and the integrator's errors are not negligible."
+                        " What is left is not noise: {what} a/(2π v) = {f:.0} Hz, the ball-pass \
+                         frequency BPFO ({bpfo:.1} Hz), the varying compliance of a ball set \
+                         that is loaded almost evenly. The floor treats that level as zero \
+                         because at it the model's and the integrator's errors are not \
+                         negligible."
                     );
                 }
                 _ => md += " What is left is at the level of the integrator's errors.",
@@ -225,11 +282,24 @@ pub fn discussion(c: &SeedComparison, table: &Table) -> String {
                     raw.iter().copied().fold(0.0, f64::max)
                 ),
             };
+            let lacks = match t.model.as_str() {
+                // The ball-resolved model gives the balls their mass: what
+                // is left of the seed's model is the rest.
+                "ball-resolved" => {
+                    "the contact detection of its ADAMS model, its Lagrangian \
+                                    clearance terms; the `ball-resolved` balls have their own \
+                                    mass and contacts, and the healthy bearing is at round-off \
+                                    all the same"
+                }
+                _ => {
+                    "ball and ring inertia and the contact detection of its ADAMS model, its \
+                      Lagrangian clearance terms"
+                }
+            };
             let _ = write!(
                 md,
                 " The seed's healthy 54.77 mm/s² must come from what its model has and \
-                 ours has not (ball and ring inertia and the contact detection of its \
-                 ADAMS model, its Lagrangian clearance terms) or from its solver. Our \
+                 ours has not ({lacks}) or from its solver. Our \
                  ratios to the healthy bearing are therefore shown as \"n/a (healthy at \
                  round-off)\": a ratio to a value the floor counts as zero would be a \
                  huge number{span} that says nothing about the defect."
