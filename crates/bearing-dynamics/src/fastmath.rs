@@ -56,9 +56,16 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     // FPU's own rounding: `round` is a library call on baseline x86-64.
     let quadrant = (x * FRAC_2_PI + ROUNDING_SHIFT) - ROUNDING_SHIFT;
     let r = ((x - quadrant * PIO2_1) - quadrant * PIO2_2) - quadrant * PIO2_3;
+    // Estrin's scheme rather than Horner's: the terms pair up
+    // independently, so the dependency chain is half as long, and every
+    // evaluation waits on this one angle.
     let z = r * r;
-    let sin = r + z * r * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-    let cos = 1.0 - 0.5 * z + z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let sin_tail = (S1 + z * S2) + z2 * (S3 + z * S4) + z4 * (S5 + z * S6);
+    let cos_tail = (C1 + z * C2) + z2 * (C3 + z * C4) + z4 * (C5 + z * C6);
+    let sin = r + z * r * sin_tail;
+    let cos = 1.0 - 0.5 * z + z2 * cos_tail;
     match (quadrant as i64) & 3 {
         0 => (sin, cos),
         1 => (cos, -sin),

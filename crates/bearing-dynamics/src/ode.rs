@@ -141,6 +141,10 @@ mod dopri5 {
     pub const EXPONENT: f64 = 0.2 - BETA * 0.75;
     pub const MAX_GROWTH: f64 = 10.0;
     pub const MAX_SHRINK: f64 = 0.2;
+    /// An error norm under which the PI factor is at most 1 for any
+    /// previous error (kept at least 1e-4): `err^EXPONENT <= SAFETY
+    /// 1e-4^BETA` gives 0.0616.
+    pub const CAPPED_ERROR: f64 = 0.06;
 }
 
 /// Dormand-Prince 5(4) with its fourth-order continuous extension.
@@ -392,15 +396,24 @@ impl<V: StateVector> Dopri5<V> {
                 self.rejected_last = true;
                 continue;
             }
-            let growth_error = controller_power(err, EXPONENT);
             if err <= 1.0 {
-                // Accepted: PI control of the next step.
-                let factor = (growth_error / controller_power(self.previous_error, BETA) / SAFETY)
-                    .clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
-                let mut h_next = h / factor;
-                if self.rejected_last {
-                    h_next = h_next.min(h);
-                }
+                let h_next = if h >= self.limits.max_step && err <= CAPPED_ERROR {
+                    // The controller would grow this step past the cap
+                    // whatever the previous error: skip its powers.
+                    self.limits.max_step
+                } else {
+                    // Accepted: PI control of the next step.
+                    let factor = (controller_power(err, EXPONENT)
+                        / controller_power(self.previous_error, BETA)
+                        / SAFETY)
+                        .clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
+                    let h_next = h / factor;
+                    if self.rejected_last {
+                        h_next.min(h)
+                    } else {
+                        h_next
+                    }
+                };
                 self.previous_error = err.max(1e-4);
                 self.rejected_last = false;
                 {
@@ -448,7 +461,7 @@ impl<V: StateVector> Dopri5<V> {
             }
             // Rejected: shrink and retry from the same point.
             self.stats.rejected_steps += 1;
-            self.h = h / (growth_error / SAFETY).min(1.0 / MAX_SHRINK);
+            self.h = h / (controller_power(err, EXPONENT) / SAFETY).min(1.0 / MAX_SHRINK);
             self.rejected_last = true;
         }
     }
