@@ -31,6 +31,8 @@ const REFERENCE: Integrator = Integrator::FixedRk4 {
 
 struct Row {
     median_ms: f64,
+    /// Simulated time, settling included (s).
+    simulated_s: f64,
     fastest_ms: f64,
     report: SimulationReport,
     tol10: f64,
@@ -54,6 +56,7 @@ fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
     let reference = simulate_using(case, REFERENCE, workspace, &mut NoSink).expect("reference run");
     Row {
         median_ms: walls[repeats / 2],
+        simulated_s: case.recording.settle_time + case.recording.record_time,
         fastest_ms: walls[0],
         tol10: pedestal_deviation(&report, &tight_report, PedestalStatistics::PeakAndRms).0,
         versus_reference: pedestal_deviation(&report, &reference, PedestalStatistics::All).0,
@@ -63,11 +66,12 @@ fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
 
 fn header() {
     println!(
-        "{:<22} {:<16} {:>9} {:>8} {:>8} {:>8} {:>7} {:>8} {:>8} {:>8}",
+        "{:<22} {:<16} {:>9} {:>8} {:>11} {:>8} {:>8} {:>7} {:>8} {:>8} {:>8}",
         "case",
         "model",
         "median_ms",
         "min_ms",
+        "ms/sim_s",
         "x_rigid",
         "rhs",
         "steps",
@@ -79,11 +83,12 @@ fn header() {
 
 fn print_row(name: &str, model: ModelKind, row: &Row, x_rigid: f64) {
     println!(
-        "{:<22} {:<16} {:>9.2} {:>8.2} {:>8.2} {:>8} {:>7} {:>8} {:>7.3}% {:>7.3}%",
+        "{:<22} {:<16} {:>9.2} {:>8.2} {:>11.1} {:>8.2} {:>8} {:>7} {:>8} {:>7.3}% {:>7.3}%",
         name,
         model.name(),
         row.median_ms,
         row.fastest_ms,
+        row.median_ms / row.simulated_s,
         x_rigid,
         row.report.solver.rhs_evals,
         row.report.solver.steps,
@@ -157,6 +162,6 @@ fn main() {
         }
     }
     println!(
-        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
+        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s: median wall ms per simulated second; rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
     );
 }

@@ -139,14 +139,16 @@ pub struct SolverOptions {
 impl Default for SolverOptions {
     fn default() -> Self {
         Self {
-            // Ten times looser than the first defaults (1e-5, 1e-12 m,
-            // 1e-9 m/s), which became affordable once steps end on every
-            // defect edge: every pedestal statistic of every defect kind and
-            // profile stays within 0.3 % of the fixed-step reference
-            // (tests/reference_path.rs; docs/performance.md has the scan).
-            relative_tolerance: 1e-4,
-            displacement_tolerance: 1e-11,
-            velocity_tolerance: 1e-8,
+            // Fifty times looser than the first defaults (1e-5, 1e-12 m,
+            // 1e-9 m/s), which became safe once steps end on every defect
+            // edge and restart from its far side: every pedestal statistic
+            // of every defect kind and profile, and of the corners of
+            // sweeps/doe-6205.toml, stays within 0.16 % of the fixed-step
+            // reference (tests/reference_path.rs; the scan is in
+            // docs/performance.md).
+            relative_tolerance: 5e-4,
+            displacement_tolerance: 5e-11,
+            velocity_tolerance: 5e-8,
             max_step: None,
             max_steps: 5_000_000,
         }

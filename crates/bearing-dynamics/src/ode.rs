@@ -259,6 +259,15 @@ impl<V: StateVector> Dopri5<V> {
         (100.0 * h0).min(h1).min(self.limits.max_step)
     }
 
+    /// Re-evaluates the derivative at the current state as seen just after
+    /// time `t_after` (a moment past the current time): after a step that
+    /// ended on a discontinuity of the right-hand side, the derivative the
+    /// step ended with (first-same-as-last) is the one from before it.
+    pub fn restart_after<S: OdeSystem<V>>(&mut self, system: &S, t_after: f64) {
+        system.rhs(t_after, &self.y, &mut self.dydt);
+        self.stats.rhs_evals += 1;
+    }
+
     pub fn time(&self) -> f64 {
         self.t
     }

@@ -559,8 +559,12 @@ impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
         y: &mut D::State,
     ) -> Result<(), SimulationError> {
         while self.dopri5.time() < t {
-            if self.dopri5.time() >= self.next_event - EVENT_RESOLUTION {
-                self.next_event = dynamics.next_event(self.dopri5.time());
+            let now = self.dopri5.time();
+            if now >= self.next_event - EVENT_RESOLUTION {
+                // On a defect edge: take the derivative from the far side of
+                // it (a rectangular pit's force jumps here).
+                self.dopri5.restart_after(dynamics, now + EVENT_RESOLUTION);
+                self.next_event = dynamics.next_event(now);
             }
             self.dopri5
                 .step(dynamics, self.t_last.min(self.next_event))?;
