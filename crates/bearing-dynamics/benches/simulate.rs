@@ -9,9 +9,9 @@
 //! tolerance is divided by 10) and the deviation of every pedestal
 //! statistic (peak, rms, peak-to-peak, crest, kurtosis) from classical RK4
 //! at a fixed step of 1/32 of the sample interval (`vs_ref`). Each case runs
-//! several times and the median wall time is reported, with the fastest;
-//! the machines are shared, so compare ratios from one run, not absolute
-//! times across runs.
+//! several times and the median wall time is reported with the fastest,
+//! from which the derived figures are taken; the machines are shared, so
+//! compare ratios from one run, not absolute times across runs.
 //!
 //! Rows: the two MODEL.md cases in both models (`x_rigid` is the wall time
 //! over the rigid-ring model's on the same case), then every defect kind
@@ -88,7 +88,7 @@ fn print_row(name: &str, model: ModelKind, row: &Row, x_rigid: f64) {
         model.name(),
         row.median_ms,
         row.fastest_ms,
-        row.median_ms / row.simulated_s,
+        row.fastest_ms / row.simulated_s,
         x_rigid,
         row.report.solver.rhs_evals,
         row.report.solver.steps,
@@ -119,9 +119,9 @@ fn main() {
             };
             let row = measure(&case, &mut workspace, repeats);
             if model == ModelKind::RigidRing6Dof {
-                rigid_ms = row.median_ms;
+                rigid_ms = row.fastest_ms;
             }
-            print_row(name, model, &row, row.median_ms / rigid_ms);
+            print_row(name, model, &row, row.fastest_ms / rigid_ms);
         }
     }
 
@@ -162,6 +162,6 @@ fn main() {
         }
     }
     println!(
-        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s: median wall ms per simulated second; rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
+        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
     );
 }

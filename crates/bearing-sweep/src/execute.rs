@@ -20,7 +20,7 @@ use crate::series::SeriesRecorder;
 use crate::shard::Shard;
 use crate::store::{
     combine, failed_count, list_parts, part_path, parts_dir, read_table, table_metadata,
-    write_table,
+    write_part, write_table,
 };
 use crate::table::{CaseRow, STATUS_OK, TableLayout};
 pub use crate::worker::{CoreSimulator, Simulator};
@@ -247,7 +247,7 @@ impl Writer<'_> {
             .layout
             .batch(pending)
             .map_err(SweepError::arrow(&path))?;
-        write_table(&path, self.layout.schema(), &[batch], self.metadata)?;
+        write_part(&path, self.layout.schema(), &[batch], self.metadata)?;
         *seq += 1;
         pending.clear();
         Ok(())

@@ -91,6 +91,35 @@ pub fn write_table(
     batches: &[RecordBatch],
     metadata: &[(String, String)],
 ) -> Result<(), SweepError> {
+    write_table_compressed(
+        path,
+        schema,
+        batches,
+        metadata,
+        Compression::ZSTD(ZstdLevel::try_new(3).expect("3 is a valid zstd level")),
+    )
+}
+
+/// A part file of a running sweep: the same table, uncompressed. Parts are
+/// read back once and deleted when the sweep ends, and a zstd context per
+/// column chunk, created on write and again on read, was the largest share
+/// of the serial combine that keeps a sweep from scaling.
+pub fn write_part(
+    path: &Path,
+    schema: SchemaRef,
+    batches: &[RecordBatch],
+    metadata: &[(String, String)],
+) -> Result<(), SweepError> {
+    write_table_compressed(path, schema, batches, metadata, Compression::UNCOMPRESSED)
+}
+
+fn write_table_compressed(
+    path: &Path,
+    schema: SchemaRef,
+    batches: &[RecordBatch],
+    metadata: &[(String, String)],
+    compression: Compression,
+) -> Result<(), SweepError> {
     let temporary = with_suffix(path, ".tmp");
     let schema = Arc::new(
         schema
@@ -99,9 +128,7 @@ pub fn write_table(
             .with_metadata(metadata.iter().cloned().collect::<HashMap<_, _>>()),
     );
     let properties = WriterProperties::builder()
-        .set_compression(Compression::ZSTD(
-            ZstdLevel::try_new(3).expect("3 is a valid zstd level"),
-        ))
+        .set_compression(compression)
         .set_max_row_group_row_count(Some(65_536))
         .set_key_value_metadata(Some(
             metadata
