@@ -40,6 +40,9 @@ struct Row {
 }
 
 fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
+    // One untimed run first: the workspace's buffers and FFT plans are
+    // made on a worker's first case, and the core may still be clocking up.
+    simulate(case, workspace, &mut NoSink).expect("benchmark case runs");
     let mut walls = Vec::with_capacity(repeats);
     let mut report = None;
     for _ in 0..repeats {
