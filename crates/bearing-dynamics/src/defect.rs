@@ -573,6 +573,103 @@ mod tests {
     }
 
     #[test]
+    fn kink_times_land_on_the_edges_and_centre_and_miss_none() {
+        let geometry = crate::catalogue::lookup("6205")
+            .expect("catalogued")
+            .geometry();
+        let (shaft_speed, cage_speed, spin_rate, cage_angle) = (188.0, 75.3, 443.0, 0.1);
+        let spacing = 2.0 * PI / geometry.ball_count as f64;
+        for location in [
+            DefectLocation::Outer { angle: -FRAC_PI_2 },
+            DefectLocation::Inner { angle: 0.3 },
+            DefectLocation::Ball {
+                ball: 4,
+                spin_phase: FRAC_PI_2,
+            },
+        ] {
+            for (profile, depth, per_track) in [
+                // Kinks a contact passes per crossing of the defect.
+                (DefectProfile::Rectangular, 1e-4, 2),
+                (DefectProfile::HalfSine, 1e-4, 2),
+                (DefectProfile::Pivot, 1e-4, 3),
+                // So shallow that the pivot path meets the depth cap: two
+                // more kinks where it does.
+                (DefectProfile::Pivot, 1e-7, 5),
+            ] {
+                let width = 1e-3;
+                let defect = ResolvedDefect::new(
+                    Defect {
+                        location,
+                        width,
+                        depth,
+                        profile,
+                    },
+                    &geometry,
+                    spin_rate,
+                );
+                // The contact's offset from the defect centre (m), signed,
+                // for the track it is nearest to, and that track's rho_rel.
+                let offset = |t: f64| -> (f64, f64) {
+                    match location {
+                        DefectLocation::Outer { angle } => {
+                            let x = (angle - cage_angle - cage_speed * t) / spacing;
+                            (
+                                defect.outer_radius * spacing * (x.round() - x),
+                                defect.outer_rho,
+                            )
+                        }
+                        DefectLocation::Inner { angle } => {
+                            let x =
+                                (angle + shaft_speed * t - cage_angle - cage_speed * t) / spacing;
+                            (
+                                defect.inner_radius * spacing * (x.round() - x),
+                                defect.inner_rho,
+                            )
+                        }
+                        DefectLocation::Ball { spin_phase, .. } => {
+                            let phase = wrap_angle(spin_phase + spin_rate * t);
+                            let to_inner = wrap_angle(phase - PI);
+                            if phase.abs() < to_inner.abs() {
+                                (defect.ball_radius * phase, defect.outer_rho)
+                            } else {
+                                (defect.ball_radius * to_inner, defect.inner_rho)
+                            }
+                        }
+                    }
+                };
+                let (period, tracks) = match location {
+                    DefectLocation::Outer { .. } => (spacing / cage_speed, 1),
+                    DefectLocation::Inner { .. } => (spacing / (shaft_speed - cage_speed), 1),
+                    DefectLocation::Ball { .. } => (2.0 * PI / spin_rate, 2),
+                };
+                let mut t = 0.0;
+                let mut events: usize = 0;
+                while t < 10.0 * period {
+                    let next =
+                        defect.next_kink_time(t, cage_angle, cage_speed, spacing, shaft_speed);
+                    assert!(next > t, "{location:?} {profile:?}: {next} after {t}");
+                    // Every event is on a kink; the count below says none
+                    // was skipped.
+                    let (u, rho) = offset(next);
+                    let u = u.abs();
+                    let capped = 0.5 * width - (2.0 * depth / rho).sqrt();
+                    let on_kink = (u - 0.5 * width).abs() < 1e-9
+                        || (profile == DefectProfile::Pivot && u < 1e-9)
+                        || (profile == DefectProfile::Pivot && (u - capped).abs() < 1e-9);
+                    assert!(on_kink, "{location:?} {profile:?}: |u| = {u:e} at an event");
+                    t = next;
+                    events += 1;
+                }
+                let expected: usize = 10 * per_track * tracks;
+                assert!(
+                    events.abs_diff(expected) <= tracks * per_track,
+                    "{location:?} {profile:?}: {events} events in 10 periods, expected about {expected}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn fast_rounding_agrees_with_the_library() {
         for x in [0.0, 0.49, 0.5, 1.5, -0.5, -1.5, 2.4999, -7.51, 123456.5] {
             assert_eq!(round_to_integer(x), x.round(), "{x}");
