@@ -8,10 +8,10 @@
 //! kind and profile, at the default tolerances.
 
 use bearing_dynamics::{
-    Case, Defect, DefectLocation, DefectProfile, Integrator, NoSink, PedestalStatistics,
-    SimulationReport, Workspace, pedestal_deviation, simulate_using,
+    Case, Integrator, NoSink, PedestalStatistics, SimulationReport, Workspace, pedestal_deviation,
+    simulate_using,
 };
-use std::f64::consts::FRAC_PI_2;
+use std::collections::HashSet;
 
 const REFERENCE: Integrator = Integrator::FixedRk4 {
     steps_per_sample: 32,
@@ -19,19 +19,6 @@ const REFERENCE: Integrator = Integrator::FixedRk4 {
 
 fn run(case: &Case, integrator: Integrator) -> SimulationReport {
     simulate_using(case, integrator, &mut Workspace::new(), &mut NoSink).expect("case runs")
-}
-
-/// The cwru-6205-outer rig with the defect replaced, recorded for 0.2 s.
-fn case_with(location: DefectLocation, profile: DefectProfile) -> Case {
-    let mut case = Case::cwru_6205_outer();
-    case.recording.record_time = 0.2;
-    case.defects = vec![Defect {
-        location,
-        width: 0.5e-3,
-        depth: 0.1e-3,
-        profile,
-    }];
-    case
 }
 
 fn check(label: &str, case: &Case) -> f64 {
@@ -54,29 +41,20 @@ fn check(label: &str, case: &Case) -> f64 {
 
 #[test]
 fn adaptive_path_matches_the_fixed_step_reference_for_every_kind_and_profile() {
-    let locations = [
-        ("outer", DefectLocation::Outer { angle: -FRAC_PI_2 }),
-        ("inner", DefectLocation::Inner { angle: 0.0 }),
-        (
-            "ball",
-            DefectLocation::Ball {
-                ball: 0,
-                spin_phase: FRAC_PI_2,
-            },
-        ),
-    ];
-    let profiles = [
-        DefectProfile::Rectangular,
-        DefectProfile::HalfSine,
-        DefectProfile::Pivot,
-    ];
-    for (kind, location) in locations {
-        for profile in profiles {
-            check(
-                &format!("{kind} {}", profile.name()),
-                &case_with(location, profile),
-            );
-        }
+    let cases = Case::cwru_6205_every_kind_and_profile();
+    let kinds_and_profiles: HashSet<(&str, &str)> = cases
+        .iter()
+        .map(|(_, c)| {
+            (
+                c.defects[0].location.kind_name(),
+                c.defects[0].profile.name(),
+            )
+        })
+        .collect();
+    assert_eq!(kinds_and_profiles.len(), 9, "3 kinds x 3 profiles");
+    for (label, mut case) in cases {
+        case.recording.record_time = 0.2;
+        check(&label, &case);
     }
 }
 

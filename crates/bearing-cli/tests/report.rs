@@ -5,10 +5,31 @@ use arrow_array::cast::AsArray;
 use arrow_array::types::Float64Type;
 use assert_cmd::Command;
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 
 fn bearing() -> Command {
     Command::new(env!("CARGO_BIN_EXE_bearing"))
+}
+
+/// Runs `bearing report TABLE --out OUT ARGS...`, which must succeed, and
+/// returns its stdout and the `report.md` it wrote.
+fn report_ok<S: AsRef<OsStr>>(table: &Path, out: &Path, args: &[S]) -> (String, String) {
+    let output = bearing()
+        .arg("report")
+        .arg(table)
+        .arg("--out")
+        .arg(out)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    (String::from_utf8_lossy(&output.stdout).into_owned(), md)
 }
 
 /// A five-case defect study on the 6307 with short records: kind none,
@@ -155,21 +176,12 @@ fn a_report_of_a_real_sweep_matches_its_table() {
     let dir = tempfile::tempdir().unwrap();
     let table = sweep(dir.path(), "");
     let out = dir.path().join("report");
-    let output = bearing()
-        .arg("report")
-        .arg(&table)
-        .arg("--out")
-        .arg(&out)
-        .args(["--series", "defect_kind=ball&size_mm=0.8", "--copy-table"])
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+    let (stdout, md) = report_ok(
+        &table,
+        &out,
+        &["--series", "defect_kind=ball&size_mm=0.8", "--copy-table"],
     );
-    assert!(String::from_utf8_lossy(&output.stdout).starts_with("wrote "));
-    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(stdout.starts_with("wrote "));
     assert!(
         md.starts_with("# Report: report-test\n"),
         "the title is the spec's name"
@@ -261,19 +273,7 @@ fn a_sweep_with_failed_cases_still_reports() {
         "[[axes]]\npath = \"solver.max_steps\"\nvalues = [10, 5000000]\n",
     );
     let out = dir.path().join("report");
-    let output = bearing()
-        .arg("report")
-        .arg(&table)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let (_, md) = report_ok(&table, &out, &[] as &[&str]);
     assert!(md.contains("10 cases, 5 ran, 5 failed"), "{md}");
     let failed = markdown_table(&md, "## Failed cases");
     assert_eq!(failed.len(), 1 + 5);
@@ -368,21 +368,16 @@ fn a_report_beside_another_model_shows_both_models_tables() {
         "the beside table's `model` column names its model"
     );
     let out = dir.path().join("report");
-    let output = bearing()
-        .arg("report")
-        .arg(&rigid)
-        .arg("--out")
-        .arg(&out)
-        .args(["--compare", "paper-6307", "--beside"])
-        .arg(&ball)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+    let (_, md) = report_ok(
+        &rigid,
+        &out,
+        &[
+            OsStr::new("--compare"),
+            OsStr::new("paper-6307"),
+            OsStr::new("--beside"),
+            ball.as_os_str(),
+        ],
     );
-    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
         md.contains(
             "Beside it, in the comparison with the seed paper and under \"Models side by side\": \

@@ -18,10 +18,9 @@
 //! and profile on the cwru-6205-outer rig in the rigid-ring model.
 
 use bearing_dynamics::{
-    Case, Defect, DefectLocation, DefectProfile, Integrator, ModelKind, NoSink, PedestalStatistics,
-    SimulationReport, Workspace, pedestal_deviation, simulate, simulate_using,
+    Case, Integrator, ModelKind, NoSink, PedestalStatistics, SimulationReport, Workspace,
+    pedestal_deviation, simulate, simulate_using,
 };
-use std::f64::consts::FRAC_PI_2;
 use std::time::Instant;
 
 const REPEATS: usize = 9;
@@ -132,37 +131,9 @@ fn main() {
         "\nEvery defect kind and profile on the cwru-6205-outer rig (w = 0.5 mm, H = 0.1 mm):"
     );
     header();
-    for (kind, location) in [
-        ("outer", DefectLocation::Outer { angle: -FRAC_PI_2 }),
-        ("inner", DefectLocation::Inner { angle: 0.0 }),
-        (
-            "ball",
-            DefectLocation::Ball {
-                ball: 0,
-                spin_phase: FRAC_PI_2,
-            },
-        ),
-    ] {
-        for profile in [
-            DefectProfile::Rectangular,
-            DefectProfile::HalfSine,
-            DefectProfile::Pivot,
-        ] {
-            let mut case = Case::cwru_6205_outer();
-            case.defects = vec![Defect {
-                location,
-                width: 0.5e-3,
-                depth: 0.1e-3,
-                profile,
-            }];
-            let row = measure(&case, &mut workspace, REPEATS);
-            print_row(
-                &format!("{kind} {}", profile.name()),
-                ModelKind::RigidRing6Dof,
-                &row,
-                1.0,
-            );
-        }
+    for (label, case) in Case::cwru_6205_every_kind_and_profile() {
+        let row = measure(&case, &mut workspace, REPEATS);
+        print_row(&label, ModelKind::RigidRing6Dof, &row, 1.0);
     }
     println!(
         "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."

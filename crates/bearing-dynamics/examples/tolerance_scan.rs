@@ -13,33 +13,10 @@ use bearing_dynamics::{
 use std::f64::consts::FRAC_PI_2;
 
 fn cases() -> Vec<(String, Case)> {
-    let mut cases = Vec::new();
-    for (kind, location) in [
-        ("outer", DefectLocation::Outer { angle: -FRAC_PI_2 }),
-        ("inner", DefectLocation::Inner { angle: 0.0 }),
-        (
-            "ball",
-            DefectLocation::Ball {
-                ball: 0,
-                spin_phase: FRAC_PI_2,
-            },
-        ),
-    ] {
-        for profile in [
-            DefectProfile::Rectangular,
-            DefectProfile::HalfSine,
-            DefectProfile::Pivot,
-        ] {
-            let mut case = Case::cwru_6205_outer();
-            case.defects = vec![Defect {
-                location,
-                width: 0.5e-3,
-                depth: 0.1e-3,
-                profile,
-            }];
-            cases.push((format!("6205 {kind} {}", profile.name()), case));
-        }
-    }
+    let mut cases: Vec<(String, Case)> = Case::cwru_6205_every_kind_and_profile()
+        .into_iter()
+        .map(|(label, case)| (format!("6205 {label}"), case))
+        .collect();
     // Corners of sweeps/doe-6205.toml: the widest pits at the highest
     // speed and load, the narrowest at the lowest.
     for (kind, location, profile, width, speed_rpm, load) in [

@@ -424,6 +424,43 @@ impl Case {
         }
     }
 
+    /// The cwru-6205-outer rig with its defect replaced by one of every
+    /// kind (outer at the load zone's centre, inner at angle 0, ball 0 at
+    /// spin phase pi/2) and profile, `w` = 0.5 mm, `H` = 0.1 mm, labelled
+    /// "kind profile": the set the benchmark, the reference-path test and
+    /// the tolerance scan run.
+    pub fn cwru_6205_every_kind_and_profile() -> Vec<(String, Case)> {
+        use crate::defect::{DefectLocation, DefectProfile};
+        use std::f64::consts::FRAC_PI_2;
+        let locations = [
+            DefectLocation::Outer { angle: -FRAC_PI_2 },
+            DefectLocation::Inner { angle: 0.0 },
+            DefectLocation::Ball {
+                ball: 0,
+                spin_phase: FRAC_PI_2,
+            },
+        ];
+        let profiles = [
+            DefectProfile::Rectangular,
+            DefectProfile::HalfSine,
+            DefectProfile::Pivot,
+        ];
+        locations
+            .into_iter()
+            .flat_map(|location| profiles.map(|profile| (location, profile)))
+            .map(|(location, profile)| {
+                let mut case = Case::cwru_6205_outer();
+                case.defects = vec![Defect {
+                    location,
+                    width: 0.5e-3,
+                    depth: 0.1e-3,
+                    profile,
+                }];
+                (format!("{} {}", location.kind_name(), profile.name()), case)
+            })
+            .collect()
+    }
+
     /// The MODEL.md section 7 case `paper-6307-ball`.
     pub fn paper_6307_ball() -> Self {
         use crate::defect::{DefectLocation, DefectProfile};

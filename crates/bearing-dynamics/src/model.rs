@@ -361,16 +361,22 @@ impl RigidRingModel {
         }
     }
 
+    /// The ball tables in chunks of [`LANES`]: offset cosines, sines and
+    /// weights.
+    #[inline]
+    fn ball_lanes(&self) -> impl Iterator<Item = (&[f64], &[f64], &[f64])> {
+        self.offset_cos
+            .chunks_exact(LANES)
+            .zip(self.offset_sin.chunks_exact(LANES))
+            .zip(self.lane_weight.chunks_exact(LANES))
+            .map(|((offset_cos, offset_sin), weight)| (offset_cos, offset_sin, weight))
+    }
+
     /// The force sums of the healthy bearing, every ball at once.
     #[inline]
     fn healthy_sums(&self, frame: &BallFrame) -> ForceSums {
         let (mut along, mut across, mut axial) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-        for ((offset_cos, offset_sin), weight) in self
-            .offset_cos
-            .chunks_exact(LANES)
-            .zip(self.offset_sin.chunks_exact(LANES))
-            .zip(self.lane_weight.chunks_exact(LANES))
-        {
+        for (offset_cos, offset_sin, weight) in self.ball_lanes() {
             for lane in 0..LANES {
                 let radial =
                     self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];
@@ -400,12 +406,7 @@ impl RigidRingModel {
     #[inline]
     fn healthy_sums_aligned(&self, frame: &BallFrame) -> ForceSums {
         let (mut along, mut across) = ([0.0; LANES], [0.0; LANES]);
-        for ((offset_cos, offset_sin), weight) in self
-            .offset_cos
-            .chunks_exact(LANES)
-            .zip(self.offset_sin.chunks_exact(LANES))
-            .zip(self.lane_weight.chunks_exact(LANES))
-        {
+        for (offset_cos, offset_sin, weight) in self.ball_lanes() {
             for lane in 0..LANES {
                 let radial =
                     self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];

@@ -34,12 +34,8 @@ pub const STATS: [&str; 5] = ["peak", "rms", "p2p", "crest", "kurtosis"];
 /// Under these a value counts as zero (MODEL.md section 6): a healthy
 /// bearing with every ball loaded vibrates at round-off level.
 pub fn floor(quantity: &str) -> f64 {
-    match quantity {
-        "displacement" => 1e-12,
-        "velocity" => 1e-9,
-        "acceleration" => 1e-6,
-        _ => 0.0,
-    }
+    bearing_dynamics::Quantity::from_name(quantity)
+        .map_or(0.0, bearing_dynamics::simulate::comparison_floor)
 }
 
 /// How a quantity is shown in tables and figures: the factor from SI and
