@@ -4,7 +4,7 @@
 
 use bearing_dynamics::model::{RigidRingModel, STATE_LEN};
 use bearing_dynamics::ode::{Dopri5, StepLimits};
-use bearing_dynamics::simulate::{DeviationSystem, tolerances};
+use bearing_dynamics::simulate::{DeviationSystem, Dynamics, tolerances};
 use bearing_dynamics::statics::solve_static;
 use bearing_dynamics::{
     Case, Channel, DefectLocation, DefectProfile, NoSink, Quantity, SimulationReport, Workspace,
@@ -62,7 +62,9 @@ fn dynamic_run_settles_onto_the_static_solution() {
         y0,
         tolerances(&case),
         StepLimits {
-            max_step: 1e-4,
+            // The production path's limit: beyond the stability step a
+            // resting bearing is integrated into noise at the tolerance.
+            max_step: system.max_step().min(1e-3),
             max_steps: 10_000_000,
         },
     );
@@ -82,7 +84,7 @@ fn dynamic_run_settles_onto_the_static_solution() {
             y[i]
         );
         // Released at about 0.5 m/s of impact speed; the velocity tolerance
-        // is 1e-9 m/s per step.
+        // is 5e-8 m/s per step.
         assert!(
             y[6 + i].abs() < 1e-7,
             "velocity {i} is {:.3e} m/s",

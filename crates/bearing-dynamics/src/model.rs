@@ -41,6 +41,16 @@ pub const MAX_DEFECTS: usize = 8;
 /// to a multiple of it with weightless balls.
 const LANES: usize = 2;
 
+/// [`LANES`] balls' offsets from ball 0 in the cage, `cos(2 pi j / Z)` and
+/// `sin(2 pi j / Z)`, with weight 1 for a real ball and 0 for padding: one
+/// block is one pass of the contact kernel, with no slice bounds to check.
+#[derive(Debug, Clone, PartialEq)]
+struct BallBlock {
+    offset_cos: [f64; LANES],
+    offset_sin: [f64; LANES],
+    weight: [f64; LANES],
+}
+
 /// Contact force components on the inner ring (N); the outer ring gets
 /// `-fx, -fy` and the axial reaction goes to ground.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -64,11 +74,9 @@ pub struct RigidRingModel {
     radial_offset: f64,
     /// `K_n` (N/m^1.5).
     stiffness: f64,
-    /// `cos(2 pi j / Z)`, `sin(2 pi j / Z)`, and 1 for a real ball or 0 for
-    /// padding, per ball `j`, padded to a multiple of [`LANES`].
-    offset_cos: Vec<f64>,
-    offset_sin: Vec<f64>,
-    lane_weight: Vec<f64>,
+    /// The balls' offsets from ball 0, [`LANES`] balls a block, padded with
+    /// weightless balls.
+    ball_blocks: Vec<BallBlock>,
     defects: Vec<ResolvedDefect>,
     support: Support,
     /// `1 / m_s`, `1 / m_p`, `1 / m_r`: the equations of motion multiply.
@@ -119,9 +127,19 @@ impl RigidRingModel {
         let spin_rate = 2.0 * std::f64::consts::PI * frequencies.bsf;
         let ball_spacing = 2.0 * std::f64::consts::PI / geometry.ball_count as f64;
         let a0 = geometry.curvature_centre_distance();
-        let padded = geometry.ball_count.div_ceil(LANES) * LANES;
         let real = |j: usize| j < geometry.ball_count;
         let offset = |j: usize| ball_spacing * j as f64;
+        let block = |first: usize| BallBlock {
+            offset_cos: std::array::from_fn(|lane| {
+                let j = first + lane;
+                if real(j) { offset(j).cos() } else { 0.0 }
+            }),
+            offset_sin: std::array::from_fn(|lane| {
+                let j = first + lane;
+                if real(j) { offset(j).sin() } else { 0.0 }
+            }),
+            weight: std::array::from_fn(|lane| if real(first + lane) { 1.0 } else { 0.0 }),
+        };
         Self {
             ball_count: geometry.ball_count,
             ball_spacing,
@@ -131,14 +149,8 @@ impl RigidRingModel {
             a0,
             radial_offset: a0 - geometry.diametral_clearance / 2.0,
             stiffness: ContactStiffness::new(geometry).combined,
-            offset_cos: (0..padded)
-                .map(|j| if real(j) { offset(j).cos() } else { 0.0 })
-                .collect(),
-            offset_sin: (0..padded)
-                .map(|j| if real(j) { offset(j).sin() } else { 0.0 })
-                .collect(),
-            lane_weight: (0..padded)
-                .map(|j| if real(j) { 1.0 } else { 0.0 })
+            ball_blocks: (0..geometry.ball_count.div_ceil(LANES))
+                .map(|b| block(b * LANES))
                 .collect(),
             defects: case
                 .defects
@@ -349,7 +361,11 @@ impl RigidRingModel {
     /// One ball's share of [`ForceSums`] with clearance `clearance`.
     #[inline]
     fn ball_sums(&self, ball: usize, frame: &BallFrame, clearance: f64) -> ForceSums {
-        let (offset_cos, offset_sin) = (self.offset_cos[ball], self.offset_sin[ball]);
+        let block = &self.ball_blocks[ball / LANES];
+        let (offset_cos, offset_sin) = (
+            block.offset_cos[ball % LANES],
+            block.offset_sin[ball % LANES],
+        );
         let radial = self.radial_offset + frame.p * offset_cos + frame.q * offset_sin;
         let distance = (radial * radial + frame.dz * frame.dz).sqrt();
         let deflection = (distance - self.a0 - clearance).max(0.0);
@@ -361,22 +377,16 @@ impl RigidRingModel {
         }
     }
 
-    /// The ball tables in chunks of [`LANES`]: offset cosines, sines and
-    /// weights.
-    #[inline]
-    fn ball_lanes(&self) -> impl Iterator<Item = (&[f64], &[f64], &[f64])> {
-        self.offset_cos
-            .chunks_exact(LANES)
-            .zip(self.offset_sin.chunks_exact(LANES))
-            .zip(self.lane_weight.chunks_exact(LANES))
-            .map(|((offset_cos, offset_sin), weight)| (offset_cos, offset_sin, weight))
-    }
-
     /// The force sums of the healthy bearing, every ball at once.
     #[inline]
     fn healthy_sums(&self, frame: &BallFrame) -> ForceSums {
         let (mut along, mut across, mut axial) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-        for (offset_cos, offset_sin, weight) in self.ball_lanes() {
+        for BallBlock {
+            offset_cos,
+            offset_sin,
+            weight,
+        } in &self.ball_blocks
+        {
             for lane in 0..LANES {
                 let radial =
                     self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];
@@ -406,7 +416,12 @@ impl RigidRingModel {
     #[inline]
     fn healthy_sums_aligned(&self, frame: &BallFrame) -> ForceSums {
         let (mut along, mut across) = ([0.0; LANES], [0.0; LANES]);
-        for (offset_cos, offset_sin, weight) in self.ball_lanes() {
+        for BallBlock {
+            offset_cos,
+            offset_sin,
+            weight,
+        } in &self.ball_blocks
+        {
             for lane in 0..LANES {
                 let radial =
                     self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];

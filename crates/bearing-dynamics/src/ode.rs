@@ -147,6 +147,24 @@ mod dopri5 {
     pub const CAPPED_ERROR: f64 = 0.06;
 }
 
+/// `sum v_i^2` in four running sums: a single one is a chain of dependent
+/// additions, four latencies each.
+#[inline]
+fn sum_of_squares(v: &[f64]) -> f64 {
+    let chunks = v.chunks_exact(4);
+    let rest = chunks.remainder();
+    let mut lanes = [0.0; 4];
+    for chunk in chunks {
+        for (lane, x) in lanes.iter_mut().zip(chunk) {
+            *lane += x * x;
+        }
+    }
+    rest.iter()
+        .fold((lanes[0] + lanes[1]) + (lanes[2] + lanes[3]), |sum, x| {
+            sum + x * x
+        })
+}
+
 /// Dormand-Prince 5(4) with its fourth-order continuous extension.
 #[derive(Debug, Clone)]
 pub struct Dopri5<V: StateVector> {
@@ -370,7 +388,6 @@ impl<V: StateVector> Dopri5<V> {
             }
             system.rhs(t_new, &self.y_new, k7);
             self.stats.rhs_evals += 6;
-            let mut sum = 0.0;
             {
                 let (error, y_new) = (self.error.as_mut_slice(), self.y_new.as_slice());
                 let (k3, k4, k5, k6, k7) = (
@@ -391,10 +408,12 @@ impl<V: StateVector> Dopri5<V> {
                             + E7 * k7[i]);
                     let scale =
                         absolute[i] + self.tolerances.relative * y[i].abs().max(y_new[i].abs());
-                    sum += (error[i] / scale).powi(2);
+                    // The scaled error, squared and summed below: a loop
+                    // with no running sum vectorises, divisions included.
+                    error[i] /= scale;
                 }
             }
-            let err = (sum / n as f64).sqrt();
+            let err = (sum_of_squares(self.error.as_slice()) / n as f64).sqrt();
             if !err.is_finite() {
                 if self.y_new.as_slice().iter().any(|v| !v.is_finite()) && h < 1e-12 {
                     return Err(OdeError::NonFinite { time: t });

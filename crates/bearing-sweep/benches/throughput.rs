@@ -4,12 +4,16 @@
 //! Throughput is measured the way `bearing sweep` runs, with the indicatif
 //! bar and the Parquet writer on, so their cost is in the figure rather than
 //! assumed away. The machine's 2 cores are shared with other jobs, so every
-//! run is printed beside the best of 3, with the load average, the cores
+//! run is printed beside the best of 5, with the load average, the cores
 //! this process kept busy (CPU time over wall time) and its CPU time a
 //! case: few cores busy means other jobs took them, more CPU a case on 2
 //! threads means each core got slower. Each run's time is split into the
 //! cases (the progress reporter's start to finish) and the serial rest
 //! (setup, combining the parts into the table), which cannot scale.
+//! Between them, the same cases run on 1 and 2 bare threads (a loop of
+//! `simulate` each, nothing else): what the machine itself gives two
+//! workers, so the sweep's speed-up can be read against that ceiling
+//! rather than against an ideal 2x that a shared host may not offer.
 //!
 //! Memory must not grow with the number of cases: a plan keeps a few words
 //! per case, and a worker reuses one workspace for the whole sweep. Building
@@ -23,6 +27,7 @@
 //!
 //!     cargo bench -p bearing-sweep --bench throughput
 
+use bearing_dynamics::{Case, NoSink, Workspace, simulate};
 use bearing_sweep::progress::{Bar, Progress};
 use bearing_sweep::{Plan, RunOptions, Shard, SpecSource, run_sweep};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -96,7 +101,7 @@ linspace = { start = 100, stop = 2000, num = 100 }
 /// The shipped 3,000-case design, relative to the workspace root.
 const FLATNESS_SPEC: &str = "sweeps/doe-6205.toml";
 
-const REPEATS: usize = 3;
+const REPEATS: usize = 5;
 const FLATNESS_THREADS: usize = 2;
 const SAMPLE_EVERY: u64 = 300;
 
@@ -192,11 +197,43 @@ fn throughput(dir: &Path) {
     );
     println!("  load average before: {}", load_average());
     reset_peak();
+    let bare_cases: Vec<Case> = plan
+        .cases()
+        .iter()
+        .map(|case| {
+            plan.prepare(case)
+                .resolved
+                .expect("the bench cases resolve")
+                .case
+        })
+        .collect();
     const THREADS: [usize; 2] = [1, 2];
     let mut best: [Option<Run>; 2] = [None, None];
+    let mut best_bare: [Option<f64>; 2] = [None, None];
+    // Each 2-thread run over the 1-thread run just before it: the host's
+    // speed drifts by tens of percent over a minute, so a ratio of two
+    // bests taken minutes apart can say more about the host than the code.
+    let mut paired = Vec::new();
+    let mut paired_bare = Vec::new();
     // 1 and 2 threads take turns, so that other jobs coming and going
-    // weigh on both alike.
+    // weigh on both alike; so do the bare runs that measure the machine.
     for repeat in 0..REPEATS {
+        let mut bare_seconds = [0.0; 2];
+        let mut sweep_seconds = [0.0; 2];
+        for (slot, threads) in THREADS.into_iter().enumerate() {
+            let seconds = time_bare(&bare_cases, threads);
+            println!(
+                "    run {}, {}, bare: {seconds:.3} s = {:>5.1} cases/s",
+                repeat + 1,
+                threads_label(threads),
+                cases as f64 / seconds,
+            );
+            if best_bare[slot].is_none_or(|b| seconds < b) {
+                best_bare[slot] = Some(seconds);
+            }
+            bare_seconds[slot] = seconds;
+        }
+        paired_bare.push(bare_seconds[0] / bare_seconds[1]);
         for (slot, threads) in THREADS.into_iter().enumerate() {
             let run = time_sweep(&plan, dir, threads, repeat);
             println!(
@@ -210,10 +247,18 @@ fn throughput(dir: &Path) {
                 run.cases_seconds,
                 run.seconds - run.cases_seconds,
             );
+            sweep_seconds[slot] = run.seconds;
             if best[slot].as_ref().is_none_or(|b| run.seconds < b.seconds) {
                 best[slot] = Some(run);
             }
         }
+        paired.push(sweep_seconds[0] / sweep_seconds[1]);
+        println!(
+            "    run {}: 2 threads over 1, sweep {:.2}x, bare {:.2}x",
+            repeat + 1,
+            paired[repeat],
+            paired_bare[repeat]
+        );
     }
     let [Some(one), Some(two)] = best else {
         unreachable!("REPEATS is at least 1")
@@ -228,8 +273,18 @@ fn throughput(dir: &Path) {
         );
     }
     println!(
-        "  speed-up, 2 threads over 1: {:.2}x (target 1.9x)",
-        one.seconds / two.seconds
+        "  speed-up, 2 threads over 1: best over best {:.2}x, median of the paired runs {:.2}x (target 1.9x)",
+        one.seconds / two.seconds,
+        median(&paired),
+    );
+    let [Some(bare_one), _] = best_bare else {
+        unreachable!("REPEATS is at least 1")
+    };
+    println!(
+        "  what the machine gives: the same cases on 2 bare threads (each simulating every other case: no bar, no table, no sweep) ran a median {:.2}x 1 bare thread in the same pairs, so the sweep keeps {:.0} % of the machine's own speed-up; on 1 thread the sweep takes {:+.1} % over bare (best over best)",
+        median(&paired_bare),
+        100.0 * median(&paired) / median(&paired_bare),
+        100.0 * (one.seconds / bare_one - 1.0),
     );
     // Amdahl: the cases can at best halve, the serial rest not at all. And
     // two busy cores are worth less than twice one if each case then costs
@@ -278,6 +333,30 @@ fn time_sweep(plan: &Plan, dir: &Path, threads: usize, repeat: usize) -> Run {
         busy: cpu.map(|c| c / seconds),
         cpu_seconds: cpu,
     }
+}
+
+fn median(values: &[f64]) -> f64 {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted[sorted.len() / 2]
+}
+
+/// The bench's cases simulated by `threads` plain threads, each taking
+/// every `threads`-th case with its own workspace: the machine's own
+/// parallel throughput, without the sweep around it.
+fn time_bare(cases: &[Case], threads: usize) -> f64 {
+    let start = Instant::now();
+    std::thread::scope(|scope| {
+        for first in 0..threads {
+            scope.spawn(move || {
+                let mut workspace = Workspace::new();
+                for case in cases.iter().skip(first).step_by(threads) {
+                    simulate(case, &mut workspace, &mut NoSink).expect("the bench cases run");
+                }
+            });
+        }
+    });
+    start.elapsed().as_secs_f64()
 }
 
 /// `1 thread ` or `2 threads`, the same width.

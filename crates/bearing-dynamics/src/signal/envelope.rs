@@ -10,11 +10,23 @@
 //! spectrum once the band carries noise (Randall & Antoni, "Rolling element
 //! bearing diagnostics - a tutorial", 2011), and it costs a `sqrt` per sample.
 //!
+//! Only the record's spectrum needs the full length. The band (a few kHz
+//! around the resonance) is moved down to zero frequency and the envelope
+//! is formed at a rate just above twice the band's width: `|z|^2` does not
+//! see the shift (`|e^{i w t}| = 1`), a band of `B` bins makes an envelope
+//! whose spectrum has at most `B` bins a side, `B + 1` after the Hann
+//! window, and an `m`-point DFT of such a trigonometric polynomial gives
+//! its coefficients exactly once `m > 2 (B + 1)`. So the inverse FFT and
+//! the envelope's FFT run at about a sixth of the record's length for the
+//! default band, and the bins above the envelope's band are the zeros they
+//! are in exact arithmetic, not round-off.
+//!
 //! An [`EnvelopeAnalyzer`] is built once per record length: FFT planning and
 //! buffers are the expensive part, and a sweep analyses thousands of records
-//! of the same length.
+//! of the same length (and, case after case, the same band).
 
 use crate::kinematics::FaultFrequencies;
+use realfft::{RealFftPlanner, RealToComplex};
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 use serde::{Deserialize, Serialize};
@@ -31,17 +43,94 @@ pub const SEARCH_BAND_HZ: (f64, f64) = (20.0, 500.0);
 #[derive(Clone)]
 pub struct EnvelopeAnalyzer {
     sample_rate_hz: f64,
-    forward: Arc<dyn Fft<f64>>,
-    inverse: Arc<dyn Fft<f64>>,
-    /// Holds the spectrum, then the analytic signal, then the envelope's
-    /// spectrum: one buffer for the whole chain.
-    buffer: Vec<Complex<f64>>,
+    /// The record's spectrum, by a real-input FFT (half the work of a
+    /// complex one, and only the bins up to Nyquist, all the band needs).
+    forward: Arc<dyn RealToComplex<f64>>,
+    record: Vec<f64>,
+    record_spectrum: Vec<Complex<f64>>,
     scratch: Vec<Complex<f64>>,
+    /// The envelope at the reduced rate, for the band last asked for.
+    envelope: ReducedEnvelope,
     /// One-sided amplitude spectrum handed out by reference.
     spectrum: Vec<f64>,
-    /// Hann window for the envelope's spectrum, pre-divided by its coherent
-    /// gain so that a line keeps its amplitude.
+}
+
+/// Plans and buffers of the envelope's length `m` (see the module docs).
+#[derive(Clone)]
+struct ReducedEnvelope {
+    forward: Arc<dyn Fft<f64>>,
+    inverse: Arc<dyn Fft<f64>>,
+    /// Holds the shifted analytic signal's spectrum, then the envelope,
+    /// then the envelope's spectrum.
+    buffer: Vec<Complex<f64>>,
+    scratch: Vec<Complex<f64>>,
+    /// Hann window, pre-divided by its coherent gain so that a line keeps
+    /// its amplitude.
     window: Vec<f64>,
+}
+
+impl ReducedEnvelope {
+    fn new(len: usize) -> Self {
+        let mut planner = FftPlanner::new();
+        let forward = planner.plan_fft_forward(len);
+        let inverse = planner.plan_fft_inverse(len);
+        let scratch_len = forward
+            .get_inplace_scratch_len()
+            .max(inverse.get_inplace_scratch_len());
+        Self {
+            forward,
+            inverse,
+            buffer: vec![Complex::default(); len],
+            scratch: vec![Complex::default(); scratch_len],
+            window: hann_window(len),
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.buffer.len()
+    }
+}
+
+/// The envelope's length for a band of `bins` bins in a record of `len`
+/// samples: the smallest `2^a 3^b 5^c` (a fast FFT length) above
+/// `2 (bins + 1)`, and never more than the record.
+fn reduced_len(bins: usize, len: usize) -> usize {
+    let wanted = 2 * bins + 3;
+    let mut best = usize::MAX;
+    let mut power_of_2 = 1;
+    while power_of_2 < 2 * wanted {
+        let mut times_3 = power_of_2;
+        while times_3 < 2 * wanted {
+            let mut times_5 = times_3;
+            while times_5 < wanted {
+                times_5 *= 5;
+            }
+            best = best.min(times_5);
+            times_3 *= 3;
+        }
+        power_of_2 *= 2;
+    }
+    best.min(len)
+}
+
+/// The bins `k` that a band keeps: `1 <= k <= len / 2` with `k df` inside
+/// `[low, high]`.
+fn band_bins(len: usize, df: f64, (low, high): (f64, f64)) -> std::ops::Range<usize> {
+    let inside = |k: usize| k >= 1 && 2 * k <= len && (low..=high).contains(&(k as f64 * df));
+    let guess = (low / df).ceil().clamp(1.0, (len / 2 + 1) as f64) as usize;
+    // The guess may be one off either way in floating point.
+    let mut first = guess.saturating_sub(1).max(1);
+    while first <= len / 2 && !inside(first) {
+        first += 1;
+    }
+    if first > len / 2 {
+        return 0..0;
+    }
+    let mut end = first;
+    while end <= len / 2 && inside(end) {
+        end += 1;
+    }
+    first..end
 }
 
 /// The periodic Hann window divided by its mean (the coherent gain, 1/2).
@@ -73,27 +162,22 @@ impl EnvelopeAnalyzer {
             sample_rate_hz.is_finite() && sample_rate_hz > 0.0,
             "sample rate must be positive and finite, got {sample_rate_hz}"
         );
-        let mut planner = FftPlanner::new();
-        let forward = planner.plan_fft_forward(len);
-        let inverse = planner.plan_fft_inverse(len);
-        let scratch_len = forward
-            .get_inplace_scratch_len()
-            .max(inverse.get_inplace_scratch_len());
+        let forward = RealFftPlanner::new().plan_fft_forward(len);
         Self {
             sample_rate_hz,
+            record: forward.make_input_vec(),
+            record_spectrum: forward.make_output_vec(),
+            scratch: forward.make_scratch_vec(),
             forward,
-            inverse,
-            buffer: vec![Complex::default(); len],
-            scratch: vec![Complex::default(); scratch_len],
+            envelope: ReducedEnvelope::new(reduced_len(0, len)),
             spectrum: vec![0.0; len / 2 + 1],
-            window: hann_window(len),
         }
     }
 
     /// Record length in samples (never 0, so there is no `is_empty`).
     #[allow(clippy::len_without_is_empty)]
     pub fn len(&self) -> usize {
-        self.buffer.len()
+        self.record.len()
     }
 
     /// Frequency spacing of the spectrum bins (Hz).
@@ -107,7 +191,8 @@ impl EnvelopeAnalyzer {
     /// Bin `k` (of `len / 2 + 1`) is at `k * bin_width_hz()`. Amplitudes are
     /// calibrated so that a squared envelope containing `A cos(2 pi f t)`,
     /// `f` on a bin, reads `A` there; the DC bin is ~0 since the envelope's
-    /// mean is removed. Allocates nothing.
+    /// mean is removed. Allocates nothing once it has seen the band (a new
+    /// band width plans FFTs of a new envelope length).
     ///
     /// # Panics
     /// If `signal.len() != self.len()`.
@@ -119,40 +204,45 @@ impl EnvelopeAnalyzer {
             "signal length does not match the analyzer's planned length"
         );
         let inv_n = 1.0 / n as f64;
-        let df = self.bin_width_hz();
-        let (low, high) = band_hz;
+        let band = band_bins(n, self.bin_width_hz(), band_hz);
+        let m = reduced_len(band.len(), n);
+        if self.envelope.len() != m {
+            self.envelope = ReducedEnvelope::new(m);
+        }
 
         let mean = signal.iter().sum::<f64>() * inv_n;
-        for (z, &s) in self.buffer.iter_mut().zip(signal) {
-            *z = Complex::new(s - mean, 0.0);
+        for (x, &s) in self.record.iter_mut().zip(signal) {
+            *x = s - mean;
         }
         self.forward
-            .process_with_scratch(&mut self.buffer, &mut self.scratch);
+            .process_with_scratch(
+                &mut self.record,
+                &mut self.record_spectrum,
+                &mut self.scratch,
+            )
+            .expect("the buffers were made by the plan");
 
-        // Analytic signal of the band-passed record: negative frequencies
-        // and out-of-band bins go, positive in-band bins are doubled. For even
-        // n the Nyquist bin is its own mirror image, so it keeps weight 1.
-        for (k, x) in self.buffer.iter_mut().enumerate() {
-            let f = k as f64 * df;
-            let weight = if k == 0 || 2 * k > n || !(low..=high).contains(&f) {
-                0.0
-            } else if 2 * k == n {
-                1.0
-            } else {
-                2.0
-            };
-            *x *= weight;
+        // Analytic signal of the band-passed record, moved down by the
+        // band's first bin: negative frequencies and out-of-band bins go,
+        // positive in-band bins are doubled. For even n the Nyquist bin is
+        // its own mirror image, so it keeps weight 1.
+        let envelope = &mut self.envelope;
+        envelope.buffer.fill(Complex::default());
+        for (z, k) in envelope.buffer.iter_mut().zip(band) {
+            let weight = if 2 * k == n { 1.0 } else { 2.0 };
+            *z = self.record_spectrum[k] * weight;
         }
-        self.inverse
-            .process_with_scratch(&mut self.buffer, &mut self.scratch);
+        envelope
+            .inverse
+            .process_with_scratch(&mut envelope.buffer, &mut envelope.scratch);
 
         // rustfft does not normalise: z = ifft / n, so |z|^2 = |ifft|^2 / n^2.
         let scale = inv_n * inv_n;
         let mut sum = 0.0;
-        for z in &mut self.buffer {
-            let envelope = z.norm_sqr() * scale;
-            sum += envelope;
-            *z = Complex::new(envelope, 0.0);
+        for z in &mut envelope.buffer {
+            let squared = z.norm_sqr() * scale;
+            sum += squared;
+            *z = Complex::new(squared, 0.0);
         }
         // The envelope's mean is the band power, large next to the
         // modulation we want; removing it keeps its leakage off the low bins.
@@ -160,18 +250,27 @@ impl EnvelopeAnalyzer {
         // lines: defect spectra are dense combs (harmonics and cage-rate
         // sidebands), and a rectangular window's slowly decaying sidelobes
         // would fill the gaps and raise the median the lines are judged by.
-        let envelope_mean = sum * inv_n;
-        for (z, w) in self.buffer.iter_mut().zip(&self.window) {
+        let inv_m = 1.0 / m as f64;
+        let envelope_mean = sum * inv_m;
+        for (z, w) in envelope.buffer.iter_mut().zip(&envelope.window) {
             z.re = (z.re - envelope_mean) * w;
         }
-        self.forward
-            .process_with_scratch(&mut self.buffer, &mut self.scratch);
+        envelope
+            .forward
+            .process_with_scratch(&mut envelope.buffer, &mut envelope.scratch);
 
-        // A real cosine splits its amplitude between bins k and n - k, hence
-        // the factor 2 for every bin except DC and (even n) Nyquist.
-        for (k, (amplitude, x)) in self.spectrum.iter_mut().zip(&self.buffer).enumerate() {
+        // A real cosine splits its amplitude between bins k and m - k, hence
+        // the factor 2 for every bin except DC and (even n) Nyquist. Above
+        // m / 2 the envelope has nothing.
+        self.spectrum.fill(0.0);
+        for (k, (amplitude, x)) in self
+            .spectrum
+            .iter_mut()
+            .zip(&envelope.buffer[..m / 2 + 1])
+            .enumerate()
+        {
             let sides = if k == 0 || 2 * k == n { 1.0 } else { 2.0 };
-            *amplitude = sides * x.norm() * inv_n;
+            *amplitude = sides * x.norm() * inv_m;
         }
         &self.spectrum
     }
@@ -425,6 +524,114 @@ mod tests {
         let spectrum = analyzer.squared_envelope_spectrum(&signal, (200.0, 400.0));
         assert_eq!(spectrum.len(), 501);
         assert!((spectrum[10] - 0.2).abs() < 0.002, "{}", spectrum[10]);
+    }
+
+    /// The squared envelope spectrum the long way: every transform at the
+    /// record's full length, as the analyzer did before it reduced the
+    /// envelope's rate.
+    fn full_length_spectrum(signal: &[f64], rate: f64, (low, high): (f64, f64)) -> Vec<f64> {
+        let n = signal.len();
+        let mut planner = FftPlanner::new();
+        let (forward, inverse) = (planner.plan_fft_forward(n), planner.plan_fft_inverse(n));
+        let mean = signal.iter().sum::<f64>() / n as f64;
+        let mut buffer: Vec<Complex<f64>> = signal
+            .iter()
+            .map(|&s| Complex::new(s - mean, 0.0))
+            .collect();
+        forward.process(&mut buffer);
+        for (k, x) in buffer.iter_mut().enumerate() {
+            let f = k as f64 * rate / n as f64;
+            let weight = if k == 0 || 2 * k > n || !(low..=high).contains(&f) {
+                0.0
+            } else if 2 * k == n {
+                1.0
+            } else {
+                2.0
+            };
+            *x *= weight;
+        }
+        inverse.process(&mut buffer);
+        let envelope: Vec<f64> = buffer
+            .iter()
+            .map(|z| z.norm_sqr() / (n * n) as f64)
+            .collect();
+        let envelope_mean = envelope.iter().sum::<f64>() / n as f64;
+        let mut buffer: Vec<Complex<f64>> = envelope
+            .iter()
+            .zip(hann_window(n))
+            .map(|(e, w)| Complex::new((e - envelope_mean) * w, 0.0))
+            .collect();
+        forward.process(&mut buffer);
+        (0..=n / 2)
+            .map(|k| {
+                let sides = if k == 0 || 2 * k == n { 1.0 } else { 2.0 };
+                sides * buffer[k].norm() / n as f64
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_reduced_rate_envelope_is_the_full_length_one() {
+        let noise: Vec<f64> = uniform(5, LEN).into_iter().map(|u| u - 0.5).collect();
+        let strikes: Vec<f64> = times()
+            .map(|t| {
+                let since = t - (t * 107.36).floor() / 107.36;
+                (-1500.0 * since).exp() * (2.0 * PI * 4700.0 * since).sin()
+            })
+            .collect();
+        let odd: Vec<f64> = uniform(6, 1001).into_iter().map(|u| u - 0.5).collect();
+        for (signal, rate, band) in [
+            (&noise, SAMPLE_RATE_HZ, RESONANCE_BAND_HZ),
+            (&strikes, SAMPLE_RATE_HZ, RESONANCE_BAND_HZ),
+            (&strikes, SAMPLE_RATE_HZ, (2820.0, 6580.0)),
+            // Wide enough that the envelope needs the full length.
+            (&noise, SAMPLE_RATE_HZ, (100.0, 24_000.0)),
+            // Up to the Nyquist bin, which keeps weight 1.
+            (&noise, SAMPLE_RATE_HZ, (20_000.0, 25_000.0)),
+            // A band off the bins' grid, and one with no bin at all.
+            (&noise, SAMPLE_RATE_HZ, (3001.5, 3002.5)),
+            (&noise, SAMPLE_RATE_HZ, (3000.5, 3001.5)),
+            (&odd, 1001.0, (200.0, 400.0)),
+        ] {
+            let want = full_length_spectrum(signal, rate, band);
+            let mut analyzer = EnvelopeAnalyzer::new(signal.len(), rate);
+            let got = analyzer.squared_envelope_spectrum(signal, band);
+            assert_eq!(got.len(), want.len());
+            let largest = want.iter().fold(0.0, |a: f64, &b| a.max(b));
+            let worst = got
+                .iter()
+                .zip(&want)
+                .fold(0.0, |a: f64, (g, w)| a.max((g - w).abs()));
+            // A band of one bin has a constant envelope: nothing but
+            // round-off is left once its mean is removed, hence the floor.
+            assert!(
+                worst <= 1e-12 * largest + 1e-15,
+                "band {band:?}: worst difference {worst:e} against a largest bin of {largest:e}"
+            );
+        }
+    }
+
+    #[test]
+    fn reduced_lengths_are_fast_and_long_enough() {
+        assert_eq!(reduced_len(0, 25_000), 3);
+        assert_eq!(reduced_len(1_900, 25_000), 3_840);
+        assert_eq!(reduced_len(12_000, 25_000), 24_300);
+        assert_eq!(reduced_len(12_499, 25_000), 25_000);
+        for bins in 0..3_000 {
+            let m = reduced_len(bins, 1_000_000);
+            assert!(m > 2 * (bins + 1), "{bins} bins: {m}");
+            let mut rest = m;
+            for p in [2, 3, 5] {
+                while rest % p == 0 {
+                    rest /= p;
+                }
+            }
+            assert_eq!(rest, 1, "{m} is not 2^a 3^b 5^c");
+        }
+        assert_eq!(band_bins(25_000, 2.0, (3000.0, 3004.0)), 1500..1503);
+        assert_eq!(band_bins(25_000, 2.0, (3000.5, 3001.5)), 0..0);
+        assert_eq!(band_bins(25_000, 2.0, (0.0, 1e9)), 1..12_501);
+        assert_eq!(band_bins(1001, 1.0, (0.0, 1e9)), 1..501);
     }
 
     #[test]

@@ -224,8 +224,12 @@ impl<const K: usize> BlockStats<K> {
         for row in &self.rows {
             for k in 0..K {
                 mean[k] += row[k];
-                min[k] = min[k].min(row[k]);
-                max[k] = max[k].max(row[k]);
+                // Selects, not `f64::min`/`max`: the recorded values are
+                // finite (a diverging case stops before it records), and a
+                // select is one `minpd`/`maxpd` where the library's NaN
+                // rule costs a compare and a blend more per lane.
+                min[k] = if row[k] < min[k] { row[k] } else { min[k] };
+                max[k] = if row[k] > max[k] { row[k] } else { max[k] };
             }
         }
         mean.iter_mut().for_each(|m| *m /= n);

@@ -1,0 +1,69 @@
+//! `cargo run --release -p bearing-dynamics --example kernel_latency`:
+//! nanoseconds per right-hand-side evaluation of the two MODEL.md cases,
+//! once as a chain (each evaluation's input depends on the previous
+//! output, as the stages of a Runge-Kutta step do) and once with inputs
+//! known in advance. Equal figures mean an evaluation is bound by how much
+//! work it is, not by the latency of its dependency chain, so interleaving
+//! two cases in one thread would not hide any of it (docs/performance.md).
+use bearing_dynamics::Case;
+use bearing_dynamics::model::{RigidRingModel, STATE_LEN};
+use bearing_dynamics::ode::OdeSystem;
+use bearing_dynamics::simulate::DeviationSystem;
+use bearing_dynamics::statics::solve_static;
+use std::hint::black_box;
+
+const EVALUATIONS: usize = 2_000_000;
+
+fn main() {
+    for (name, case) in [
+        ("cwru-6205-outer", Case::cwru_6205_outer()),
+        ("paper-6307-ball", Case::paper_6307_ball()),
+    ] {
+        let model = RigidRingModel::new(&case);
+        let statics = solve_static(&model).expect("the MODEL.md cases have a static solution");
+        let system = DeviationSystem {
+            model: &model,
+            equilibrium: statics.positions,
+        };
+        let aligned = case.operating.axial_load == 0.0;
+        // Deviations of a few nanometres and nanometres per second; with
+        // no axial load the grooves stay aligned (z = 0), as in a run.
+        let states: Vec<[f64; STATE_LEN]> = (0..1024)
+            .map(|k| {
+                let mut y: [f64; STATE_LEN] =
+                    std::array::from_fn(|i| 1e-8 * ((k * 7 + i * 13) % 17) as f64 / 17.0);
+                if aligned {
+                    y[2] = 0.0;
+                    y[8] = 0.0;
+                }
+                y
+            })
+            .collect();
+        let time = |k: usize| 0.01 + k as f64 * 1e-7;
+        for _ in 0..3 {
+            let mut y = states[0];
+            let mut dydt = [0.0; STATE_LEN];
+            let start = std::time::Instant::now();
+            for k in 0..EVALUATIONS {
+                system.rhs(time(k), &y, &mut dydt);
+                // A dependency on the output that leaves the state as it is.
+                for i in 0..STATE_LEN {
+                    y[i] = states[k & 1023][i] + 1e-30 * dydt[i];
+                }
+            }
+            let chained = start.elapsed().as_secs_f64() / EVALUATIONS as f64 * 1e9;
+            black_box(y);
+            let mut sum = 0.0;
+            let start = std::time::Instant::now();
+            for k in 0..EVALUATIONS {
+                system.rhs(time(k), &states[k & 1023], &mut dydt);
+                sum += dydt[STATE_LEN - 1];
+            }
+            let independent = start.elapsed().as_secs_f64() / EVALUATIONS as f64 * 1e9;
+            black_box(sum);
+            println!(
+                "{name}: chained {chained:.1} ns, independent {independent:.1} ns per evaluation"
+            );
+        }
+    }
+}
