@@ -88,13 +88,20 @@ pub fn inner_relative_curvature(geometry: &BearingGeometry) -> f64 {
 /// Kinks closer together in time than this (s) are one event.
 pub const EVENT_RESOLUTION: f64 = 1e-11;
 
-/// Rounds half away from zero, as `f64::round`, by a truncating conversion:
-/// `round` is a library call on baseline x86-64 and sat at 5 % of a
-/// simulation's profile. Exact for `|x| < 2^52`, which every angle count
-/// here is.
+/// Rounds to the nearest integer (ties to even) by adding and removing
+/// 1.5 * 2^52, in the FPU's own rounding: `round` is a library call on
+/// baseline x86-64 and sat at 5 % of a simulation's profile, and a
+/// conversion to an integer and back costs twice the two additions.
+/// Exact for `|x| < 2^51`, every angle count here; larger values go to
+/// the library.
 #[inline]
 fn round_to_integer(x: f64) -> f64 {
-    (x + 0.5f64.copysign(x)) as i64 as f64
+    const SHIFT: f64 = 1.5 * (1u64 << 52) as f64;
+    if x.abs() < (1u64 << 51) as f64 {
+        (x + SHIFT) - SHIFT
+    } else {
+        x.round_ties_even()
+    }
 }
 
 /// `profile_clearance` for a ball that may be outside the defect: the
@@ -351,20 +358,22 @@ impl ResolvedDefect {
                 (angle + shaft_speed * t, self.inner_radius, self.inner_rho)
             }
             DefectLocation::Ball { ball, spin_phase } => {
-                let phase_outer = wrap_angle(spin_phase + self.spin_rate * t);
-                // wrap(phi - pi) from wrap(phi), without a second rounding.
-                let phase_inner = if phase_outer > 0.0 {
-                    phase_outer - PI
+                // The defect faces the outer raceway at phi = 0 and the inner
+                // at phi = pi (mod 2 pi): one rounding by half turns finds
+                // the nearer and the offset from it, `wrap(phi)` or
+                // `wrap(phi - pi)`, whichever is under pi/2.
+                let phase = spin_phase + self.spin_rate * t;
+                let half_turns = round_to_integer(phase * FRAC_1_PI);
+                let u = self.ball_radius * (phase - PI * half_turns);
+                if u.abs() > 0.5 * width {
+                    return None;
+                }
+                let rho = if (half_turns as i64) & 1 == 0 {
+                    self.outer_rho
                 } else {
-                    phase_outer + PI
+                    self.inner_rho
                 };
-                let (u_outer, u_inner) = (
-                    self.ball_radius * phase_outer,
-                    self.ball_radius * phase_inner,
-                );
-                return clearance_if_inside(profile, width, depth, self.outer_rho, u_outer)
-                    .or_else(|| clearance_if_inside(profile, width, depth, self.inner_rho, u_inner))
-                    .map(|lambda| (ball, lambda));
+                return Some((ball, profile_clearance(profile, width, depth, rho, u)));
             }
         };
         let spacings = (centre - theta_first) * spacing.recip();
@@ -671,8 +680,23 @@ mod tests {
 
     #[test]
     fn fast_rounding_agrees_with_the_library() {
-        for x in [0.0, 0.49, 0.5, 1.5, -0.5, -1.5, 2.4999, -7.51, 123456.5] {
-            assert_eq!(round_to_integer(x), x.round(), "{x}");
+        // Ties go to even: every caller rounds a position to the nearest
+        // ball or turn, where a tie is half a spacing from any defect.
+        for x in [
+            0.0,
+            0.49,
+            0.5,
+            1.5,
+            -0.5,
+            -1.5,
+            2.4999,
+            -7.51,
+            123456.5,
+            -2.0f64.powi(51) - 0.5,
+            2.0f64.powi(51) + 1.0,
+            1e300,
+        ] {
+            assert_eq!(round_to_integer(x), x.round_ties_even(), "{x}");
         }
     }
 }
