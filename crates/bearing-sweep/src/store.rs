@@ -224,10 +224,17 @@ fn string_column<'a>(batch: &'a RecordBatch, name: &str) -> Option<&'a StringArr
 }
 
 /// Reads a whole Parquet table and its key-value metadata.
+///
+/// The file is read into memory in one call and decoded from there: read
+/// from a `File`, the Parquet reader duplicates the descriptor, seeks and
+/// reads twice for every column chunk, some 6,000 system calls for the
+/// ten part files of a 640-case sweep, which were most of the serial
+/// combine that keeps a sweep from scaling. The decoded table is in memory
+/// anyway.
 pub fn read_table(path: &Path) -> Result<TableFile, SweepError> {
-    let file = File::open(path).map_err(SweepError::io(path))?;
+    let bytes = bytes::Bytes::from(std::fs::read(path).map_err(SweepError::io(path))?);
     let builder =
-        ParquetRecordBatchReaderBuilder::try_new(file).map_err(SweepError::parquet(path))?;
+        ParquetRecordBatchReaderBuilder::try_new(bytes).map_err(SweepError::parquet(path))?;
     let metadata = builder
         .metadata()
         .file_metadata()
