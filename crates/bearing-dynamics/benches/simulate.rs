@@ -21,7 +21,7 @@ use bearing_dynamics::{
     Case, Integrator, ModelKind, NoSink, PedestalStatistics, SimulationReport, Workspace,
     pedestal_deviation, simulate, simulate_using,
 };
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 const REPEATS: usize = 9;
 const REFERENCE: Integrator = Integrator::FixedRk4 {
@@ -100,8 +100,18 @@ fn print_row(name: &str, model: ModelKind, row: &Row, x_rigid: f64) {
     );
 }
 
+/// Untimed runs before the first timed one, for this long: one run did
+/// not do, the first case timed ran 30 % slower than the same case timed
+/// minutes later in the same bench, three runs out of three (the core
+/// clocking up after the build, or the host).
+const WARM_UP: Duration = Duration::from_millis(500);
+
 fn main() {
     let mut workspace = Workspace::new();
+    let warm_up = Instant::now();
+    while warm_up.elapsed() < WARM_UP {
+        simulate(&Case::cwru_6205_outer(), &mut workspace, &mut NoSink).expect("warm-up runs");
+    }
     println!("The MODEL.md cases (0.55 s simulated, 50 kHz samples):");
     header();
     for (name, base) in [
