@@ -168,7 +168,9 @@ const BLOCK_ROWS: usize = 256;
 /// least as accurate as Welford under a large static offset.
 #[derive(Debug, Clone)]
 pub struct BlockStats<const K: usize> {
-    rows: Vec<[f64; K]>,
+    /// The current block's rows, `len` of them filled.
+    block: Box<[[f64; K]; BLOCK_ROWS]>,
+    len: usize,
     totals: [RunningStats; K],
 }
 
@@ -181,7 +183,8 @@ impl<const K: usize> Default for BlockStats<K> {
 impl<const K: usize> BlockStats<K> {
     pub fn new() -> Self {
         Self {
-            rows: Vec::with_capacity(BLOCK_ROWS),
+            block: Box::new([[0.0; K]; BLOCK_ROWS]),
+            len: 0,
             totals: std::array::from_fn(|_| RunningStats::new()),
         }
     }
@@ -189,8 +192,14 @@ impl<const K: usize> BlockStats<K> {
     /// Adds one sample of every series.
     #[inline]
     pub fn push(&mut self, row: &[f64; K]) {
-        self.rows.push(*row);
-        if self.rows.len() == BLOCK_ROWS {
+        // In two halves: a copy of 18 values (144 bytes) is past the size
+        // the compiler copies inline and became a call to `memmove` per
+        // sample, 3.6 % of a simulation; two of 72 bytes are a few moves.
+        let (low, high) = self.block[self.len].split_at_mut(K / 2);
+        low.copy_from_slice(&row[..K / 2]);
+        high.copy_from_slice(&row[K / 2..]);
+        self.len += 1;
+        if self.len == BLOCK_ROWS {
             self.flush();
         }
     }
@@ -209,19 +218,20 @@ impl<const K: usize> BlockStats<K> {
 
     /// Forgets all samples, keeping the buffers for reuse.
     pub fn reset(&mut self) {
-        self.rows.clear();
+        self.len = 0;
         self.totals.iter_mut().for_each(RunningStats::reset);
     }
 
     fn flush(&mut self) {
-        if self.rows.is_empty() {
+        if self.len == 0 {
             return;
         }
-        let n = self.rows.len() as f64;
+        let rows = &self.block[..self.len];
+        let n = rows.len() as f64;
         let mut mean = [0.0; K];
-        let mut min = self.rows[0];
-        let mut max = self.rows[0];
-        for row in &self.rows {
+        let mut min = rows[0];
+        let mut max = rows[0];
+        for row in rows {
             for k in 0..K {
                 mean[k] += row[k];
                 // Selects, not `f64::min`/`max`: the recorded values are
@@ -234,7 +244,7 @@ impl<const K: usize> BlockStats<K> {
         }
         mean.iter_mut().for_each(|m| *m /= n);
         let (mut m2, mut m3, mut m4) = ([0.0; K], [0.0; K], [0.0; K]);
-        for row in &self.rows {
+        for row in rows {
             for k in 0..K {
                 let d = row[k] - mean[k];
                 let d2 = d * d;
@@ -245,7 +255,7 @@ impl<const K: usize> BlockStats<K> {
         }
         for k in 0..K {
             let block = RunningStats {
-                count: self.rows.len() as u64,
+                count: rows.len() as u64,
                 mean: mean[k],
                 m2: m2[k],
                 m3: m3[k],
@@ -255,7 +265,7 @@ impl<const K: usize> BlockStats<K> {
             };
             self.totals[k].merge(&block);
         }
-        self.rows.clear();
+        self.len = 0;
     }
 }
 
