@@ -491,6 +491,16 @@ impl Defect {
 mod tests {
     use super::*;
 
+    /// One defect of each kind, placed as the tests below need them.
+    const EVERY_LOCATION: [DefectLocation; 3] = [
+        DefectLocation::Outer { angle: -FRAC_PI_2 },
+        DefectLocation::Inner { angle: 0.3 },
+        DefectLocation::Ball {
+            ball: 4,
+            spin_phase: FRAC_PI_2,
+        },
+    ];
+
     #[test]
     fn wrap_maps_into_the_half_open_interval() {
         for (angle, want) in [
@@ -520,14 +530,7 @@ mod tests {
         let cage_speed = 75.3;
         let spacing = 2.0 * PI / geometry.ball_count as f64;
         let mut touched = 0;
-        for location in [
-            DefectLocation::Outer { angle: -FRAC_PI_2 },
-            DefectLocation::Inner { angle: 0.3 },
-            DefectLocation::Ball {
-                ball: 4,
-                spin_phase: FRAC_PI_2,
-            },
-        ] {
+        for location in EVERY_LOCATION {
             for profile in [
                 DefectProfile::Rectangular,
                 DefectProfile::HalfSine,
@@ -588,14 +591,7 @@ mod tests {
             .geometry();
         let (shaft_speed, cage_speed, spin_rate, cage_angle) = (188.0, 75.3, 443.0, 0.1);
         let spacing = 2.0 * PI / geometry.ball_count as f64;
-        for location in [
-            DefectLocation::Outer { angle: -FRAC_PI_2 },
-            DefectLocation::Inner { angle: 0.3 },
-            DefectLocation::Ball {
-                ball: 4,
-                spin_phase: FRAC_PI_2,
-            },
-        ] {
+        for location in EVERY_LOCATION {
             for (profile, depth, per_track) in [
                 // Kinks a contact passes per crossing of the defect.
                 (DefectProfile::Rectangular, 1e-4, 2),

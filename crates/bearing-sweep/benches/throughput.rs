@@ -209,7 +209,9 @@ fn throughput(dir: &Path) {
         .collect();
     const THREADS: [usize; 2] = [1, 2];
     let mut best: [Option<Run>; 2] = [None, None];
-    let mut best_bare: [Option<f64>; 2] = [None, None];
+    // The fastest bare 1-thread run, against which the sweep's own
+    // overhead is read.
+    let mut best_bare_one: Option<f64> = None;
     // Each 2-thread run over the 1-thread run just before it: the host's
     // speed drifts by tens of percent over a minute, so a ratio of two
     // bests taken minutes apart can say more about the host than the code.
@@ -228,8 +230,8 @@ fn throughput(dir: &Path) {
                 threads_label(threads),
                 cases as f64 / seconds,
             );
-            if best_bare[slot].is_none_or(|b| seconds < b) {
-                best_bare[slot] = Some(seconds);
+            if threads == 1 && best_bare_one.is_none_or(|b| seconds < b) {
+                best_bare_one = Some(seconds);
             }
             bare_seconds[slot] = seconds;
         }
@@ -277,7 +279,7 @@ fn throughput(dir: &Path) {
         one.seconds / two.seconds,
         median(&paired),
     );
-    let [Some(bare_one), _] = best_bare else {
+    let Some(bare_one) = best_bare_one else {
         unreachable!("REPEATS is at least 1")
     };
     println!(
