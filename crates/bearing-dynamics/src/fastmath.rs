@@ -74,6 +74,28 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
+/// Largest `|x|` that [`small_angle_sin_cos`] takes.
+pub const SMALL_ANGLE: f64 = 1.0 / 16.0;
+
+/// `(sin x, cos x)` for `|x| <=` [`SMALL_ANGLE`] by their Taylor series to
+/// degrees 9 and 10: the first terms left out are under `2.5e-20 |x|`
+/// and `1e-23`, far below the last place. The angle the cage turns
+/// through within one integrator step is a hundredth of a radian; a sine
+/// and cosine turned by it (four products) replace a full [`sin_cos`].
+#[inline]
+pub fn small_angle_sin_cos(x: f64) -> (f64, f64) {
+    debug_assert!(x.abs() <= SMALL_ANGLE, "{x} is not a small angle");
+    let z = x * x;
+    let sin = x
+        * (1.0
+            + z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362_880.0)))));
+    let cos = 1.0
+        + z * (-0.5
+            + z * (1.0 / 24.0
+                + z * (-1.0 / 720.0 + z * (1.0 / 40_320.0 + z * (-1.0 / 3_628_800.0)))));
+    (sin, cos)
+}
+
 /// `x^p` for `x > 0` to a relative error under 1e-6 (the caller
 /// clamps the result to a range of step factors, so `x` is a positive,
 /// finite error norm): `exp(p ln x)` with `ln` from the exponent bits and an
@@ -147,5 +169,23 @@ mod tests {
         let huge = 1e12;
         assert_eq!(sin_cos(huge), huge.sin_cos());
         assert!(sin_cos(f64::NAN).0.is_nan());
+    }
+
+    #[test]
+    fn small_angles_agree_with_the_library() {
+        let mut worst: f64 = 0.0;
+        for k in -100_000..=100_000 {
+            let x = SMALL_ANGLE * k as f64 / 100_000.0;
+            let (s, c) = small_angle_sin_cos(x);
+            let (s_ref, c_ref) = x.sin_cos();
+            worst = worst
+                .max((s - s_ref).abs() / s_ref.abs().max(f64::MIN_POSITIVE))
+                .max((c - c_ref).abs());
+        }
+        assert!(
+            worst <= 2.0 * f64::EPSILON,
+            "worst relative error {worst:e}"
+        );
+        assert_eq!(small_angle_sin_cos(0.0), (0.0, 1.0));
     }
 }

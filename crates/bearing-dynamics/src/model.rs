@@ -85,6 +85,22 @@ pub struct RigidRingModel {
     axial_load: f64,
 }
 
+/// What the evaluations of one integrator step share, worked out once at
+/// the step's start: whether a defect can hold a ball during the step, and
+/// the cage angle's sine and cosine at its start. An evaluation later in
+/// the step turns that sine and cosine by the small angle the cage has
+/// moved since, instead of taking a sine and cosine of its own (a fifth of
+/// an evaluation's work).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepContext {
+    /// False where every defect is known to be empty.
+    with_defects: bool,
+    /// The step's start (s) and ball 0's angle's sine and cosine there.
+    time: f64,
+    sin_cage: f64,
+    cos_cage: f64,
+}
+
 /// The relative displacement in ball 0's frame: `p` along ball 0's
 /// direction, `q` across it, `dz` axial (m).
 struct BallFrame {
@@ -230,6 +246,35 @@ impl RigidRingModel {
         self.cage_angle + self.ball_spacing * ball as f64 + self.cage_speed * t
     }
 
+    /// The [`StepContext`] of a step starting at `t`; `with_defects` false
+    /// for a step throughout which every defect is empty.
+    pub fn step_context(&self, t: f64, with_defects: bool) -> StepContext {
+        let (sin_cage, cos_cage) = crate::fastmath::sin_cos(self.ball_angle(0, t));
+        StepContext {
+            with_defects,
+            time: t,
+            sin_cage,
+            cos_cage,
+        }
+    }
+
+    /// Ball 0's angle's sine and cosine at time `t`, turned from the ones at
+    /// the start of `step` (MODEL.md's `theta_j` is linear in `t`, so the
+    /// turn is `omega_c (t - t_start)`); a full sine and cosine if the turn
+    /// is too large for the short series.
+    #[inline]
+    fn cage_sin_cos(&self, step: &StepContext, t: f64) -> (f64, f64) {
+        let turn = self.cage_speed * (t - step.time);
+        if turn.abs() > crate::fastmath::SMALL_ANGLE || turn.is_nan() {
+            return crate::fastmath::sin_cos(self.ball_angle(0, t));
+        }
+        let (sin_turn, cos_turn) = crate::fastmath::small_angle_sin_cos(turn);
+        (
+            step.sin_cage * cos_turn + step.cos_cage * sin_turn,
+            step.cos_cage * cos_turn - step.sin_cage * sin_turn,
+        )
+    }
+
     /// The balls that sit in a defect at time `t` with ball 0 at
     /// `theta_first`, and their clearances; at most one ball per defect.
     #[inline]
@@ -249,6 +294,11 @@ impl RigidRingModel {
             }
         }
         (touched, count)
+    }
+
+    /// Whether any ball is in any defect at time `t`.
+    pub fn any_ball_in_a_defect(&self, t: f64) -> bool {
+        self.touched_balls(self.ball_angle(0, t), t).1 > 0
     }
 
     /// Visits every ball's contact geometry at time `t` for the relative
@@ -304,12 +354,12 @@ impl RigidRingModel {
     /// loop over balls with nothing but arithmetic in it. The loop sees the
     /// healthy bearing; a ball in a defect then has its healthy contribution
     /// swapped for the one with its clearance, which most evaluations never
-    /// need.
+    /// need. `t` lies in the integrator step `step` (its start or later).
     #[inline]
-    pub fn contact_forces(&self, t: f64, relative: [f64; 3], with_defects: bool) -> ContactForces {
+    pub fn contact_forces(&self, step: &StepContext, t: f64, relative: [f64; 3]) -> ContactForces {
         let [dx, dy, dz] = relative;
         let theta_first = self.ball_angle(0, t);
-        let (sin_first, cos_first) = crate::fastmath::sin_cos(theta_first);
+        let (sin_first, cos_first) = self.cage_sin_cos(step, t);
         let frame = BallFrame {
             p: dx * cos_first + dy * sin_first,
             q: dy * cos_first - dx * sin_first,
@@ -320,7 +370,7 @@ impl RigidRingModel {
         } else {
             self.healthy_sums(&frame)
         };
-        if with_defects {
+        if step.with_defects {
             for (index, defect) in self.defects.iter().enumerate() {
                 let Some((ball, lambda)) = self.touching(defect, theta_first, t) else {
                     continue;
@@ -489,15 +539,22 @@ impl RigidRingModel {
     }
 
     /// Accelerations `q''` of MODEL.md section 5 for positions `q` and
-    /// velocities `v` (absolute, not deviations) at time `t`.
+    /// velocities `v` (absolute, not deviations) at time `t` in the
+    /// integrator step `step`.
     #[inline]
-    pub fn accelerations(&self, t: f64, q: &[f64; DOF], v: &[f64; DOF]) -> [f64; DOF] {
+    pub fn accelerations(
+        &self,
+        step: &StepContext,
+        t: f64,
+        q: &[f64; DOF],
+        v: &[f64; DOF],
+    ) -> [f64; DOF] {
         let relative = [
             q[SHAFT_X] - q[PEDESTAL_X],
             q[SHAFT_Y] - q[PEDESTAL_Y],
             q[SHAFT_Z],
         ];
-        let f = self.contact_forces(t, relative, true);
+        let f = self.contact_forces(step, t, relative);
         let s = &self.support;
         let [shaft, pedestal, resonator] = self.inverse_masses;
         let resonator_spring = s.resonator_damping * (v[PEDESTAL_Y] - v[RESONATOR_Y])
@@ -564,18 +621,23 @@ mod tests {
                 let relative = [xs - xp + wobble, ys - yp - 0.5 * wobble, zs + 0.3 * wobble];
                 let (_, touched) = model.touched_balls(model.ball_angle(0, t), t);
                 in_defect += touched;
-                let kernel = model.contact_forces(t, relative, true);
                 let reference = reference_forces(&model, t, relative, true);
                 let scale = reference.fx.abs() + reference.fy.abs() + reference.fz.abs();
-                for (got, want) in [
-                    (kernel.fx, reference.fx),
-                    (kernel.fy, reference.fy),
-                    (kernel.fz, reference.fz),
-                ] {
-                    assert!(
-                        (got - want).abs() <= 1e-12 * scale,
-                        "t = {t}: {kernel:?} vs {reference:?}"
-                    );
+                // From a step starting at `t` itself, and from one that
+                // started 80 us earlier (the cage angle turned, not taken).
+                for start in [t, t - 8e-5] {
+                    let kernel =
+                        model.contact_forces(&model.step_context(start, true), t, relative);
+                    for (got, want) in [
+                        (kernel.fx, reference.fx),
+                        (kernel.fy, reference.fy),
+                        (kernel.fz, reference.fz),
+                    ] {
+                        assert!(
+                            (got - want).abs() <= 1e-12 * scale,
+                            "t = {t}, step from {start}: {kernel:?} vs {reference:?}"
+                        );
+                    }
                 }
             }
             assert!(

@@ -13,7 +13,7 @@ use crate::case::{Case, CaseError, ModelKind, SolverOptions};
 use crate::contact::ContactStiffness;
 use crate::defect::EVENT_RESOLUTION;
 use crate::kinematics::FaultFrequencies;
-use crate::model::{DOF, RigidRingModel, STATE_LEN};
+use crate::model::{DOF, RigidRingModel, STATE_LEN, StepContext};
 use crate::ode::{
     Dopri5, OdeError, OdeStats, OdeSystem, StateVector, StepLimits, Tolerances, dopri5_stable_step,
     rk4_step,
@@ -324,6 +324,56 @@ pub trait Dynamics: OdeSystem<Self::State> {
     }
     /// The recorded channels of state `y` at time `t`.
     fn sample(&self, t: f64, y: &Self::State, sample: &mut Sample);
+    /// What the right-hand side has to look at between `t0` and `t1`, two
+    /// successive events ([`Self::next_event`]): a model that can tell that
+    /// no ball is in any defect there answers [`Stretch::Healthy`].
+    fn stretch(&self, _t0: f64, _t1: f64) -> Stretch {
+        Stretch::MayTouchDefects
+    }
+    /// What the evaluations of one integrator step share, worked out once
+    /// at its start.
+    type Step: Copy;
+    /// The [`Self::Step`] of a step that starts at `t` inside a stretch of
+    /// kind `stretch`.
+    fn step_context(&self, stretch: Stretch, t: f64) -> Self::Step;
+    /// The right-hand side at a time `t` inside the step `step`.
+    #[inline]
+    fn rhs_in(&self, _step: &Self::Step, t: f64, y: &Self::State, dydt: &mut Self::State) {
+        self.rhs(t, y, dydt);
+    }
+    /// [`Self::sample`] at a time `t` inside the step `step`.
+    #[inline]
+    fn sample_in(&self, _step: &Self::Step, t: f64, y: &Self::State, sample: &mut Sample) {
+        self.sample(t, y, sample);
+    }
+}
+
+/// The stretch of time between two events, as the right-hand side sees it.
+///
+/// Steps end on every defect edge, so a step lies wholly inside a defect
+/// passage or wholly between two: between passages no ball is in a defect,
+/// and the evaluations there need not ask each defect (most of a run's
+/// evaluations are there). The answer is the same: the defect check would
+/// find every defect empty.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stretch {
+    /// A ball may be in a defect: every defect is checked.
+    MayTouchDefects,
+    /// No ball is in any defect: the healthy bearing's contact forces.
+    Healthy,
+}
+
+/// A model seen inside one integrator step, as the integrator's system.
+struct InStep<'d, D: Dynamics> {
+    dynamics: &'d D,
+    step: D::Step,
+}
+
+impl<D: Dynamics> OdeSystem<D::State> for InStep<'_, D> {
+    #[inline]
+    fn rhs(&self, t: f64, y: &D::State, dydt: &mut D::State) {
+        self.dynamics.rhs_in(&self.step, t, y, dydt);
+    }
 }
 
 /// The rigid-ring model as a first-order system in the deviation from
@@ -334,12 +384,18 @@ pub struct DeviationSystem<'a> {
 }
 
 impl DeviationSystem<'_> {
-    /// Absolute positions, velocities and accelerations of a deviation state.
+    /// Absolute positions, velocities and accelerations of a deviation state
+    /// at a time `t` inside the integrator step `step`.
     #[inline]
-    pub fn evaluate(&self, t: f64, y: &[f64; STATE_LEN]) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
+    pub fn evaluate(
+        &self,
+        step: &StepContext,
+        t: f64,
+        y: &[f64; STATE_LEN],
+    ) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
         let q: [f64; DOF] = std::array::from_fn(|i| self.equilibrium[i] + y[i]);
         let v: [f64; DOF] = std::array::from_fn(|i| y[DOF + i]);
-        let a = self.model.accelerations(t, &q, &v);
+        let a = self.model.accelerations(step, t, &q, &v);
         (q, v, a)
     }
 }
@@ -371,9 +427,8 @@ const RIGID_STABILITY_MARGIN: f64 = 0.95;
 impl OdeSystem<[f64; STATE_LEN]> for DeviationSystem<'_> {
     #[inline]
     fn rhs(&self, t: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
-        let (_, v, a) = self.evaluate(t, y);
-        dydt[..DOF].copy_from_slice(&v);
-        dydt[DOF..].copy_from_slice(&a);
+        let step = self.step_context(Stretch::MayTouchDefects, t);
+        self.rhs_in(&step, t, y, dydt);
     }
 }
 
@@ -419,9 +474,47 @@ impl Dynamics for DeviationSystem<'_> {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// Between two events the defects are all empty or not throughout
+    /// (every edge is an event), so one look at the middle tells.
+    fn stretch(&self, t0: f64, t1: f64) -> Stretch {
+        let model = self.model;
+        if model.defects().is_empty() {
+            return Stretch::Healthy;
+        }
+        if !t1.is_finite() {
+            return Stretch::MayTouchDefects;
+        }
+        let middle = 0.5 * (t0 + t1);
+        if model.any_ball_in_a_defect(middle) {
+            Stretch::MayTouchDefects
+        } else {
+            Stretch::Healthy
+        }
+    }
+
+    type Step = StepContext;
+
+    fn step_context(&self, stretch: Stretch, t: f64) -> StepContext {
+        self.model
+            .step_context(t, stretch == Stretch::MayTouchDefects)
+    }
+
+    #[inline]
+    fn rhs_in(&self, step: &StepContext, t: f64, y: &Self::State, dydt: &mut Self::State) {
+        let (_, v, a) = self.evaluate(step, t, y);
+        dydt[..DOF].copy_from_slice(&v);
+        dydt[DOF..].copy_from_slice(&a);
+    }
+
     #[inline]
     fn sample(&self, t: f64, y: &Self::State, sample: &mut Sample) {
-        let (_, v, a) = self.evaluate(t, y);
+        let step = self.step_context(Stretch::MayTouchDefects, t);
+        self.sample_in(&step, t, y, sample);
+    }
+
+    #[inline]
+    fn sample_in(&self, step: &StepContext, t: f64, y: &Self::State, sample: &mut Sample) {
+        let (_, v, a) = self.evaluate(step, t, y);
         for c in 0..DOF {
             sample.values[3 * c] = y[c];
             sample.values[3 * c + 1] = v[c];
@@ -542,6 +635,8 @@ trait Stepper<D: Dynamics> {
     fn advance_to(&mut self, dynamics: &D, t: f64, y: &mut D::State)
     -> Result<(), SimulationError>;
     fn stats(&self) -> OdeStats;
+    /// The context for sampling at `t`, the time just advanced to.
+    fn sampling_context(&self, dynamics: &D, t: f64) -> D::Step;
 }
 
 struct AdaptiveStepper<D: Dynamics> {
@@ -549,6 +644,11 @@ struct AdaptiveStepper<D: Dynamics> {
     t_last: f64,
     /// The next defect-edge event, where a step must end.
     next_event: f64,
+    /// What lies between the last event and the next.
+    stretch: Stretch,
+    /// The context of the last step taken, which holds the sample times
+    /// advanced to.
+    last_step: D::Step,
 }
 
 impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
@@ -565,9 +665,15 @@ impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
                 // it (a rectangular pit's force jumps here).
                 self.dopri5.restart_after(dynamics, now + EVENT_RESOLUTION);
                 self.next_event = dynamics.next_event(now);
+                self.stretch = dynamics.stretch(now, self.next_event);
             }
+            let system = InStep {
+                dynamics,
+                step: dynamics.step_context(self.stretch, now),
+            };
             self.dopri5
-                .step(dynamics, self.t_last.min(self.next_event))?;
+                .step(&system, self.t_last.min(self.next_event))?;
+            self.last_step = system.step;
             check_divergence(self.dopri5.time(), self.dopri5.state().as_slice())?;
         }
         self.dopri5.interpolate(t, y);
@@ -576,6 +682,10 @@ impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
 
     fn stats(&self) -> OdeStats {
         self.dopri5.stats()
+    }
+
+    fn sampling_context(&self, _dynamics: &D, _t: f64) -> D::Step {
+        self.last_step
     }
 }
 
@@ -616,6 +726,10 @@ impl<D: Dynamics> Stepper<D> for FixedStepper<D::State> {
             rhs_evals: 4 * self.steps,
         }
     }
+
+    fn sampling_context(&self, dynamics: &D, t: f64) -> D::Step {
+        dynamics.step_context(Stretch::MayTouchDefects, t)
+    }
 }
 
 /// Integrates a model from its static equilibrium, samples it, and reduces
@@ -647,10 +761,14 @@ pub fn integrate<D: Dynamics>(
                     max_steps: case.solver.max_steps,
                 },
             );
+            let next_event = dynamics.next_event(0.0);
+            let stretch = dynamics.stretch(0.0, next_event);
             let mut stepper = AdaptiveStepper {
                 dopri5,
                 t_last,
-                next_event: dynamics.next_event(0.0),
+                next_event,
+                stretch,
+                last_step: dynamics.step_context(stretch, 0.0),
             };
             record(dynamics, &mut stepper, statics, case, workspace, sink)
         }
@@ -688,7 +806,8 @@ fn record<D: Dynamics>(
     for k in 0..sample_count {
         let t = recording.sample_time(k);
         stepper.advance_to(dynamics, t, &mut y)?;
-        dynamics.sample(t, &y, &mut sample);
+        let step = stepper.sampling_context(dynamics, t);
+        dynamics.sample_in(&step, t, &y, &mut sample);
         stats.push(&sample.values);
         workspace
             .envelope_signal

@@ -11,7 +11,7 @@ use super::statics::BallResolvedStatics;
 use crate::case::SolverOptions;
 use crate::model::DOF;
 use crate::ode::OdeSystem;
-use crate::simulate::{Dynamics, Sample, stable_step};
+use crate::simulate::{Dynamics, Sample, Stretch, stable_step};
 
 /// The model with the equilibrium its state is measured from.
 pub struct BallResolvedSystem {
@@ -87,6 +87,9 @@ impl OdeSystem<Vec<f64>> for BallResolvedSystem {
 
 impl Dynamics for BallResolvedSystem {
     type State = Vec<f64>;
+    type Step = ();
+
+    fn step_context(&self, _stretch: Stretch, _t: f64) {}
 
     fn initial_state(&self) -> Vec<f64> {
         vec![0.0; 2 * self.equilibrium.len()]
