@@ -13,6 +13,7 @@
 
 use crate::case_id::CaseId;
 use crate::error::SweepError;
+use crate::lock::OutputLock;
 use crate::plan::{Plan, PlannedCase};
 use crate::progress::Progress;
 use crate::resume::existing_tables;
@@ -92,6 +93,9 @@ pub fn run_sweep_with(
         return Err(SweepError::Usage("--threads must be at least 1".into()));
     }
     let out = &options.out;
+    // Held until the table is written, before anything on disk is read or
+    // removed.
+    let _lock = OutputLock::acquire(out)?;
     let parts = parts_dir(out);
     let layout = TableLayout::new(plan);
     let metadata = table_metadata(plan, options.shard);

@@ -50,6 +50,7 @@ mod compose;
 mod design;
 mod error;
 mod execute;
+mod lock;
 mod merge;
 mod path;
 mod plan;

@@ -269,6 +269,65 @@ fn resume_computes_only_what_is_missing() {
     assert_eq!((counting.0.load(Ordering::Relaxed), summary.rows), (0, 14));
 }
 
+/// Runs every case, the first one only once `release` is set, and says
+/// when that first case has started.
+struct Gated {
+    started: std::sync::atomic::AtomicBool,
+    release: std::sync::atomic::AtomicBool,
+}
+
+impl Simulator for Gated {
+    fn simulate(
+        &self,
+        case: &Case,
+        workspace: &mut Workspace,
+        sink: &mut dyn SampleSink,
+    ) -> Result<SimulationReport, String> {
+        if !self.started.swap(true, Ordering::SeqCst) {
+            while !self.release.load(Ordering::SeqCst) {
+                std::thread::sleep(std::time::Duration::from_millis(5));
+            }
+        }
+        CoreSimulator.simulate(case, workspace, sink)
+    }
+}
+
+/// A second run on a table that a first run is still writing (here with
+/// `--force`, which would delete the first one's parts) is refused, and the
+/// first run's table comes out whole.
+#[test]
+fn a_table_being_written_is_refused_to_a_second_run() {
+    let plan = plan("", SWEEP);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t.parquet");
+    let gated = Gated {
+        started: false.into(),
+        release: false.into(),
+    };
+    std::thread::scope(|scope| {
+        let first = scope.spawn(|| {
+            run_sweep_with(&plan, &options(&out, 1, Shard::ALL), &mut Quiet, &gated)
+                .unwrap_or_else(|e| panic!("{e}"))
+        });
+        while !gated.started.load(Ordering::SeqCst) {
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        let mut force = options(&out, 1, Shard::ALL);
+        force.force = true;
+        let second = run_sweep(&plan, &force, &mut Quiet).unwrap_err();
+        assert!(matches!(second, SweepError::Refused(_)), "{second}");
+        assert!(
+            second.to_string().contains("another run is writing"),
+            "{second}"
+        );
+        gated.release.store(true, Ordering::SeqCst);
+        let summary = first.join().expect("the first run finishes");
+        assert_eq!(summary.rows, plan.len() as u64);
+    });
+    assert_eq!(table(&out).num_rows(), plan.len());
+    assert!(!dir.path().join("t.parquet.lock").exists());
+}
+
 #[test]
 fn resume_refuses_another_spec_or_shard_and_outputs_are_not_overwritten() {
     let plan = plan("", SWEEP);
