@@ -119,20 +119,20 @@ pub fn check_options(table: &Table, options: &ReportOptions) -> Result<(), Repor
             }
         }
     }
-    if let Some(stat) = &options.heatmap_stat {
-        if StatColumn::parse(stat).is_none() || table.index(stat).is_none() {
-            let stats: Vec<String> = columns::stat_columns(table)
-                .into_iter()
-                .map(|c| c.name)
-                .collect();
-            return Err(ReportError::option(
-                "--heatmap-stat",
-                format!(
-                    "`{stat}` is not a statistic column of the table; it has: {}",
-                    stats.join(", ")
-                ),
-            ));
-        }
+    if let Some(stat) = &options.heatmap_stat
+        && (StatColumn::parse(stat).is_none() || table.index(stat).is_none())
+    {
+        let stats: Vec<String> = columns::stat_columns(table)
+            .into_iter()
+            .map(|c| c.name)
+            .collect();
+        return Err(ReportError::option(
+            "--heatmap-stat",
+            format!(
+                "`{stat}` is not a statistic column of the table; it has: {}",
+                stats.join(", ")
+            ),
+        ));
     }
     let by = options
         .by

@@ -596,14 +596,14 @@ impl<P: Progress> Progress for Watch<P> {
     fn case_done(&mut self, failed: bool) {
         self.inner.case_done(failed);
         self.done += 1;
-        if self.every > 0 && self.done % self.every == 0 {
+        if self.every > 0 && self.done.is_multiple_of(self.every) {
             self.samples.push(Sample::now(self.done));
         }
     }
 
     fn finish(&mut self) {
         self.finished = Some(Instant::now());
-        if self.every > 0 && self.done % self.every != 0 {
+        if self.every > 0 && !self.done.is_multiple_of(self.every) {
             self.samples.push(Sample::now(self.done));
         }
         self.inner.finish();

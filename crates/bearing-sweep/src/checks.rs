@@ -131,27 +131,27 @@ fn check_case(case: &toml::Value) -> Result<(), (String, String)> {
             return Err((field, plain_types(e.message())));
         }
     };
-    if let Some(name) = &file.bearing.name {
-        if bearing_dynamics::catalogue::lookup(name).is_none() {
-            return Err((
-                "bearing.name".into(),
-                format!(
-                    "unknown bearing `{name}`; the catalogue knows {}",
-                    bearing_dynamics::catalogue::names().join(", ")
-                ),
-            ));
-        }
+    if let Some(name) = &file.bearing.name
+        && bearing_dynamics::catalogue::lookup(name).is_none()
+    {
+        return Err((
+            "bearing.name".into(),
+            format!(
+                "unknown bearing `{name}`; the catalogue knows {}",
+                bearing_dynamics::catalogue::names().join(", ")
+            ),
+        ));
     }
-    if let Some(model) = &file.model {
-        if ModelKind::from_name(model).is_none() {
-            return Err((
-                "model".into(),
-                format!(
-                    "unknown model `{model}`; known models: {}",
-                    ModelKind::NAMES.join(", ")
-                ),
-            ));
-        }
+    if let Some(model) = &file.model
+        && ModelKind::from_name(model).is_none()
+    {
+        return Err((
+            "model".into(),
+            format!(
+                "unknown model `{model}`; known models: {}",
+                ModelKind::NAMES.join(", ")
+            ),
+        ));
     }
     Ok(())
 }

@@ -105,10 +105,11 @@ pub fn run_sweep_with(
     for table in &existing {
         let statuses = table.strings("status");
         for (id, status) in table.case_ids()?.iter().zip(statuses) {
-            if let Ok(id) = id.parse::<CaseId>() {
-                if done.insert(id) && status != STATUS_OK {
-                    done_failed += 1;
-                }
+            if let Ok(id) = id.parse::<CaseId>()
+                && done.insert(id)
+                && status != STATUS_OK
+            {
+                done_failed += 1;
             }
         }
     }

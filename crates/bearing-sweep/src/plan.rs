@@ -158,10 +158,10 @@ impl Plan {
                     continue;
                 }
                 columns.add(&params);
-                if let Some(model) = model {
-                    if !models.iter().any(|m| m == model) {
-                        models.push(model.to_string());
-                    }
+                if let Some(model) = model
+                    && !models.iter().any(|m| m == model)
+                {
+                    models.push(model.to_string());
                 }
                 cases.push(PlannedCase {
                     index: cases.len() as u64,
@@ -250,7 +250,7 @@ impl Plan {
         match (&self.spec.series, &self.series_ids) {
             (None, _) => false,
             (Some(_), Some(ids)) => ids.contains(&case.id),
-            (Some(series), None) => case.index % series.every == 0,
+            (Some(series), None) => case.index.is_multiple_of(series.every),
         }
     }
 

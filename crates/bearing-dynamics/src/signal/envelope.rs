@@ -622,7 +622,7 @@ mod tests {
             assert!(m > 2 * (bins + 1), "{bins} bins: {m}");
             let mut rest = m;
             for p in [2, 3, 5] {
-                while rest % p == 0 {
+                while rest.is_multiple_of(p) {
                     rest /= p;
                 }
             }
