@@ -14,8 +14,10 @@ use serde::Deserialize;
 
 /// Plans larger than this are refused unless `max_cases` raises the cap.
 pub const DEFAULT_MAX_CASES: u64 = 1_000_000;
-/// Results reach disk at least every this many cases...
-pub const DEFAULT_BATCH_CASES: u64 = 64;
+/// Results reach disk at least every this many cases... (a part file costs
+/// its writer, which shares the cores with the workers, about 5 ms
+/// whatever its rows: at 64 cases of 2 ms that was 1.5 % of a sweep)
+pub const DEFAULT_BATCH_CASES: u64 = 256;
 /// ... or this many seconds, whichever comes first.
 pub const DEFAULT_BATCH_SECONDS: f64 = 2.0;
 

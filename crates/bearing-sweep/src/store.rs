@@ -16,7 +16,7 @@ use parquet::arrow::ArrowWriter;
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use parquet::basic::{Compression, ZstdLevel};
 use parquet::file::metadata::KeyValue;
-use parquet::file::properties::WriterProperties;
+use parquet::file::properties::{EnabledStatistics, WriterProperties};
 use std::collections::{HashMap, HashSet};
 use std::fs::File;
 use std::path::{Path, PathBuf};
@@ -91,26 +91,31 @@ pub fn write_table(
     batches: &[RecordBatch],
     metadata: &[(String, String)],
 ) -> Result<(), SweepError> {
-    write_table_compressed(
-        path,
-        schema,
-        batches,
-        metadata,
-        Compression::ZSTD(ZstdLevel::try_new(3).expect("3 is a valid zstd level")),
-    )
+    write_table_compressed(path, schema, batches, metadata, Encoding::Table)
 }
 
-/// A part file of a running sweep: the same table, uncompressed. Parts are
-/// read back once and deleted when the sweep ends, and a zstd context per
-/// column chunk, created on write and again on read, was the largest share
-/// of the serial combine that keeps a sweep from scaling.
+/// A part file of a running sweep: the same table, plain-encoded. Parts
+/// are read back once and deleted when the sweep ends, and they are
+/// written by the one thread that shares the cores with the workers: a
+/// zstd context per column chunk (created on write and again on read),
+/// a dictionary and statistics per column of a few dozen rows were most
+/// of a part's cost.
 pub fn write_part(
     path: &Path,
     schema: SchemaRef,
     batches: &[RecordBatch],
     metadata: &[(String, String)],
 ) -> Result<(), SweepError> {
-    write_table_compressed(path, schema, batches, metadata, Compression::UNCOMPRESSED)
+    write_table_compressed(path, schema, batches, metadata, Encoding::Part)
+}
+
+/// How a file's columns are encoded.
+#[derive(Clone, Copy, PartialEq)]
+enum Encoding {
+    /// A results table: zstd, dictionaries, statistics.
+    Table,
+    /// A part file: plain values, nothing else.
+    Part,
 }
 
 fn write_table_compressed(
@@ -118,7 +123,7 @@ fn write_table_compressed(
     schema: SchemaRef,
     batches: &[RecordBatch],
     metadata: &[(String, String)],
-    compression: Compression,
+    encoding: Encoding,
 ) -> Result<(), SweepError> {
     let temporary = with_suffix(path, ".tmp");
     let schema = Arc::new(
@@ -127,8 +132,16 @@ fn write_table_compressed(
             .clone()
             .with_metadata(metadata.iter().cloned().collect::<HashMap<_, _>>()),
     );
-    let properties = WriterProperties::builder()
-        .set_compression(compression)
+    let builder = match encoding {
+        Encoding::Table => WriterProperties::builder().set_compression(Compression::ZSTD(
+            ZstdLevel::try_new(3).expect("3 is a valid zstd level"),
+        )),
+        Encoding::Part => WriterProperties::builder()
+            .set_compression(Compression::UNCOMPRESSED)
+            .set_dictionary_enabled(false)
+            .set_statistics_enabled(EnabledStatistics::None),
+    };
+    let properties = builder
         .set_max_row_group_row_count(Some(65_536))
         .set_key_value_metadata(Some(
             metadata
