@@ -12,6 +12,7 @@
 //! but `wall_s` is the same whatever the thread count or shard layout.
 
 use crate::case_id::CaseId;
+use crate::combine::CombinePlan;
 use crate::error::SweepError;
 use crate::lock::OutputLock;
 use crate::plan::{Plan, PlannedCase};
@@ -19,14 +20,10 @@ use crate::progress::Progress;
 use crate::resume::existing_tables;
 use crate::series::SeriesRecorder;
 use crate::shard::Shard;
-use crate::store::{
-    combine, failed_count, list_parts, part_path, parts_dir, read_table, table_metadata,
-    write_part, write_table,
-};
+use crate::store::{list_parts, part_path, parts_dir, table_metadata, write_part};
 use crate::table::{CaseRow, STATUS_OK, TableLayout};
 pub use crate::worker::{CoreSimulator, Simulator};
 use crate::worker::{Message, Workers};
-use arrow_array::{Array, StringArray};
 use bearing_dynamics::Workspace;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
@@ -176,20 +173,18 @@ pub fn run_sweep_with(
     }
     progress.finish();
 
-    // Combine whatever is on disk into the table.
+    // Combine whatever is on disk into the table, a chunk of rows at a
+    // time; a finished table with nothing new is only read through.
+    drop(existing);
     let part_files = list_parts(&parts)?;
-    let mut tables = Vec::new();
+    let mut sources = Vec::new();
     if out.exists() {
-        tables.push(read_table(out)?);
+        sources.push(out.clone());
     }
-    for (_, path) in &part_files {
-        tables.push(read_table(path)?);
-    }
-    let schema = layout.schema();
-    let (batch, _) = combine(&schema, &tables)?;
-    if !part_files.is_empty() || !out.exists() {
-        write_table(out, schema, std::slice::from_ref(&batch), &metadata)?;
-    }
+    sources.extend(part_files.iter().map(|(_, path)| path.clone()));
+    let order = CombinePlan::new(&layout.schema(), &sources, &|_| true)?;
+    let rewrite = !part_files.is_empty() || !out.exists();
+    let combined = order.write(rewrite.then_some(out.as_path()), &metadata, LISTED_FAILURES)?;
     if parts.exists() {
         std::fs::remove_dir_all(&parts).map_err(SweepError::io(&parts))?;
     }
@@ -198,38 +193,12 @@ pub fn run_sweep_with(
         shard_cases: shard_cases.len() as u64,
         already_done,
         computed: todo.len() as u64,
-        rows: batch.num_rows() as u64,
-        failed: failed_count(&batch) as u64,
-        failures: failures(&batch),
+        rows: combined.rows,
+        failed: combined.failed,
+        failures: combined.failures,
         series_dir,
         elapsed: started.elapsed(),
     })
-}
-
-fn failures(batch: &arrow_array::RecordBatch) -> Vec<(String, String)> {
-    let column = |name: &str| {
-        batch
-            .column_by_name(name)
-            .and_then(|c| c.as_any().downcast_ref::<StringArray>())
-            .cloned()
-    };
-    let (Some(ids), Some(status), Some(errors)) =
-        (column("case_id"), column("status"), column("error"))
-    else {
-        return Vec::new();
-    };
-    (0..batch.num_rows())
-        .filter(|&i| status.value(i) != STATUS_OK)
-        .take(LISTED_FAILURES)
-        .map(|i| {
-            let error = if errors.is_null(i) {
-                ""
-            } else {
-                errors.value(i)
-            };
-            (ids.value(i).to_string(), error.to_string())
-        })
-        .collect()
 }
 
 /// What the writer needs to write parts.

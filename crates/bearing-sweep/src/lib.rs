@@ -46,6 +46,7 @@ mod axis;
 mod case_id;
 mod checks;
 mod columns;
+mod combine;
 mod compose;
 mod design;
 mod error;

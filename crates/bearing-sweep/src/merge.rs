@@ -6,15 +6,13 @@
 //! and the ones more than one input has (the first is kept), and writes one
 //! table sorted by `case_index`, the same table an unsharded run writes.
 
+use crate::combine::CombinePlan;
 use crate::error::SweepError;
 use crate::plan::Plan;
 use crate::shard::Shard;
 use crate::source::{BaseSource, Format, SpecSource};
-use crate::store::{
-    TableFile, combine, failed_count, keys, list_parts, read_table, table_metadata, write_table,
-};
+use crate::store::{TableFile, keys, list_parts, read_table_columns, table_metadata};
 use crate::table::TableLayout;
-use arrow_array::BooleanArray;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
@@ -45,16 +43,16 @@ impl MergeReport {
     }
 }
 
-/// The tables of an input: a table file, or a parts folder (`OUT.parts`) of
-/// a run that did not finish.
+/// The tables of an input, their metadata only: a table file, or a parts
+/// folder (`OUT.parts`) of a run that did not finish.
 fn read_input(path: &Path) -> Result<Vec<TableFile>, SweepError> {
     if path.is_dir() {
         list_parts(path)?
             .iter()
-            .map(|(_, p)| read_table(p))
+            .map(|(_, p)| read_table_columns(p, &[]))
             .collect()
     } else {
-        Ok(vec![read_table(path)?])
+        Ok(vec![read_table_columns(path, &[])?])
     }
 }
 
@@ -93,13 +91,11 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> 
         return Err(SweepError::Usage("merge needs at least one input".into()));
     }
     let mut tables = Vec::new();
-    let mut counts = Vec::new();
+    // Each input's first table and how many tables it has.
+    let mut input_tables = Vec::new();
     for input in inputs {
         let found = read_input(input)?;
-        counts.push((
-            input.clone(),
-            found.iter().map(|t| t.num_rows() as u64).sum(),
-        ));
+        input_tables.push((input.clone(), tables.len(), found.len()));
         tables.extend(found);
     }
     let Some(first) = tables.first() else {
@@ -135,32 +131,21 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> 
     }
     let layout = TableLayout::new(&plan);
     let schema = layout.schema();
-    let (batch, duplicates) = combine(&schema, &tables)?;
     let planned: HashSet<String> = plan.cases().iter().map(|c| c.id.to_string()).collect();
-    let ids = TableFile {
-        path: out.to_path_buf(),
-        metadata: Default::default(),
-        schema: schema.clone(),
-        batches: vec![batch.clone()],
-    }
-    .case_ids()?;
-    let unknown: Vec<String> = ids
+    let paths: Vec<PathBuf> = tables.iter().map(|t| t.path.clone()).collect();
+    let order = CombinePlan::new(&schema, &paths, &|id| planned.contains(id))?;
+    let counts: Vec<(PathBuf, u64)> = input_tables
         .iter()
-        .filter(|id| !planned.contains(*id))
-        .cloned()
+        .map(|(input, first, count)| {
+            let rows = order.source_rows()[*first..first + count].iter().sum();
+            (input.clone(), rows)
+        })
         .collect();
-    let keep = BooleanArray::from(
-        ids.iter()
-            .map(|id| planned.contains(id))
-            .collect::<Vec<_>>(),
-    );
-    let batch = arrow_select::filter::filter_record_batch(&batch, &keep)
-        .map_err(|e| SweepError::Refused(format!("filtering rows: {e}")))?;
-    let present: HashSet<&String> = ids.iter().filter(|id| planned.contains(*id)).collect();
+    let kept = order.kept_ids();
     let missing: Vec<(u64, String)> = plan
         .cases()
         .iter()
-        .filter(|c| !present.contains(&c.id.to_string()))
+        .filter(|c| !kept.contains(c.id.to_string().as_str()))
         .map(|c| (c.index, c.id.to_string()))
         .collect();
     let mut metadata = table_metadata(&plan, Shard::ALL);
@@ -171,15 +156,15 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> 
             }
         }
     }
-    write_table(out, schema, std::slice::from_ref(&batch), &metadata)?;
+    let combined = order.write(Some(out), &metadata, 0)?;
     Ok(MergeReport {
         out: out.to_path_buf(),
-        rows: batch.num_rows() as u64,
+        rows: combined.rows,
         plan_cases: plan.len() as u64,
         missing,
-        duplicates,
-        unknown,
-        failed: failed_count(&batch) as u64,
+        duplicates: order.duplicates.clone(),
+        unknown: order.refused.clone(),
+        failed: combined.failed,
         inputs: counts,
     })
 }

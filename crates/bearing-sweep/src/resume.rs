@@ -5,7 +5,7 @@ use crate::error::SweepError;
 use crate::execute::RunOptions;
 use crate::plan::Plan;
 use crate::shard::Shard;
-use crate::store::{TableFile, keys, list_parts, read_table, with_suffix};
+use crate::store::{TableFile, keys, list_parts, read_table_columns, with_suffix};
 use std::path::Path;
 
 /// The tables a run continues from, checked against this run; or, when not
@@ -40,12 +40,14 @@ pub(crate) fn existing_tables(
         }
         return Ok(Vec::new());
     }
+    // The ids and statuses only: the rows stay on disk until the combine.
+    let columns = ["case_id", "status"];
     let mut tables = Vec::new();
     if out.exists() {
-        tables.push(read_table(out)?);
+        tables.push(read_table_columns(out, &columns)?);
     }
     for (_, path) in list_parts(parts)? {
-        tables.push(read_table(&path)?);
+        tables.push(read_table_columns(&path, &columns)?);
     }
     for table in &tables {
         check_resumable(plan, options.shard, table)?;

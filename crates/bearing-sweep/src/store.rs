@@ -10,14 +10,14 @@
 use crate::error::SweepError;
 use crate::plan::Plan;
 use crate::shard::Shard;
-use arrow_array::{RecordBatch, StringArray, UInt64Array};
+use arrow_array::{RecordBatch, StringArray};
 use arrow_schema::SchemaRef;
-use parquet::arrow::ArrowWriter;
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
+use parquet::arrow::{ArrowWriter, ProjectionMask};
 use parquet::basic::{Compression, ZstdLevel};
-use parquet::file::metadata::KeyValue;
+use parquet::file::metadata::{KeyValue, ParquetMetaData};
 use parquet::file::properties::{EnabledStatistics, WriterProperties};
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -91,7 +91,7 @@ pub fn write_table(
     batches: &[RecordBatch],
     metadata: &[(String, String)],
 ) -> Result<(), SweepError> {
-    write_table_compressed(path, schema, batches, metadata, Encoding::Table)
+    write_batches(path, schema, batches, metadata, Encoding::Table)
 }
 
 /// A part file of a running sweep: the same table, plain-encoded. Parts
@@ -106,71 +106,113 @@ pub fn write_part(
     batches: &[RecordBatch],
     metadata: &[(String, String)],
 ) -> Result<(), SweepError> {
-    write_table_compressed(path, schema, batches, metadata, Encoding::Part)
+    write_batches(path, schema, batches, metadata, Encoding::Part)
 }
 
-/// How a file's columns are encoded.
-#[derive(Clone, Copy, PartialEq)]
-enum Encoding {
-    /// A results table: zstd, dictionaries, statistics.
-    Table,
-    /// A part file: plain values, nothing else.
-    Part,
-}
-
-fn write_table_compressed(
+fn write_batches(
     path: &Path,
     schema: SchemaRef,
     batches: &[RecordBatch],
     metadata: &[(String, String)],
     encoding: Encoding,
 ) -> Result<(), SweepError> {
-    let temporary = with_suffix(path, ".tmp");
-    let schema = Arc::new(
-        schema
-            .as_ref()
-            .clone()
-            .with_metadata(metadata.iter().cloned().collect::<HashMap<_, _>>()),
-    );
-    let builder = match encoding {
-        Encoding::Table => WriterProperties::builder().set_compression(Compression::ZSTD(
-            ZstdLevel::try_new(3).expect("3 is a valid zstd level"),
-        )),
-        Encoding::Part => WriterProperties::builder()
-            .set_compression(Compression::UNCOMPRESSED)
-            .set_dictionary_enabled(false)
-            .set_statistics_enabled(EnabledStatistics::None),
-    };
-    let properties = builder
-        .set_max_row_group_row_count(Some(65_536))
-        .set_key_value_metadata(Some(
-            metadata
-                .iter()
-                .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
-                .collect(),
-        ))
-        .build();
-    let batches: Vec<RecordBatch> = batches
-        .iter()
-        .map(|b| b.clone().with_schema(schema.clone()))
-        .collect::<Result<_, _>>()
-        .map_err(SweepError::arrow(path))?;
-    let file = File::create(&temporary).map_err(SweepError::io(&temporary))?;
-    let mut writer = ArrowWriter::try_new(file, schema.clone(), Some(properties))
-        .map_err(SweepError::parquet(&temporary))?;
-    for batch in &batches {
-        writer
-            .write(batch)
-            .map_err(SweepError::parquet(&temporary))?;
+    let mut writer = TableWriter::create(path, schema, metadata, encoding)?;
+    for batch in batches {
+        writer.write(batch)?;
     }
-    let file = writer
-        .into_inner()
-        .map_err(SweepError::parquet(&temporary))?;
-    file.sync_all().map_err(SweepError::io(&temporary))?;
-    drop(file);
-    std::fs::rename(&temporary, path).map_err(SweepError::io(path))?;
-    sync_dir(path);
-    Ok(())
+    writer.finish()
+}
+
+/// How a file's columns are encoded.
+#[derive(Clone, Copy, PartialEq)]
+pub(crate) enum Encoding {
+    /// A results table: zstd, dictionaries, statistics.
+    Table,
+    /// A part file: plain values, nothing else.
+    Part,
+}
+
+/// Rows of a row group of a results table: the writer holds one row group
+/// in memory, and the combine hands it one chunk at a time (at 16,384
+/// rows the writer's buffer was most of a 30,000-case sweep's peak: 107
+/// against 74 MiB).
+const ROW_GROUP_ROWS: usize = crate::combine::CHUNK_ROWS;
+
+/// A table being written, batch by batch, to `NAME.tmp`; renamed over
+/// `NAME` by [`TableWriter::finish`], so a reader sees a whole file or
+/// none.
+pub(crate) struct TableWriter {
+    path: PathBuf,
+    temporary: PathBuf,
+    schema: SchemaRef,
+    writer: ArrowWriter<File>,
+}
+
+impl TableWriter {
+    pub(crate) fn create(
+        path: &Path,
+        schema: SchemaRef,
+        metadata: &[(String, String)],
+        encoding: Encoding,
+    ) -> Result<Self, SweepError> {
+        let temporary = with_suffix(path, ".tmp");
+        let schema = Arc::new(
+            schema
+                .as_ref()
+                .clone()
+                .with_metadata(metadata.iter().cloned().collect::<HashMap<_, _>>()),
+        );
+        let builder = match encoding {
+            Encoding::Table => WriterProperties::builder().set_compression(Compression::ZSTD(
+                ZstdLevel::try_new(3).expect("3 is a valid zstd level"),
+            )),
+            Encoding::Part => WriterProperties::builder()
+                .set_compression(Compression::UNCOMPRESSED)
+                .set_dictionary_enabled(false)
+                .set_statistics_enabled(EnabledStatistics::None),
+        };
+        let properties = builder
+            .set_max_row_group_row_count(Some(ROW_GROUP_ROWS))
+            .set_key_value_metadata(Some(
+                metadata
+                    .iter()
+                    .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
+                    .collect(),
+            ))
+            .build();
+        let file = File::create(&temporary).map_err(SweepError::io(&temporary))?;
+        let writer = ArrowWriter::try_new(file, schema.clone(), Some(properties))
+            .map_err(SweepError::parquet(&temporary))?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            temporary,
+            schema,
+            writer,
+        })
+    }
+
+    pub(crate) fn write(&mut self, batch: &RecordBatch) -> Result<(), SweepError> {
+        let batch = batch
+            .clone()
+            .with_schema(self.schema.clone())
+            .map_err(SweepError::arrow(&self.path))?;
+        self.writer
+            .write(&batch)
+            .map_err(SweepError::parquet(&self.temporary))
+    }
+
+    /// Flushes, syncs and renames the file into place.
+    pub(crate) fn finish(self) -> Result<(), SweepError> {
+        let file = self
+            .writer
+            .into_inner()
+            .map_err(SweepError::parquet(&self.temporary))?;
+        file.sync_all().map_err(SweepError::io(&self.temporary))?;
+        drop(file);
+        std::fs::rename(&self.temporary, &self.path).map_err(SweepError::io(&self.path))?;
+        sync_dir(&self.path);
+        Ok(())
+    }
 }
 
 /// Makes a rename in `path`'s folder durable where the platform allows it.
@@ -230,7 +272,7 @@ impl TableFile {
     }
 }
 
-fn string_column<'a>(batch: &'a RecordBatch, name: &str) -> Option<&'a StringArray> {
+pub(crate) fn string_column<'a>(batch: &'a RecordBatch, name: &str) -> Option<&'a StringArray> {
     batch
         .column_by_name(name)
         .and_then(|c| c.as_any().downcast_ref::<StringArray>())
@@ -248,17 +290,7 @@ pub fn read_table(path: &Path) -> Result<TableFile, SweepError> {
     let bytes = bytes::Bytes::from(std::fs::read(path).map_err(SweepError::io(path))?);
     let builder =
         ParquetRecordBatchReaderBuilder::try_new(bytes).map_err(SweepError::parquet(path))?;
-    let metadata = builder
-        .metadata()
-        .file_metadata()
-        .key_value_metadata()
-        .map(|pairs| {
-            pairs
-                .iter()
-                .filter_map(|kv| Some((kv.key.clone(), kv.value.clone()?)))
-                .collect()
-        })
-        .unwrap_or_default();
+    let metadata = key_value_metadata(builder.metadata());
     let schema = builder.schema().clone();
     let reader = builder.build().map_err(SweepError::parquet(path))?;
     let batches = reader
@@ -270,6 +302,47 @@ pub fn read_table(path: &Path) -> Result<TableFile, SweepError> {
         schema,
         batches,
     })
+}
+
+/// A table's metadata, its full schema and only the columns `columns`
+/// (none: the metadata alone), read from the file without loading the
+/// rest: what a resume needs to know of an earlier run's rows.
+pub fn read_table_columns(path: &Path, columns: &[&str]) -> Result<TableFile, SweepError> {
+    let file = File::open(path).map_err(SweepError::io(path))?;
+    let builder =
+        ParquetRecordBatchReaderBuilder::try_new(file).map_err(SweepError::parquet(path))?;
+    let metadata = key_value_metadata(builder.metadata());
+    let schema = builder.schema().clone();
+    let batches = if columns.is_empty() {
+        Vec::new()
+    } else {
+        let mask = ProjectionMask::columns(builder.parquet_schema(), columns.iter().copied());
+        builder
+            .with_projection(mask)
+            .build()
+            .map_err(SweepError::parquet(path))?
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(SweepError::arrow(path))?
+    };
+    Ok(TableFile {
+        path: path.to_path_buf(),
+        metadata,
+        schema,
+        batches,
+    })
+}
+
+fn key_value_metadata(metadata: &ParquetMetaData) -> HashMap<String, String> {
+    metadata
+        .file_metadata()
+        .key_value_metadata()
+        .map(|pairs| {
+            pairs
+                .iter()
+                .filter_map(|kv| Some((kv.key.clone(), kv.value.clone()?)))
+                .collect()
+        })
+        .unwrap_or_default()
 }
 
 /// A whole table as one record batch.
@@ -315,59 +388,19 @@ pub fn part_path(dir: &Path, seq: u64) -> PathBuf {
     dir.join(format!("part-{seq:06}.parquet"))
 }
 
-/// Rows of several tables with one schema, sorted by `case_index`, with
-/// one row per `case_id` (the first met wins). Returns the batch and the
-/// ids that were met more than once.
-pub fn combine(
+/// A table must have exactly the plan's columns and types: `found` is the
+/// schema of the file at `path`.
+pub(crate) fn check_columns(
     schema: &SchemaRef,
-    tables: &[TableFile],
-) -> Result<(RecordBatch, Vec<String>), SweepError> {
-    let mut batches = Vec::new();
-    for table in tables {
-        check_columns(schema, table)?;
-        for batch in &table.batches {
-            batches.push(
-                RecordBatch::try_new(schema.clone(), batch.columns().to_vec())
-                    .map_err(SweepError::arrow(&table.path))?,
-            );
-        }
-    }
-    let all = arrow_select::concat::concat_batches(schema, &batches)
-        .map_err(|e| SweepError::Refused(format!("combining tables: {e}")))?;
-    let index = all
-        .column_by_name("case_index")
-        .and_then(|c| c.as_any().downcast_ref::<UInt64Array>())
-        .ok_or_else(|| SweepError::Refused("a table has no case_index column".into()))?;
-    let ids = string_column(&all, "case_id")
-        .ok_or_else(|| SweepError::Refused("a table has no case_id column".into()))?;
-    let mut order: Vec<usize> = (0..all.num_rows()).collect();
-    order.sort_by_key(|&row| (index.value(row), row));
-    let mut seen = HashSet::new();
-    let mut duplicates = Vec::new();
-    let mut keep = Vec::with_capacity(order.len());
-    for row in order {
-        let id = ids.value(row);
-        if seen.insert(id) {
-            keep.push(row as u64);
-        } else if !duplicates.iter().any(|d: &String| d == id) {
-            duplicates.push(id.to_string());
-        }
-    }
-    let keep = UInt64Array::from(keep);
-    let sorted = arrow_select::take::take_record_batch(&all, &keep)
-        .map_err(|e| SweepError::Refused(format!("sorting rows: {e}")))?;
-    Ok((sorted, duplicates))
-}
-
-/// A table must have exactly the plan's columns and types.
-fn check_columns(schema: &SchemaRef, table: &TableFile) -> Result<(), SweepError> {
+    path: &Path,
+    found: &SchemaRef,
+) -> Result<(), SweepError> {
     let expected: Vec<(&str, &arrow_schema::DataType)> = schema
         .fields()
         .iter()
         .map(|f| (f.name().as_str(), f.data_type()))
         .collect();
-    let found: Vec<(&str, &arrow_schema::DataType)> = table
-        .schema
+    let found: Vec<(&str, &arrow_schema::DataType)> = found
         .fields()
         .iter()
         .map(|f| (f.name().as_str(), f.data_type()))
@@ -385,7 +418,7 @@ fn check_columns(schema: &SchemaRef, table: &TableFile) -> Result<(), SweepError
             .collect();
         return Err(SweepError::Refused(format!(
             "{}: its columns differ from this plan's (missing: [{}], extra: [{}]); it was written by another version of bearing",
-            table.path.display(),
+            path.display(),
             missing.join(", "),
             extra.join(", ")
         )));
