@@ -101,7 +101,9 @@ linspace = { start = 100, stop = 2000, num = 100 }
 /// The shipped 3,000-case design, relative to the workspace root.
 const FLATNESS_SPEC: &str = "sweeps/doe-6205.toml";
 
-const REPEATS: usize = 5;
+/// Paired 1- and 2-thread runs: the host moves single runs by 20-40 %, and
+/// the median of five pairs still moved between 1.57x and 1.96x.
+const REPEATS: usize = 9;
 const FLATNESS_THREADS: usize = 2;
 const SAMPLE_EVERY: u64 = 300;
 
