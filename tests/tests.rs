@@ -3,5 +3,6 @@
 mod ball_resolved;
 mod check_values;
 mod dynamics;
+mod instruction_sets;
 mod kinematics_contact;
 mod reference_path;

@@ -15,11 +15,13 @@
 //!
 //! Rows: the two MODEL.md cases in both models (`x_rigid` is the wall time
 //! over the rigid-ring model's on the same case), then every defect kind
-//! and profile on the cwru-6205-outer rig in the rigid-ring model.
+//! and profile on the cwru-6205-outer rig in the rigid-ring model, all on
+//! the fastest instruction set the processor runs; last, the two MODEL.md
+//! cases on the baseline and the fast set in alternating runs.
 
 use bearing_dynamics::{
-    Case, Integrator, ModelKind, NoSink, PedestalStatistics, SimulationReport, Workspace,
-    pedestal_deviation, simulate, simulate_using,
+    Case, InstructionSet, Integrator, ModelKind, NoSink, PedestalStatistics, SimulationReport,
+    Workspace, pedestal_deviation, simulate, simulate_using,
 };
 use std::time::{Duration, Instant};
 
@@ -112,7 +114,10 @@ fn main() {
     while warm_up.elapsed() < WARM_UP {
         simulate(&Case::cwru_6205_outer(), &mut workspace, &mut NoSink).expect("warm-up runs");
     }
-    println!("The MODEL.md cases (0.55 s simulated, 50 kHz samples):");
+    println!(
+        "The MODEL.md cases (0.55 s simulated, 50 kHz samples), integration loop on {}:",
+        workspace.instruction_set().name()
+    );
     header();
     for (name, base) in [
         ("cwru-6205-outer", Case::cwru_6205_outer()),
@@ -145,7 +150,56 @@ fn main() {
         let row = measure(&case, &mut workspace, REPEATS);
         print_row(&label, ModelKind::RigidRing6Dof, &row, 1.0);
     }
+    compare_instruction_sets();
     println!(
         "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
     );
+}
+
+/// The two MODEL.md cases on the baseline loop and on the fast one, runs
+/// alternating so that both see the same host; the ratio is the median of
+/// the paired ratios.
+fn compare_instruction_sets() {
+    let fast = InstructionSet::detected();
+    println!(
+        "\nThe integration loop compiled for baseline x86-64 and for {}, {REPEATS} alternating pairs:",
+        fast.name()
+    );
+    println!(
+        "{:<22} {:>12} {:>12} {:>12} {:>12} {:>9}",
+        "case", "baseline_min", "baseline_med", "fast_min", "fast_med", "speed-up"
+    );
+    let mut baseline_workspace = Workspace::new().with_instruction_set(InstructionSet::Baseline);
+    let mut fast_workspace = Workspace::new().with_instruction_set(fast);
+    for (name, case) in [
+        ("cwru-6205-outer", Case::cwru_6205_outer()),
+        ("paper-6307-ball", Case::paper_6307_ball()),
+    ] {
+        let time = |workspace: &mut Workspace| {
+            let start = Instant::now();
+            simulate(&case, workspace, &mut NoSink).expect("benchmark case runs");
+            start.elapsed().as_secs_f64() * 1e3
+        };
+        time(&mut baseline_workspace);
+        time(&mut fast_workspace);
+        let (mut baseline, mut fast, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..REPEATS {
+            let b = time(&mut baseline_workspace);
+            let f = time(&mut fast_workspace);
+            baseline.push(b);
+            fast.push(f);
+            ratios.push(b / f);
+        }
+        for v in [&mut baseline, &mut fast, &mut ratios] {
+            v.sort_by(f64::total_cmp);
+        }
+        println!(
+            "{name:<22} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>8.2}x",
+            baseline[0],
+            baseline[REPEATS / 2],
+            fast[0],
+            fast[REPEATS / 2],
+            ratios[REPEATS / 2]
+        );
+    }
 }

@@ -39,8 +39,8 @@ pub use geometry::BearingGeometry;
 pub use kinematics::FaultFrequencies;
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{
-    Channel, ChannelTable, Integrator, NoSink, PedestalStatistics, Quantity, Sample, SampleSink,
-    SimulationError, SimulationReport, SolverStats, Workspace, pedestal_deviation, simulate,
-    simulate_using,
+    Channel, ChannelTable, InstructionSet, Integrator, NoSink, PedestalStatistics, Quantity,
+    Sample, SampleSink, SimulationError, SimulationReport, SolverStats, Workspace,
+    pedestal_deviation, simulate, simulate_using,
 };
 pub use statics::StaticSolution;

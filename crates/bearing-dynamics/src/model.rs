@@ -38,8 +38,11 @@ pub const STATE_LEN: usize = 2 * DOF;
 pub const MAX_DEFECTS: usize = 8;
 
 /// Balls evaluated together by the contact kernel; ball tables are padded
-/// to a multiple of it with weightless balls.
-const LANES: usize = 2;
+/// to a multiple of it with weightless balls. Four: one AVX2 register
+/// (two SSE2 ones in the baseline build). Against two, paper-6307-ball's
+/// eight balls run 12 % faster in the AVX2 loop; cwru-6205-outer's nine
+/// take three padding balls instead of one, and run as fast.
+const LANES: usize = 4;
 
 /// [`LANES`] balls' offsets from ball 0 in the cage, `cos(2 pi j / Z)` and
 /// `sin(2 pi j / Z)`, with weight 1 for a real ball and 0 for padding: one
@@ -262,7 +265,7 @@ impl RigidRingModel {
     /// the start of `step` (MODEL.md's `theta_j` is linear in `t`, so the
     /// turn is `omega_c (t - t_start)`); a full sine and cosine if the turn
     /// is too large for the short series.
-    #[inline]
+    #[inline(always)]
     fn cage_sin_cos(&self, step: &StepContext, t: f64) -> (f64, f64) {
         let turn = self.cage_speed * (t - step.time);
         if turn.abs() > crate::fastmath::SMALL_ANGLE || turn.is_nan() {
@@ -355,7 +358,7 @@ impl RigidRingModel {
     /// healthy bearing; a ball in a defect then has its healthy contribution
     /// swapped for the one with its clearance, which most evaluations never
     /// need. `t` lies in the integrator step `step` (its start or later).
-    #[inline]
+    #[inline(always)]
     pub fn contact_forces(&self, step: &StepContext, t: f64, relative: [f64; 3]) -> ContactForces {
         let [dx, dy, dz] = relative;
         let theta_first = self.ball_angle(0, t);
@@ -428,7 +431,7 @@ impl RigidRingModel {
     }
 
     /// The force sums of the healthy bearing, every ball at once.
-    #[inline]
+    #[inline(always)]
     fn healthy_sums(&self, frame: &BallFrame) -> ForceSums {
         let (mut along, mut across, mut axial) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
         for BallBlock {
@@ -463,7 +466,7 @@ impl RigidRingModel {
     /// [`Self::healthy_sums`] with the grooves aligned (`dz = 0`, no axial
     /// load): `A = A_r > 0`, `alpha = 0`, one square root per ball and no
     /// division.
-    #[inline]
+    #[inline(always)]
     fn healthy_sums_aligned(&self, frame: &BallFrame) -> ForceSums {
         let (mut along, mut across) = ([0.0; LANES], [0.0; LANES]);
         for BallBlock {
@@ -541,7 +544,7 @@ impl RigidRingModel {
     /// Accelerations `q''` of MODEL.md section 5 for positions `q` and
     /// velocities `v` (absolute, not deviations) at time `t` in the
     /// integrator step `step`.
-    #[inline]
+    #[inline(always)]
     pub fn accelerations(
         &self,
         step: &StepContext,

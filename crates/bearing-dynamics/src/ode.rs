@@ -300,6 +300,7 @@ impl<V: StateVector> Dopri5<V> {
 
     /// Takes one accepted step, never past `t_end`. Afterwards
     /// [`Self::interpolate`] covers the step just taken.
+    #[inline(always)]
     pub fn step<S: OdeSystem<V>>(&mut self, system: &S, t_end: f64) -> Result<(), OdeError> {
         use dopri5::*;
         loop {
@@ -496,7 +497,7 @@ impl<V: StateVector> Dopri5<V> {
 
     /// The state at `t` inside the last accepted step (fourth-order
     /// continuous extension); before any step, the current state.
-    #[inline]
+    #[inline(always)]
     pub fn interpolate(&self, t: f64, out: &mut V) {
         if !self.has_dense {
             out.clone_from(&self.y);

@@ -272,18 +272,97 @@ pub fn pedestal_deviation(
     worst
 }
 
-/// Buffers reused from one simulation to the next by a worker.
-#[derive(Default)]
+/// The machine code a simulation's integration loop runs as. The loop
+/// (stepper, right-hand side, sampling, statistics) is compiled twice, for
+/// the x86-64 baseline and for AVX2 with FMA, and the second is taken where
+/// the processor has both: four balls to a register in the contact kernel
+/// instead of two. The arithmetic is the same operation for operation
+/// (nothing is fused or reordered: Rust contracts no `a * b + c` into an
+/// FMA by itself), so both give the same results bit for bit; the tests
+/// hold them to that.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InstructionSet {
+    /// SSE2, what every x86-64 processor (and every other target) runs.
+    Baseline,
+    /// AVX2 and FMA (x86-64-v3: Intel since 2013, AMD since 2015).
+    Avx2Fma,
+}
+
+impl InstructionSet {
+    /// The fastest set this processor runs.
+    pub fn detected() -> Self {
+        if Self::Avx2Fma.is_available() {
+            Self::Avx2Fma
+        } else {
+            Self::Baseline
+        }
+    }
+
+    /// Whether this processor runs the set.
+    pub fn is_available(self) -> bool {
+        match self {
+            Self::Baseline => true,
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx2Fma => {
+                std::arch::is_x86_feature_detected!("avx2")
+                    && std::arch::is_x86_feature_detected!("fma")
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            Self::Avx2Fma => false,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Baseline => "baseline",
+            Self::Avx2Fma => "avx2+fma",
+        }
+    }
+}
+
+/// Buffers reused from one simulation to the next by a worker, and the
+/// instruction set its simulations run on.
 pub struct Workspace {
     envelope: Option<EnvelopeAnalyzer>,
     envelope_signal: Vec<f64>,
     envelope_spectrum: Vec<f64>,
     envelope_bin_width: f64,
+    instruction_set: InstructionSet,
+}
+
+impl Default for Workspace {
+    fn default() -> Self {
+        Self {
+            envelope: None,
+            envelope_signal: Vec::new(),
+            envelope_spectrum: Vec::new(),
+            envelope_bin_width: 0.0,
+            instruction_set: InstructionSet::detected(),
+        }
+    }
 }
 
 impl Workspace {
+    /// Empty buffers, and the fastest instruction set this processor runs.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The same workspace running on `instruction_set`, or on the baseline
+    /// where this processor lacks it (benchmarks and the tests that compare
+    /// the two).
+    pub fn with_instruction_set(mut self, instruction_set: InstructionSet) -> Self {
+        self.instruction_set = if instruction_set.is_available() {
+            instruction_set
+        } else {
+            InstructionSet::Baseline
+        };
+        self
+    }
+
+    /// The instruction set this workspace's simulations run on.
+    pub fn instruction_set(&self) -> InstructionSet {
+        self.instruction_set
     }
 
     /// The squared envelope spectrum of the last simulation (amplitude per
@@ -370,7 +449,7 @@ struct InStep<'d, D: Dynamics> {
 }
 
 impl<D: Dynamics> OdeSystem<D::State> for InStep<'_, D> {
-    #[inline]
+    #[inline(always)]
     fn rhs(&self, t: f64, y: &D::State, dydt: &mut D::State) {
         self.dynamics.rhs_in(&self.step, t, y, dydt);
     }
@@ -386,7 +465,7 @@ pub struct DeviationSystem<'a> {
 impl DeviationSystem<'_> {
     /// Absolute positions, velocities and accelerations of a deviation state
     /// at a time `t` inside the integrator step `step`.
-    #[inline]
+    #[inline(always)]
     pub fn evaluate(
         &self,
         step: &StepContext,
@@ -499,7 +578,7 @@ impl Dynamics for DeviationSystem<'_> {
             .step_context(t, stretch == Stretch::MayTouchDefects)
     }
 
-    #[inline]
+    #[inline(always)]
     fn rhs_in(&self, step: &StepContext, t: f64, y: &Self::State, dydt: &mut Self::State) {
         let (_, v, a) = self.evaluate(step, t, y);
         dydt[..DOF].copy_from_slice(&v);
@@ -512,7 +591,7 @@ impl Dynamics for DeviationSystem<'_> {
         self.sample_in(&step, t, y, sample);
     }
 
-    #[inline]
+    #[inline(always)]
     fn sample_in(&self, step: &StepContext, t: f64, y: &Self::State, sample: &mut Sample) {
         let (_, v, a) = self.evaluate(step, t, y);
         for c in 0..DOF {
@@ -652,6 +731,7 @@ struct AdaptiveStepper<D: Dynamics> {
 }
 
 impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
+    #[inline(always)]
     fn advance_to(
         &mut self,
         dynamics: &D,
@@ -784,8 +864,45 @@ pub fn integrate<D: Dynamics>(
     }
 }
 
-/// The sampling loop shared by every integrator.
+/// The sampling loop shared by every integrator, in the workspace's
+/// [`InstructionSet`]. Everything the loop runs per step and per sample is
+/// `#[inline(always)]` down to the contact kernel, so that the AVX2 copy
+/// holds all of it: a function left out of line is compiled once, for the
+/// baseline.
 fn record<D: Dynamics>(
+    dynamics: &D,
+    stepper: &mut impl Stepper<D>,
+    statics: StaticSolution,
+    case: &Case,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
+    #[cfg(target_arch = "x86_64")]
+    if workspace.instruction_set == InstructionSet::Avx2Fma
+        && InstructionSet::Avx2Fma.is_available()
+    {
+        // SAFETY: the processor has AVX2 and FMA, checked just above.
+        return unsafe { record_avx2_fma(dynamics, stepper, statics, case, workspace, sink) };
+    }
+    record_baseline(dynamics, stepper, statics, case, workspace, sink)
+}
+
+/// [`record_baseline`] compiled for AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn record_avx2_fma<D: Dynamics>(
+    dynamics: &D,
+    stepper: &mut impl Stepper<D>,
+    statics: StaticSolution,
+    case: &Case,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
+    record_baseline(dynamics, stepper, statics, case, workspace, sink)
+}
+
+#[inline(always)]
+fn record_baseline<D: Dynamics>(
     dynamics: &D,
     stepper: &mut impl Stepper<D>,
     statics: StaticSolution,

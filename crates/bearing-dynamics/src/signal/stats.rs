@@ -190,7 +190,7 @@ impl<const K: usize> BlockStats<K> {
     }
 
     /// Adds one sample of every series.
-    #[inline]
+    #[inline(always)]
     pub fn push(&mut self, row: &[f64; K]) {
         // In two halves: a copy of 18 values (144 bytes) is past the size
         // the compiler copies inline and became a call to `memmove` per
@@ -222,6 +222,7 @@ impl<const K: usize> BlockStats<K> {
         self.totals.iter_mut().for_each(RunningStats::reset);
     }
 
+    #[inline(always)]
     fn flush(&mut self) {
         if self.len == 0 {
             return;
