@@ -1,5 +1,7 @@
 //! `cargo run --release -p bearing-dynamics --example profile_case -- CASE N`:
-//! runs one benchmark case N times, for `perf record`.
+//! runs one benchmark case N times, for `perf record`. CASE is
+//! `cwru-6205-outer` or `paper-6307-ball`, either with `-ball-resolved`
+//! appended for the ball-resolved model.
 use bearing_dynamics::{Case, NoSink, Workspace, simulate};
 
 fn main() {
@@ -9,6 +11,14 @@ fn main() {
     let case = match name.as_str() {
         "cwru-6205-outer" => Case::cwru_6205_outer(),
         "paper-6307-ball" => Case::paper_6307_ball(),
+        "cwru-6205-outer-ball-resolved" => Case {
+            model: bearing_dynamics::ModelKind::BallResolved,
+            ..Case::cwru_6205_outer()
+        },
+        "paper-6307-ball-ball-resolved" => Case {
+            model: bearing_dynamics::ModelKind::BallResolved,
+            ..Case::paper_6307_ball()
+        },
         other => panic!("unknown case {other}"),
     };
     let mut workspace = Workspace::new();
