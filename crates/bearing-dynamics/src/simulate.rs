@@ -282,7 +282,8 @@ pub fn pedestal_deviation(
 /// hold them to that.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum InstructionSet {
-    /// SSE2, what every x86-64 processor (and every other target) runs.
+    /// The target's baseline: SSE2 on x86-64, which every x86-64 processor
+    /// runs; the only set on other targets.
     Baseline,
     /// AVX2 and FMA (x86-64-v3: Intel since 2013, AMD since 2015).
     Avx2Fma,
