@@ -8,7 +8,7 @@
 use bearing_dynamics::Case;
 use bearing_dynamics::model::{RigidRingModel, STATE_LEN};
 use bearing_dynamics::ode::OdeSystem;
-use bearing_dynamics::simulate::DeviationSystem;
+use bearing_dynamics::simulate::{DeviationSystem, Dynamics, Stretch};
 use bearing_dynamics::statics::solve_static;
 use std::hint::black_box;
 
@@ -57,7 +57,9 @@ fn main() {
             let start = std::time::Instant::now();
             for k in 0..EVALUATIONS {
                 system.rhs(time(k), &states[k & 1023], &mut dydt);
-                sum += dydt[STATE_LEN - 1];
+                // Every component, so that no part of the evaluation is
+                // dead code (the resonator's row alone needs no contact).
+                sum += dydt.iter().sum::<f64>();
             }
             let independent = start.elapsed().as_secs_f64() / EVALUATIONS as f64 * 1e9;
             black_box(sum);
@@ -65,5 +67,47 @@ fn main() {
                 "{name}: chained {chained:.1} ns, independent {independent:.1} ns per evaluation"
             );
         }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            for _ in 0..3 {
+                // SAFETY: AVX2 and FMA were detected just above.
+                let (chained, independent) = unsafe { in_step_avx2(&system, &states) };
+                println!(
+                    "{name}, in a step between passages, AVX2+FMA: chained {chained:.1} ns, \
+                     independent {independent:.1} ns per evaluation"
+                );
+            }
+        }
     }
+}
+
+/// The evaluation as the integration loop runs it between defect passages:
+/// inside one step (its context taken once), the healthy bearing, compiled
+/// for AVX2 and FMA as `simulate::record`'s fast copy is.
+#[target_feature(enable = "avx2,fma")]
+fn in_step_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> (f64, f64) {
+    let start_time = 0.01;
+    let step = system.step_context(Stretch::Healthy, start_time);
+    // Times inside a step of 40 us, as DOPRI5's stages are.
+    let time = |k: usize| start_time + (k % 8) as f64 * 5e-6;
+    let mut y = states[0];
+    let mut dydt = [0.0; STATE_LEN];
+    let start = std::time::Instant::now();
+    for k in 0..EVALUATIONS {
+        system.rhs_in(&step, time(k), &y, &mut dydt);
+        for i in 0..STATE_LEN {
+            y[i] = states[k & 1023][i] + 1e-30 * dydt[i];
+        }
+    }
+    let chained = start.elapsed().as_secs_f64() / EVALUATIONS as f64 * 1e9;
+    black_box(y);
+    let mut sum = 0.0;
+    let start = std::time::Instant::now();
+    for k in 0..EVALUATIONS {
+        system.rhs_in(&step, time(k), &states[k & 1023], &mut dydt);
+        sum += dydt.iter().sum::<f64>();
+    }
+    let independent = start.elapsed().as_secs_f64() / EVALUATIONS as f64 * 1e9;
+    black_box(sum);
+    (chained, independent)
 }

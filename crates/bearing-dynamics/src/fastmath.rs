@@ -10,9 +10,10 @@
 //! minimax polynomials (error under 2^-58). Larger arguments go to the
 //! library.
 //!
-//! [`controller_power`]: the step-size controller raises the error norm to
-//! fractional powers twice per step, and `powf` was 4 % of a simulation. A
-//! step factor needs six digits, not sixteen.
+//! [`ln_positive`], [`exp_moderate`]: the step-size controller raises the
+//! error norms to fractional powers every step, on the path from one
+//! step's error to the next step's first stage, and `powf` was 4 % of a
+//! simulation. A step factor needs six digits, not sixteen.
 
 // The constants are written as fdlibm publishes them, digits beyond f64's
 // precision included, so they can be checked against its source.
@@ -98,13 +99,19 @@ pub fn small_angle_sin_cos(x: f64) -> (f64, f64) {
 
 /// `x^p` for `x > 0` to a relative error under 1e-6 (the caller
 /// clamps the result to a range of step factors, so `x` is a positive,
-/// finite error norm): `exp(p ln x)` with `ln` from the exponent bits and an
-/// atanh series on the mantissa, `exp` by a Taylor polynomial on the
-/// reduced argument.
+/// finite error norm): `exp(p ln x)` by [`ln_positive`] and [`exp_moderate`].
 #[inline]
 pub fn controller_power(x: f64, p: f64) -> f64 {
+    exp_moderate(p * ln_positive(x))
+}
+
+/// `ln x` for `x > 0`, to an absolute error under 1e-9: `ln` from the
+/// exponent bits and an atanh series on the mantissa. Zero, subnormal,
+/// infinite and NaN arguments go to the library.
+#[inline]
+pub fn ln_positive(x: f64) -> f64 {
     if x <= f64::MIN_POSITIVE || x >= f64::MAX || x.is_nan() {
-        return x.powf(p);
+        return x.ln();
     }
     use std::f64::consts::{LN_2, SQRT_2};
     let bits = x.to_bits();
@@ -119,7 +126,18 @@ pub fn controller_power(x: f64, p: f64) -> f64 {
     let s2 = s * s;
     let ln_mantissa =
         2.0 * s * (1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 / 9.0))));
-    let y = p * (exponent as f64 * LN_2 + ln_mantissa);
+    exponent as f64 * LN_2 + ln_mantissa
+}
+
+/// `e^y` to a relative error under 1e-8 for `|y| <= 700`: `y = k ln 2 + r`,
+/// a Taylor polynomial on `r`, `2^k` from the exponent bits. Beyond that
+/// range (and for NaN) the library's.
+#[inline]
+pub fn exp_moderate(y: f64) -> f64 {
+    use std::f64::consts::LN_2;
+    if y.is_nan() || y.abs() > 700.0 {
+        return y.exp();
+    }
     let k = (y / LN_2 + ROUNDING_SHIFT) - ROUNDING_SHIFT;
     let r = y - k * LN_2;
     let exp_r = 1.0
@@ -128,11 +146,7 @@ pub fn controller_power(x: f64, p: f64) -> f64 {
                 + r * (1.0 / 6.0
                     + r * (1.0 / 24.0
                         + r * (1.0 / 120.0 + r * (1.0 / 720.0 + r * (1.0 / 5040.0)))))));
-    let k = k as i64;
-    if !(-1000..=1000).contains(&k) {
-        return x.powf(p);
-    }
-    exp_r * f64::from_bits(((k + 1023) as u64) << 52)
+    exp_r * f64::from_bits(((k as i64 + 1023) as u64) << 52)
 }
 
 #[cfg(test)]
@@ -152,6 +166,26 @@ mod tests {
         assert!(worst < 1e-6, "worst relative error {worst:e}");
         assert_eq!(controller_power(0.0, 0.2), 0.0);
         assert!(controller_power(f64::INFINITY, 0.2).is_infinite());
+    }
+
+    #[test]
+    fn ln_and_exp_agree_with_the_library() {
+        let (mut worst_ln, mut worst_exp): (f64, f64) = (0.0, 0.0);
+        for k in 0..100_000 {
+            let x = 10f64.powf(-300.0 + 600.0 * k as f64 / 100_000.0);
+            worst_ln = worst_ln.max((ln_positive(x) - x.ln()).abs());
+            let y = -700.0 + 1400.0 * k as f64 / 100_000.0;
+            worst_exp = worst_exp.max((exp_moderate(y) - y.exp()).abs() / y.exp());
+        }
+        assert!(worst_ln < 1e-9, "worst absolute error of ln {worst_ln:e}");
+        assert!(
+            worst_exp < 1e-8,
+            "worst relative error of exp {worst_exp:e}"
+        );
+        assert_eq!(ln_positive(0.0), f64::NEG_INFINITY);
+        assert_eq!(exp_moderate(f64::INFINITY), f64::INFINITY);
+        assert_eq!(exp_moderate(f64::NEG_INFINITY), 0.0);
+        assert!(exp_moderate(f64::NAN).is_nan() && ln_positive(f64::NAN).is_nan());
     }
 
     #[test]

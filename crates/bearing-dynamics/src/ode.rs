@@ -16,7 +16,7 @@
 // loops read like the tableau they implement.
 #![allow(clippy::needless_range_loop)]
 
-use crate::fastmath::controller_power;
+use crate::fastmath::{exp_moderate, ln_positive};
 
 /// Storage for a state: a fixed-size array or a `Vec`.
 pub trait StateVector: Clone {
@@ -135,12 +135,16 @@ mod dopri5 {
     pub const D5: f64 = 701980252875.0 / 199316789632.0;
     pub const D6: f64 = -1453857185.0 / 822651844.0;
     pub const D7: f64 = 69997945.0 / 29380423.0;
-    /// Step-size controller (Hairer's DOPRI5 defaults).
-    pub const SAFETY: f64 = 0.9;
+    /// Step-size controller (Hairer's DOPRI5 defaults; the safety factor
+    /// 0.9 is used as its logarithm, [`LN_SAFETY`]).
     pub const BETA: f64 = 0.04;
     pub const EXPONENT: f64 = 0.2 - BETA * 0.75;
     pub const MAX_GROWTH: f64 = 10.0;
     pub const MAX_SHRINK: f64 = 0.2;
+    /// `ln 1e-4`: the previous error in the PI term is kept at least 1e-4.
+    pub const MIN_LN_ERROR: f64 = -9.210_340_371_976_182;
+    /// `ln 0.9`, the controller's safety factor.
+    pub const LN_SAFETY: f64 = -0.105_360_515_657_826_28;
     /// An error norm under which the PI factor is at most 1 for any
     /// previous error (kept at least 1e-4): `err^EXPONENT <= SAFETY
     /// 1e-4^BETA` gives 0.0616.
@@ -175,7 +179,8 @@ pub struct Dopri5<V: StateVector> {
     h: f64,
     tolerances: Tolerances<V>,
     limits: StepLimits,
-    previous_error: f64,
+    /// `ln max(err, 1e-4)` of the last accepted step, for the PI term.
+    previous_ln_error: f64,
     rejected_last: bool,
     /// Start and length of the last accepted step.
     t_old: f64,
@@ -216,7 +221,7 @@ impl<V: StateVector> Dopri5<V> {
             h: 0.0,
             tolerances,
             limits,
-            previous_error: 1e-4,
+            previous_ln_error: dopri5::MIN_LN_ERROR,
             rejected_last: false,
             t_old: t0,
             h_old: 0.0,
@@ -425,25 +430,30 @@ impl<V: StateVector> Dopri5<V> {
                 self.rejected_last = true;
                 continue;
             }
+            let ln_error = ln_positive(err);
             if err <= 1.0 {
                 let h_next = if h >= self.limits.max_step && err <= CAPPED_ERROR {
                     // The controller would grow this step past the cap
                     // whatever the previous error: skip its powers.
                     self.limits.max_step
                 } else {
-                    // Accepted: PI control of the next step.
-                    let factor = (controller_power(err, EXPONENT)
-                        / controller_power(self.previous_error, BETA)
-                        / SAFETY)
-                        .clamp(1.0 / MAX_GROWTH, 1.0 / MAX_SHRINK);
-                    let h_next = h / factor;
+                    // Accepted: PI control of the next step,
+                    // `h SAFETY err^-EXPONENT previous^BETA` within the
+                    // growth limits, as one exponential of logarithms:
+                    // nothing but multiplications and additions between
+                    // this step's error and the next step's size.
+                    let growth = exp_moderate(
+                        LN_SAFETY - EXPONENT * ln_error + BETA * self.previous_ln_error,
+                    )
+                    .clamp(MAX_SHRINK, MAX_GROWTH);
+                    let h_next = h * growth;
                     if self.rejected_last {
                         h_next.min(h)
                     } else {
                         h_next
                     }
                 };
-                self.previous_error = err.max(1e-4);
+                self.previous_ln_error = ln_error.max(MIN_LN_ERROR);
                 self.rejected_last = false;
                 {
                     let y_new = self.y_new.as_slice();
@@ -490,7 +500,7 @@ impl<V: StateVector> Dopri5<V> {
             }
             // Rejected: shrink and retry from the same point.
             self.stats.rejected_steps += 1;
-            self.h = h / (controller_power(err, EXPONENT) / SAFETY).min(1.0 / MAX_SHRINK);
+            self.h = h * exp_moderate(LN_SAFETY - EXPONENT * ln_error).max(MAX_SHRINK);
             self.rejected_last = true;
         }
     }
@@ -618,6 +628,13 @@ pub fn rk4_step<V: StateVector, S: OdeSystem<V>>(system: &S, t: f64, y: &mut V, 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn controller_logarithms_are_the_constants_they_stand_for() {
+        use dopri5::*;
+        assert!((MIN_LN_ERROR - 1e-4f64.ln()).abs() <= 2.0 * f64::EPSILON * 9.3);
+        assert!((LN_SAFETY - 0.9f64.ln()).abs() <= 2.0 * f64::EPSILON * 0.11);
+    }
 
     /// A damped oscillator `x'' + 2 zeta w x' + w^2 x = 0` with a known
     /// solution.

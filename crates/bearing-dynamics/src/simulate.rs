@@ -967,7 +967,17 @@ fn record_baseline<D: Dynamics>(
     })
 }
 
+#[inline(always)]
 fn check_divergence(time: f64, y: &[f64]) -> Result<(), SimulationError> {
+    // One test for all coordinates on the way (no branch per coordinate;
+    // `<=` is false for NaN and infinities); the culprit is looked for
+    // only once something is wrong.
+    let within = y[..Channel::ALL.len()].iter().fold(true, |within, v| {
+        within & (v.abs() <= DIVERGENCE_DISPLACEMENT)
+    });
+    if within {
+        return Ok(());
+    }
     for (c, channel) in Channel::ALL.iter().enumerate() {
         if !y[c].is_finite() || y[c].abs() > DIVERGENCE_DISPLACEMENT {
             return Err(SimulationError::Diverged {
