@@ -78,8 +78,13 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// Largest `|x|` that [`small_angle_sin_cos`] takes.
 pub const SMALL_ANGLE: f64 = 1.0 / 16.0;
 
+/// Up to this `|x|` [`small_angle_sin_cos`] takes three terms fewer: the
+/// turns inside a step of the MODEL.md cases (a cage at 75-120 rad/s,
+/// steps under 100 us) stay below it.
+const TINY_ANGLE: f64 = 1.0 / 64.0;
+
 /// `(sin x, cos x)` for `|x| <=` [`SMALL_ANGLE`] by their Taylor series to
-/// degrees 9 and 10: the first terms left out are under `2.5e-20 |x|`
+/// degrees 9 and 10 (7 and 6 up to [`TINY_ANGLE`]): the first terms left out are under `2.5e-20 |x|`
 /// and `1e-23`, far below the last place. The angle the cage turns
 /// through within one integrator step is a hundredth of a radian; a sine
 /// and cosine turned by it (four products) replace a full [`sin_cos`].
@@ -87,6 +92,13 @@ pub const SMALL_ANGLE: f64 = 1.0 / 16.0;
 pub fn small_angle_sin_cos(x: f64) -> (f64, f64) {
     debug_assert!(x.abs() <= SMALL_ANGLE, "{x} is not a small angle");
     let z = x * x;
+    if x.abs() <= TINY_ANGLE {
+        // Degrees 7 and 6: the first terms left out are under `1e-20 |x|`
+        // and `1e-19`.
+        let sin = x * (1.0 + z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0))));
+        let cos = 1.0 + z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0)));
+        return (sin, cos);
+    }
     let sin = x
         * (1.0
             + z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362_880.0)))));
