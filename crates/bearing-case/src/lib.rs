@@ -39,7 +39,7 @@ mod columns;
 mod error;
 mod resolve;
 mod schema;
-mod spans;
+pub mod spans;
 
 pub use columns::{ColumnValue, flatten_user_columns};
 pub use error::{CaseFileError, LoadError};
@@ -60,7 +60,7 @@ pub fn parse_case_toml(text: &str) -> Result<ResolvedCase, CaseFileError> {
         let offset = syntax.span().map(|s| s.start);
         return Err(CaseFileError {
             field: offset
-                .and_then(|o| spans::path_at_offset(table.get_ref(), o))
+                .and_then(|o| spans::path_holding(table.get_ref(), &(o..o)))
                 .unwrap_or_default(),
             line: offset.map(|o| spans::line_of_offset(text, o)),
             message: format!("not valid TOML: {}", syntax.message()),
@@ -116,7 +116,7 @@ pub fn parse_case_json(text: &str) -> Result<ResolvedCase, CaseFileError> {
     })?;
     let value = json_to_toml(&json, "")?;
     resolve_case_value(&value).map_err(|mut e| {
-        e.line = json_line_of(text, &e.field);
+        e.line = spans::json_line_of(text, &e.field);
         e
     })
 }
@@ -146,7 +146,7 @@ pub fn load_case(path: &Path) -> Result<ResolvedCase, LoadError> {
 fn serde_error(text: &str, table: &DeTable<'_>, e: &toml::de::Error) -> CaseFileError {
     let offset = e.span().map(|s| s.start);
     let mut field = offset
-        .and_then(|o| spans::path_at_offset(table, o))
+        .and_then(|o| spans::path_holding(table, &(o..o)))
         .unwrap_or_default();
     // "missing field `kind`" points at the table that lacks it.
     if let Some(name) = e
@@ -241,24 +241,4 @@ pub fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value,
             toml::Value::Table(table)
         }
     })
-}
-
-/// The line of the last key of `field` in a JSON text, when that key
-/// occurs exactly once (a JSON parser with spans is not worth its weight
-/// here).
-fn json_line_of(text: &str, field: &str) -> Option<usize> {
-    let last = field.rsplit('.').next()?;
-    let key = last.split('[').next()?;
-    if key.is_empty() {
-        return None;
-    }
-    let quoted = format!("\"{key}\"");
-    let mut hits = text
-        .match_indices(&quoted)
-        .filter(|(at, _)| text[at + quoted.len()..].trim_start().starts_with(':'));
-    let (at, _) = hits.next()?;
-    if hits.next().is_some() {
-        return None;
-    }
-    Some(spans::line_of_offset(text, at))
 }

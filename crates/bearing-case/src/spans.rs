@@ -1,18 +1,20 @@
-//! Where a field sits in the source text.
+//! Where a field sits in the source text, for case files here and for sweep
+//! specs in `bearing-sweep`.
 //!
 //! toml 1.x parses a document into a `DeTable` whose keys and values carry
 //! byte spans. Two questions are answered from it: which field does a serde
 //! error's span fall in (serde errors carry a span but no usable path), and
 //! on which line is a field that validation rejected. A section's span is
 //! its `[header]` only, not its body, so both walks visit every entry rather
-//! than descending by containment.
+//! than descending by containment. JSON has no spanned parser here; a
+//! field's line there is that of its last key, when the key occurs once.
 
 use std::ops::Range;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
 /// 1-based line of byte `offset` in `text`.
-pub(crate) fn line_of_offset(text: &str, offset: usize) -> usize {
+pub fn line_of_offset(text: &str, offset: usize) -> usize {
     let end = offset.min(text.len());
     text.as_bytes()[..end]
         .iter()
@@ -57,7 +59,7 @@ fn entry<'t, 'i>(
 /// deepest part of the path that the document has: a defect's `[[defects]]`
 /// header when the defect lacks the key, a section's header when the
 /// section lacks it. `None` when not even the first key is present.
-pub(crate) fn span_of_path(root: &DeTable<'_>, path: &str) -> Option<Range<usize>> {
+pub fn span_of_path(root: &DeTable<'_>, path: &str) -> Option<Range<usize>> {
     let mut table = root;
     let mut found = None;
     for segment in segments(path) {
@@ -90,17 +92,23 @@ pub(crate) fn span_of_path(root: &DeTable<'_>, path: &str) -> Option<Range<usize
     found
 }
 
-/// The user path of the field whose key or value span holds `offset`, the
-/// deepest one when several do (an array-of-tables element's span is its
-/// `[[header]]`, which also holds the array's key).
-pub(crate) fn path_at_offset(root: &DeTable<'_>, offset: usize) -> Option<String> {
+/// The user path of the deepest field whose key or value span holds all of
+/// `span` (an array-of-tables element's span is its `[[header]]`, which also
+/// holds the array's key; a "missing field" error spans the table that
+/// lacks it). A serde error at one offset `o` is the span `o..o`.
+pub fn path_holding(root: &DeTable<'_>, span: &Range<usize>) -> Option<String> {
     let mut best: Option<(usize, String)> = None;
-    visit_table(root, "", 0, offset, &mut best);
+    visit_table(root, "", 0, span, &mut best);
     best.map(|(_, path)| path)
 }
 
-fn holds(span: &Range<usize>, offset: usize) -> bool {
-    span.contains(&offset) || (span.is_empty() && span.start == offset)
+/// Whether `outer` holds all of `inner` (an empty `inner`, a point, when
+/// `outer` holds the character there; an empty `outer` only its own point).
+fn holds(outer: &Range<usize>, inner: &Range<usize>) -> bool {
+    if outer.is_empty() {
+        return outer.start == inner.start;
+    }
+    outer.start <= inner.start && inner.end.max(inner.start + 1) <= outer.end
 }
 
 fn consider(best: &mut Option<(usize, String)>, depth: usize, path: &str) {
@@ -113,7 +121,7 @@ fn visit_table(
     table: &DeTable<'_>,
     prefix: &str,
     depth: usize,
-    offset: usize,
+    offset: &Range<usize>,
     best: &mut Option<(usize, String)>,
 ) {
     for (key, value) in table.iter() {
@@ -133,7 +141,7 @@ fn visit_value(
     value: &Spanned<DeValue<'_>>,
     path: &str,
     depth: usize,
-    offset: usize,
+    offset: &Range<usize>,
     best: &mut Option<(usize, String)>,
 ) {
     match value.get_ref() {
@@ -149,4 +157,24 @@ fn visit_value(
         }
         _ => {}
     }
+}
+
+/// The line of the last key of `field` in a JSON text, when that key occurs
+/// exactly once as a key (a JSON parser with spans is not worth its weight
+/// here).
+pub fn json_line_of(text: &str, field: &str) -> Option<usize> {
+    // The last named step: `axes[1].range.step` -> `step`, `axes[1]` -> `axes`.
+    let key = field
+        .rsplit('.')
+        .map(|part| part.split('[').next().unwrap_or(part))
+        .find(|key| !key.is_empty())?;
+    let quoted = format!("\"{key}\"");
+    let mut hits = text
+        .match_indices(&quoted)
+        .filter(|(at, _)| text[at + quoted.len()..].trim_start().starts_with(':'));
+    let (at, _) = hits.next()?;
+    if hits.next().is_some() {
+        return None;
+    }
+    Some(line_of_offset(text, at))
 }
