@@ -84,8 +84,8 @@ pub const SMALL_ANGLE: f64 = 1.0 / 16.0;
 const TINY_ANGLE: f64 = 1.0 / 64.0;
 
 /// `(sin x, cos x)` for `|x| <=` [`SMALL_ANGLE`] by their Taylor series to
-/// degrees 9 and 10 (7 and 6 up to [`TINY_ANGLE`]): the first terms left out are under `2.5e-20 |x|`
-/// and `1e-23`, far below the last place. The angle the cage turns
+/// degrees 9 and 10 (7 and 6 up to [`TINY_ANGLE`]): the first terms left
+/// out are under `2.5e-20 |x|` and `1e-19`, far below the last place. The angle the cage turns
 /// through within one integrator step is a hundredth of a radian; a sine
 /// and cosine turned by it (four products) replace a full [`sin_cos`].
 #[inline]
@@ -107,14 +107,6 @@ pub fn small_angle_sin_cos(x: f64) -> (f64, f64) {
             + z * (1.0 / 24.0
                 + z * (-1.0 / 720.0 + z * (1.0 / 40_320.0 + z * (-1.0 / 3_628_800.0)))));
     (sin, cos)
-}
-
-/// `x^p` for `x > 0` to a relative error under 1e-6 (the caller
-/// clamps the result to a range of step factors, so `x` is a positive,
-/// finite error norm): `exp(p ln x)` by [`ln_positive`] and [`exp_moderate`].
-#[inline]
-pub fn controller_power(x: f64, p: f64) -> f64 {
-    exp_moderate(p * ln_positive(x))
 }
 
 /// `ln x` for `x > 0`, to an absolute error under 1e-9: `ln` from the
@@ -166,18 +158,20 @@ mod tests {
     use super::*;
 
     #[test]
-    fn controller_power_is_good_to_six_digits() {
+    fn controller_powers_are_good_to_six_digits() {
+        // `x^p` as the step-size controller takes it, `exp(p ln x)`.
+        let power = |x: f64, p: f64| exp_moderate(p * ln_positive(x));
         let mut worst: f64 = 0.0;
         for k in 0..100_000 {
             let x = 10f64.powf(-12.0 + 24.0 * k as f64 / 100_000.0);
             for p in [0.2, 0.17, 0.04, -0.2, 1.5] {
                 let want = x.powf(p);
-                worst = worst.max((controller_power(x, p) - want).abs() / want);
+                worst = worst.max((power(x, p) - want).abs() / want);
             }
         }
         assert!(worst < 1e-6, "worst relative error {worst:e}");
-        assert_eq!(controller_power(0.0, 0.2), 0.0);
-        assert!(controller_power(f64::INFINITY, 0.2).is_infinite());
+        assert_eq!(power(0.0, 0.2), 0.0);
+        assert!(power(f64::INFINITY, 0.2).is_infinite());
     }
 
     #[test]
