@@ -8,7 +8,12 @@
 //! rule (`tol10`: the largest change of a pedestal peak or rms when every
 //! tolerance is divided by 10) and the deviation of every pedestal
 //! statistic (peak, rms, peak-to-peak, crest, kurtosis) from classical RK4
-//! at a fixed step of 1/32 of the sample interval (`vs_ref`). Each case runs
+//! at a fixed step of 1/32 of the sample interval (`vs_ref`), and against
+//! them the noise floor (`noise`: the largest change of a pedestal peak or
+//! rms when every tolerance changes by a part in a million, which leaves
+//! only the last bits of the step sizes different; a model whose
+//! trajectories drift apart from round-off shows its statistics' own
+//! spread there, and its `tol10` is then that spread). Each case runs
 //! several times and the median wall time is reported with the fastest,
 //! from which the derived figures are taken; the machines are shared, so
 //! compare ratios from one run, not absolute times across runs.
@@ -37,6 +42,7 @@ struct Row {
     fastest_ms: f64,
     report: SimulationReport,
     tol10: f64,
+    noise: f64,
     versus_reference: f64,
 }
 
@@ -56,6 +62,9 @@ fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
     walls.sort_by(f64::total_cmp);
     let mut tight = case.clone();
     tight.solver = case.solver.tightened(10.0);
+    let mut nudged = case.clone();
+    nudged.solver = case.solver.tightened(1.0 + 1e-6);
+    let nudged_report = simulate(&nudged, workspace, &mut NoSink).expect("nudged run");
     let tight_report = simulate(&tight, workspace, &mut NoSink).expect("tight run");
     let reference = simulate_using(case, REFERENCE, workspace, &mut NoSink).expect("reference run");
     Row {
@@ -63,6 +72,7 @@ fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
         simulated_s: case.recording.settle_time + case.recording.record_time,
         fastest_ms: walls[0],
         tol10: pedestal_deviation(&report, &tight_report, PedestalStatistics::PeakAndRms).0,
+        noise: pedestal_deviation(&report, &nudged_report, PedestalStatistics::PeakAndRms).0,
         versus_reference: pedestal_deviation(&report, &reference, PedestalStatistics::All).0,
         report,
     }
@@ -70,7 +80,7 @@ fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
 
 fn header() {
     println!(
-        "{:<22} {:<16} {:>9} {:>8} {:>11} {:>8} {:>8} {:>7} {:>8} {:>8} {:>8}",
+        "{:<22} {:<16} {:>9} {:>8} {:>11} {:>8} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8}",
         "case",
         "model",
         "median_ms",
@@ -81,13 +91,14 @@ fn header() {
         "steps",
         "rejected",
         "tol10",
+        "noise",
         "vs_ref"
     );
 }
 
 fn print_row(name: &str, model: ModelKind, row: &Row, x_rigid: f64) {
     println!(
-        "{:<22} {:<16} {:>9.2} {:>8.2} {:>11.1} {:>8.2} {:>8} {:>7} {:>8} {:>7.3}% {:>7.3}%",
+        "{:<22} {:<16} {:>9.2} {:>8.2} {:>11.1} {:>8.2} {:>8} {:>7} {:>8} {:>7.3}% {:>7.4}% {:>7.3}%",
         name,
         model.name(),
         row.median_ms,
@@ -98,6 +109,7 @@ fn print_row(name: &str, model: ModelKind, row: &Row, x_rigid: f64) {
         row.report.solver.steps,
         row.report.solver.rejected_steps,
         100.0 * row.tol10,
+        100.0 * row.noise,
         100.0 * row.versus_reference,
     );
 }
@@ -152,7 +164,7 @@ fn main() {
     }
     compare_instruction_sets();
     println!(
-        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
+        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); noise: the same change for tolerances changed by a part in a million, the statistics' noise floor (tol10 is an integration error only where it is far above noise); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
     );
 }
 
