@@ -11,9 +11,9 @@
 //! at a fixed step of 1/32 of the sample interval (`vs_ref`), and against
 //! them the noise floor (`noise`: the largest change of a pedestal peak or
 //! rms when every tolerance changes by a part in a million, which leaves
-//! only the last bits of the step sizes different; a model whose
-//! trajectories drift apart from round-off shows its statistics' own
-//! spread there, and its `tol10` is then that spread). Each case runs
+//! only the last bits of the step sizes different; a model whose error
+//! depends on where its steps fall shows that error reshuffled there, and
+//! its `tol10` is then no measure of convergence). Each case runs
 //! several times and the median wall time is reported with the fastest,
 //! from which the derived figures are taken; the machines are shared, so
 //! compare ratios from one run, not absolute times across runs.

@@ -3,11 +3,11 @@
 //! tolerances change by a part in a million, a thousand and ten, for each
 //! model. A change of a part in a million alters nothing but the last bits
 //! of the step sizes, so what it moves is the noise floor of a statistic:
-//! a model whose trajectories stay close under such a change shows
-//! differences far below its convergence figures; one whose trajectories
-//! drift apart (balls rattling in the clearance of the unloaded zone, say)
-//! shows differences of the order of the statistics' own spread, and its
-//! `tol10` is then that spread, not an integration error.
+//! a model whose error shrinks smoothly with the tolerance shows
+//! differences far below its tenfold figure (`tol10`); one whose error
+//! depends on where its steps fall (steps that straddle a defect's edges,
+//! with no event there) shows differences as large as `tol10`, which is
+//! then no measure of convergence.
 use bearing_dynamics::{
     Case, ModelKind, NoSink, PedestalStatistics, Workspace, pedestal_deviation, simulate,
 };
