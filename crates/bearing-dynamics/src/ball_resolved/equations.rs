@@ -308,6 +308,11 @@ impl BallResolvedModel {
         self.cage_speed
     }
 
+    /// `2 pi / Z` (rad).
+    pub fn ball_spacing(&self) -> f64 {
+        self.ball_spacing
+    }
+
     /// `theta_j(t) = theta_0 + 2 pi j / Z + omega_c t`.
     pub fn ball_angle(&self, ball: usize, t: f64) -> f64 {
         self.cage_angle + self.ball_spacing * ball as f64 + self.cage_speed * t

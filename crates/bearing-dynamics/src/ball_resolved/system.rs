@@ -115,6 +115,28 @@ impl Dynamics for BallResolvedSystem {
         (passage / 4.0).min(stable_step(self))
     }
 
+    /// The balls orbit with the cage as in the rigid-ring model, so a
+    /// defect's edges and kinks fall at the same times: a step ends on
+    /// each, instead of straddling it (where an edge fell inside a step
+    /// set that step's error, and a last-bit change of the step sizes
+    /// moved the statistics by as much as a tenfold tighter tolerance).
+    fn next_event(&self, t: f64) -> f64 {
+        let model = &self.model;
+        model
+            .defects()
+            .iter()
+            .map(|d| {
+                d.resolved.next_kink_time(
+                    t,
+                    model.ball_angle(0, 0.0),
+                    model.cage_speed(),
+                    model.ball_spacing(),
+                    model.shaft_speed(),
+                )
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     #[inline]
     fn sample(&self, t: f64, y: &Vec<f64>, sample: &mut Sample) {
         let n = self.equilibrium.len();
