@@ -324,6 +324,33 @@ fn paper_6307_ball_is_converged_by_the_half_percent_rule() {
     assert!(peak > 10.0, "pedestal y acceleration peak {peak} m/s^2");
 }
 
+/// Steps end on the defect's edges and kinks (its balls orbit with the cage,
+/// as the rigid-ring model's do): a change of the tolerances by a part in a
+/// million, which moves only the last bits of the step sizes, must not move
+/// the statistics. With steps straddling the edges it moved them by
+/// 0.04-0.14 %, as much as a tenfold tighter tolerance.
+#[test]
+fn a_last_bit_change_of_the_steps_does_not_move_the_statistics() {
+    for case in [Case::cwru_6205_outer(), Case::paper_6307_ball()] {
+        let mut case = Case {
+            model: ModelKind::BallResolved,
+            ..case
+        };
+        case.recording.record_time = 0.1;
+        let base = run(&case);
+        let mut nudged = case.clone();
+        nudged.solver = case.solver.tightened(1.0 + 1e-6);
+        let nudged = run(&nudged);
+        let (change, what) = pedestal_change(&base, &nudged);
+        eprintln!("part-in-a-million change: {:.5} % ({what})", 100.0 * change);
+        assert!(
+            change <= 1e-5,
+            "a part-in-a-million tolerance change moved {what} by {:.4} %",
+            100.0 * change
+        );
+    }
+}
+
 /// The massless limit in the dynamics: with balls a hundredth of steel's
 /// density, `paper-6307-ball`'s pedestal peaks and rms are the rigid-ring
 /// model's within 2 %.
