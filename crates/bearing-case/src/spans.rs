@@ -121,7 +121,7 @@ fn visit_table(
     table: &DeTable<'_>,
     prefix: &str,
     depth: usize,
-    offset: &Range<usize>,
+    span: &Range<usize>,
     best: &mut Option<(usize, String)>,
 ) {
     for (key, value) in table.iter() {
@@ -130,10 +130,10 @@ fn visit_table(
         } else {
             format!("{prefix}.{}", key.get_ref())
         };
-        if holds(&key.span(), offset) || holds(&value.span(), offset) {
+        if holds(&key.span(), span) || holds(&value.span(), span) {
             consider(best, depth + 1, &path);
         }
-        visit_value(value, &path, depth + 1, offset, best);
+        visit_value(value, &path, depth + 1, span, best);
     }
 }
 
@@ -141,18 +141,18 @@ fn visit_value(
     value: &Spanned<DeValue<'_>>,
     path: &str,
     depth: usize,
-    offset: &Range<usize>,
+    span: &Range<usize>,
     best: &mut Option<(usize, String)>,
 ) {
     match value.get_ref() {
-        DeValue::Table(table) => visit_table(table, path, depth, offset, best),
+        DeValue::Table(table) => visit_table(table, path, depth, span, best),
         DeValue::Array(array) => {
             for (index, element) in array.iter().enumerate() {
                 let element_path = format!("{path}[{index}]");
-                if holds(&element.span(), offset) {
+                if holds(&element.span(), span) {
                     consider(best, depth + 1, &element_path);
                 }
-                visit_value(element, &element_path, depth + 1, offset, best);
+                visit_value(element, &element_path, depth + 1, span, best);
             }
         }
         _ => {}
