@@ -175,6 +175,24 @@ pub struct ResolvedDefect {
     spin_rate: f64,
 }
 
+/// The first time after `t` at which any of `defects` is not smooth
+/// ([`ResolvedDefect::next_kink_time`]), ball 0 at `cage_angle` at `t = 0`:
+/// the event times of every model whose balls orbit with the cage.
+/// `INFINITY` for none.
+pub fn next_kink_time_of<'a>(
+    defects: impl IntoIterator<Item = &'a ResolvedDefect>,
+    t: f64,
+    cage_angle: f64,
+    cage_speed: f64,
+    spacing: f64,
+    shaft_speed: f64,
+) -> f64 {
+    defects
+        .into_iter()
+        .map(|d| d.next_kink_time(t, cage_angle, cage_speed, spacing, shaft_speed))
+        .fold(f64::INFINITY, f64::min)
+}
+
 impl ResolvedDefect {
     /// `spin_rate` is `2 pi BSF` in rad/s.
     pub fn new(defect: Defect, geometry: &BearingGeometry, spin_rate: f64) -> Self {

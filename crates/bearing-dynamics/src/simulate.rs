@@ -539,19 +539,14 @@ impl Dynamics for DeviationSystem<'_> {
 
     fn next_event(&self, t: f64) -> f64 {
         let model = self.model;
-        model
-            .defects()
-            .iter()
-            .map(|d| {
-                d.next_kink_time(
-                    t,
-                    model.ball_angle(0, 0.0),
-                    model.cage_speed(),
-                    model.ball_spacing(),
-                    model.shaft_speed(),
-                )
-            })
-            .fold(f64::INFINITY, f64::min)
+        crate::defect::next_kink_time_of(
+            model.defects(),
+            t,
+            model.ball_angle(0, 0.0),
+            model.cage_speed(),
+            model.ball_spacing(),
+            model.shaft_speed(),
+        )
     }
 
     /// Between two events the defects are all empty or not throughout

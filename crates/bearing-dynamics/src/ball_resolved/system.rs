@@ -122,19 +122,14 @@ impl Dynamics for BallResolvedSystem {
     /// moved the statistics by as much as a tenfold tighter tolerance).
     fn next_event(&self, t: f64) -> f64 {
         let model = &self.model;
-        model
-            .defects()
-            .iter()
-            .map(|d| {
-                d.resolved.next_kink_time(
-                    t,
-                    model.ball_angle(0, 0.0),
-                    model.cage_speed(),
-                    model.ball_spacing(),
-                    model.shaft_speed(),
-                )
-            })
-            .fold(f64::INFINITY, f64::min)
+        crate::defect::next_kink_time_of(
+            model.defects().iter().map(|d| &d.resolved),
+            t,
+            model.ball_angle(0, 0.0),
+            model.cage_speed(),
+            model.ball_spacing(),
+            model.shaft_speed(),
+        )
     }
 
     #[inline]
