@@ -111,7 +111,7 @@ fn in_step_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> (f64, 
     chained_and_independent(
         states,
         |k| start_time + (k % 8) as f64 * 5e-6,
-        |t, y, dydt| system.rhs_in(&step, t, y, dydt),
+        |t, y, dydt| system.rhs_in::<true>(&step, t, y, dydt),
     )
 }
 
@@ -130,8 +130,8 @@ fn two_chains_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> f64
     let mut db = [0.0; STATE_LEN];
     let start = std::time::Instant::now();
     for k in 0..EVALUATIONS / 2 {
-        system.rhs_in(&step, time(k), &a, &mut da);
-        system.rhs_in(&step, time(k + 3), &b, &mut db);
+        system.rhs_in::<true>(&step, time(k), &a, &mut da);
+        system.rhs_in::<true>(&step, time(k + 3), &b, &mut db);
         for i in 0..STATE_LEN {
             a[i] = states[k & 1023][i] + 1e-30 * da[i];
             b[i] = states[(k + 7) & 1023][i] + 1e-30 * db[i];

@@ -360,6 +360,19 @@ impl RigidRingModel {
     /// need. `t` lies in the integrator step `step` (its start or later).
     #[inline(always)]
     pub fn contact_forces(&self, step: &StepContext, t: f64, relative: [f64; 3]) -> ContactForces {
+        self.contact_forces_with::<false>(step, t, relative)
+    }
+
+    /// [`Self::contact_forces`]; `AVX2` true runs the kernel as written out
+    /// for AVX2 ([`Self::healthy_sums_avx2`], with the same results), and
+    /// must be true only where the processor has AVX2 and FMA.
+    #[inline(always)]
+    pub fn contact_forces_with<const AVX2: bool>(
+        &self,
+        step: &StepContext,
+        t: f64,
+        relative: [f64; 3],
+    ) -> ContactForces {
         let [dx, dy, dz] = relative;
         let theta_first = self.ball_angle(0, t);
         let (sin_first, cos_first) = self.cage_sin_cos(step, t);
@@ -368,11 +381,7 @@ impl RigidRingModel {
             q: dy * cos_first - dx * sin_first,
             dz,
         };
-        let mut sums = if dz == 0.0 {
-            self.healthy_sums_aligned(&frame)
-        } else {
-            self.healthy_sums(&frame)
-        };
+        let mut sums = self.healthy_sums_with::<AVX2>(&frame);
         if step.with_defects {
             for (index, defect) in self.defects.iter().enumerate() {
                 let Some((ball, lambda)) = self.touching(defect, theta_first, t) else {
@@ -491,6 +500,86 @@ impl RigidRingModel {
         }
     }
 
+    /// [`Self::healthy_sums`], or [`Self::healthy_sums_aligned`] with the
+    /// grooves aligned; `AVX2` as in [`Self::contact_forces_with`].
+    #[inline(always)]
+    fn healthy_sums_with<const AVX2: bool>(&self, frame: &BallFrame) -> ForceSums {
+        #[cfg(target_arch = "x86_64")]
+        if AVX2 {
+            // SAFETY: `AVX2` is true only on a processor with AVX2 and FMA
+            // (the contract of `contact_forces_with`).
+            return unsafe {
+                if frame.dz == 0.0 {
+                    self.healthy_sums_aligned_avx2(frame)
+                } else {
+                    self.healthy_sums_avx2(frame)
+                }
+            };
+        }
+        if frame.dz == 0.0 {
+            self.healthy_sums_aligned(frame)
+        } else {
+            self.healthy_sums(frame)
+        }
+    }
+
+    /// [`Self::healthy_sums`] in AVX2 registers, one block of balls a
+    /// register. Operation for operation the portable kernel (each lane's
+    /// sums over the blocks, then the lanes added in order; nothing fused),
+    /// so the results are the same bit for bit.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn healthy_sums_avx2(&self, frame: &BallFrame) -> ForceSums {
+        use std::arch::x86_64::*;
+        let kernel = Avx2Kernel::new(self, frame);
+        let dz_squared = _mm256_set1_pd(frame.dz * frame.dz);
+        let zero = _mm256_setzero_pd();
+        let (mut along, mut across, mut axial) = (zero, zero, zero);
+        for block in &self.ball_blocks {
+            let balls = Avx2Block::load(block, kernel.stiffness);
+            let radial = kernel.radial(&balls);
+            let distance = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(radial, radial), dz_squared));
+            let load = kernel.load(distance, &balls);
+            let per_distance = _mm256_div_pd(load, distance);
+            let radial_load = _mm256_mul_pd(per_distance, radial);
+            along = _mm256_add_pd(along, _mm256_mul_pd(radial_load, balls.offset_cos));
+            across = _mm256_add_pd(across, _mm256_mul_pd(radial_load, balls.offset_sin));
+            axial = _mm256_add_pd(axial, per_distance);
+        }
+        ForceSums {
+            along: lanes_in_order(along),
+            across: lanes_in_order(across),
+            axial: lanes_in_order(axial),
+        }
+    }
+
+    /// [`Self::healthy_sums_aligned`] in AVX2 registers, as
+    /// [`Self::healthy_sums_avx2`]. Written out because the vectoriser left
+    /// this kernel scalar in the integration loop, a square root and a
+    /// dozen scalar operations per ball (perf annotate of the loop), while
+    /// it vectorised [`Self::healthy_sums`].
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn healthy_sums_aligned_avx2(&self, frame: &BallFrame) -> ForceSums {
+        use std::arch::x86_64::*;
+        let kernel = Avx2Kernel::new(self, frame);
+        let zero = _mm256_setzero_pd();
+        let (mut along, mut across) = (zero, zero);
+        for block in &self.ball_blocks {
+            let balls = Avx2Block::load(block, kernel.stiffness);
+            let load = kernel.load(kernel.radial(&balls), &balls);
+            along = _mm256_add_pd(along, _mm256_mul_pd(load, balls.offset_cos));
+            across = _mm256_add_pd(across, _mm256_mul_pd(load, balls.offset_sin));
+        }
+        ForceSums {
+            along: lanes_in_order(along),
+            across: lanes_in_order(across),
+            axial: 0.0,
+        }
+    }
+
     /// Each ball's load `Q_j` (N) into `loads` (length `Z`).
     pub fn ball_loads(&self, t: f64, relative: [f64; 3], with_defects: bool, loads: &mut [f64]) {
         self.for_each_ball(t, relative, with_defects, |ball, c| {
@@ -552,12 +641,24 @@ impl RigidRingModel {
         q: &[f64; DOF],
         v: &[f64; DOF],
     ) -> [f64; DOF] {
+        self.accelerations_with::<false>(step, t, q, v)
+    }
+
+    /// [`Self::accelerations`]; `AVX2` as in [`Self::contact_forces_with`].
+    #[inline(always)]
+    pub fn accelerations_with<const AVX2: bool>(
+        &self,
+        step: &StepContext,
+        t: f64,
+        q: &[f64; DOF],
+        v: &[f64; DOF],
+    ) -> [f64; DOF] {
         let relative = [
             q[SHAFT_X] - q[PEDESTAL_X],
             q[SHAFT_Y] - q[PEDESTAL_Y],
             q[SHAFT_Z],
         ];
-        let f = self.contact_forces(step, t, relative);
+        let f = self.contact_forces_with::<AVX2>(step, t, relative);
         let s = &self.support;
         let [shaft, pedestal, resonator] = self.inverse_masses;
         let resonator_spring = s.resonator_damping * (v[PEDESTAL_Y] - v[RESONATOR_Y])
@@ -583,6 +684,100 @@ impl RigidRingModel {
             resonator_spring * resonator,
         ]
     }
+}
+
+/// What the AVX2 kernels share: the model's constants and the frame's `p`
+/// and `q`, broadcast to the four lanes.
+#[cfg(target_arch = "x86_64")]
+struct Avx2Kernel {
+    radial_offset: std::arch::x86_64::__m256d,
+    a0: std::arch::x86_64::__m256d,
+    stiffness: std::arch::x86_64::__m256d,
+    p: std::arch::x86_64::__m256d,
+    q: std::arch::x86_64::__m256d,
+}
+
+/// One [`BallBlock`] in AVX2 registers, with `weight K_n`.
+#[cfg(target_arch = "x86_64")]
+struct Avx2Block {
+    offset_cos: std::arch::x86_64::__m256d,
+    offset_sin: std::arch::x86_64::__m256d,
+    weighted_stiffness: std::arch::x86_64::__m256d,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Avx2Kernel {
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn new(model: &RigidRingModel, frame: &BallFrame) -> Self {
+        use std::arch::x86_64::*;
+        Self {
+            radial_offset: _mm256_set1_pd(model.radial_offset),
+            a0: _mm256_set1_pd(model.a0),
+            stiffness: _mm256_set1_pd(model.stiffness),
+            p: _mm256_set1_pd(frame.p),
+            q: _mm256_set1_pd(frame.q),
+        }
+    }
+
+    /// `A_r = A0 - P_d/2 + p cos(phi_j) + q sin(phi_j)`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn radial(&self, balls: &Avx2Block) -> std::arch::x86_64::__m256d {
+        use std::arch::x86_64::*;
+        _mm256_add_pd(
+            _mm256_add_pd(self.radial_offset, _mm256_mul_pd(self.p, balls.offset_cos)),
+            _mm256_mul_pd(self.q, balls.offset_sin),
+        )
+    }
+
+    /// `weight K_n max(A - A0, 0)^1.5` for the distances `A`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn load(
+        &self,
+        distance: std::arch::x86_64::__m256d,
+        balls: &Avx2Block,
+    ) -> std::arch::x86_64::__m256d {
+        use std::arch::x86_64::*;
+        let deflection = _mm256_max_pd(_mm256_sub_pd(distance, self.a0), _mm256_setzero_pd());
+        _mm256_mul_pd(
+            _mm256_mul_pd(balls.weighted_stiffness, deflection),
+            _mm256_sqrt_pd(deflection),
+        )
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Avx2Block {
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn load(block: &BallBlock, stiffness: std::arch::x86_64::__m256d) -> Self {
+        use std::arch::x86_64::*;
+        const { assert!(LANES == 4, "one block of balls is one AVX2 register") };
+        // SAFETY: each array holds `LANES` = 4 doubles.
+        unsafe {
+            Self {
+                offset_cos: _mm256_loadu_pd(block.offset_cos.as_ptr()),
+                offset_sin: _mm256_loadu_pd(block.offset_sin.as_ptr()),
+                weighted_stiffness: _mm256_mul_pd(
+                    _mm256_loadu_pd(block.weight.as_ptr()),
+                    stiffness,
+                ),
+            }
+        }
+    }
+}
+
+/// The four lanes of `v` added in order, as the portable kernel adds them.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn lanes_in_order(v: std::arch::x86_64::__m256d) -> f64 {
+    let mut lanes = [0.0; LANES];
+    // SAFETY: four doubles into four.
+    unsafe { std::arch::x86_64::_mm256_storeu_pd(lanes.as_mut_ptr(), v) };
+    lanes.iter().sum()
 }
 
 #[cfg(test)]

@@ -276,10 +276,13 @@ pub fn pedestal_deviation(
 /// (stepper, right-hand side, sampling, statistics) is compiled twice, for
 /// the x86-64 baseline and for AVX2 with FMA, and the second is taken where
 /// the processor has both: four balls to a register in the contact kernel
-/// instead of two. The arithmetic is the same operation for operation
-/// (nothing is fused or reordered: Rust contracts no `a * b + c` into an
-/// FMA by itself), so both give the same results bit for bit; the tests
-/// hold them to that.
+/// instead of two. The AVX2 copy's contact kernel is written out in AVX2
+/// intrinsics (`RigidRingModel::contact_forces_with`): left to the
+/// vectoriser, its aligned-grooves kernel came out scalar. The arithmetic
+/// is the same operation for operation (nothing is fused or reordered:
+/// Rust contracts no `a * b + c` into an FMA by itself, and the
+/// intrinsics add the lanes in the portable kernel's order), so both give
+/// the same results bit for bit; the tests hold them to that.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum InstructionSet {
     /// The target's baseline: SSE2 on x86-64, which every x86-64 processor
@@ -416,14 +419,29 @@ pub trait Dynamics: OdeSystem<Self::State> {
     /// The [`Self::Step`] of a step that starts at `t` inside a stretch of
     /// kind `stretch`.
     fn step_context(&self, stretch: Stretch, t: f64) -> Self::Step;
-    /// The right-hand side at a time `t` inside the step `step`.
+    /// The right-hand side at a time `t` inside the step `step`. `AVX2`
+    /// true: the caller runs on a processor with AVX2 and FMA, and the
+    /// model may take code written out for them (with the same results).
     #[inline]
-    fn rhs_in(&self, _step: &Self::Step, t: f64, y: &Self::State, dydt: &mut Self::State) {
+    fn rhs_in<const AVX2: bool>(
+        &self,
+        _step: &Self::Step,
+        t: f64,
+        y: &Self::State,
+        dydt: &mut Self::State,
+    ) {
         self.rhs(t, y, dydt);
     }
-    /// [`Self::sample`] at a time `t` inside the step `step`.
+    /// [`Self::sample`] at a time `t` inside the step `step`; `AVX2` as in
+    /// [`Self::rhs_in`].
     #[inline]
-    fn sample_in(&self, _step: &Self::Step, t: f64, y: &Self::State, sample: &mut Sample) {
+    fn sample_in<const AVX2: bool>(
+        &self,
+        _step: &Self::Step,
+        t: f64,
+        y: &Self::State,
+        sample: &mut Sample,
+    ) {
         self.sample(t, y, sample);
     }
 }
@@ -443,16 +461,17 @@ pub enum Stretch {
     Healthy,
 }
 
-/// A model seen inside one integrator step, as the integrator's system.
-struct InStep<'d, D: Dynamics> {
+/// A model seen inside one integrator step, as the integrator's system;
+/// `AVX2` as in [`Dynamics::rhs_in`].
+struct InStep<'d, D: Dynamics, const AVX2: bool> {
     dynamics: &'d D,
     step: D::Step,
 }
 
-impl<D: Dynamics> OdeSystem<D::State> for InStep<'_, D> {
+impl<D: Dynamics, const AVX2: bool> OdeSystem<D::State> for InStep<'_, D, AVX2> {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &D::State, dydt: &mut D::State) {
-        self.dynamics.rhs_in(&self.step, t, y, dydt);
+        self.dynamics.rhs_in::<AVX2>(&self.step, t, y, dydt);
     }
 }
 
@@ -465,9 +484,10 @@ pub struct DeviationSystem<'a> {
 
 impl DeviationSystem<'_> {
     /// Absolute positions, velocities and accelerations of a deviation state
-    /// at a time `t` inside the integrator step `step`.
+    /// at a time `t` inside the integrator step `step`; `AVX2` as in
+    /// [`Dynamics::rhs_in`].
     #[inline(always)]
-    pub fn evaluate(
+    pub fn evaluate<const AVX2: bool>(
         &self,
         step: &StepContext,
         t: f64,
@@ -475,7 +495,7 @@ impl DeviationSystem<'_> {
     ) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
         let q: [f64; DOF] = std::array::from_fn(|i| self.equilibrium[i] + y[i]);
         let v: [f64; DOF] = std::array::from_fn(|i| y[DOF + i]);
-        let a = self.model.accelerations(step, t, &q, &v);
+        let a = self.model.accelerations_with::<AVX2>(step, t, &q, &v);
         (q, v, a)
     }
 }
@@ -508,7 +528,7 @@ impl OdeSystem<[f64; STATE_LEN]> for DeviationSystem<'_> {
     #[inline]
     fn rhs(&self, t: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
         let step = self.step_context(Stretch::MayTouchDefects, t);
-        self.rhs_in(&step, t, y, dydt);
+        self.rhs_in::<false>(&step, t, y, dydt);
     }
 }
 
@@ -575,8 +595,14 @@ impl Dynamics for DeviationSystem<'_> {
     }
 
     #[inline(always)]
-    fn rhs_in(&self, step: &StepContext, t: f64, y: &Self::State, dydt: &mut Self::State) {
-        let (_, v, a) = self.evaluate(step, t, y);
+    fn rhs_in<const AVX2: bool>(
+        &self,
+        step: &StepContext,
+        t: f64,
+        y: &Self::State,
+        dydt: &mut Self::State,
+    ) {
+        let (_, v, a) = self.evaluate::<AVX2>(step, t, y);
         dydt[..DOF].copy_from_slice(&v);
         dydt[DOF..].copy_from_slice(&a);
     }
@@ -584,12 +610,18 @@ impl Dynamics for DeviationSystem<'_> {
     #[inline]
     fn sample(&self, t: f64, y: &Self::State, sample: &mut Sample) {
         let step = self.step_context(Stretch::MayTouchDefects, t);
-        self.sample_in(&step, t, y, sample);
+        self.sample_in::<false>(&step, t, y, sample);
     }
 
     #[inline(always)]
-    fn sample_in(&self, step: &StepContext, t: f64, y: &Self::State, sample: &mut Sample) {
-        let (_, v, a) = self.evaluate(step, t, y);
+    fn sample_in<const AVX2: bool>(
+        &self,
+        step: &StepContext,
+        t: f64,
+        y: &Self::State,
+        sample: &mut Sample,
+    ) {
+        let (_, v, a) = self.evaluate::<AVX2>(step, t, y);
         for c in 0..DOF {
             sample.values[3 * c] = y[c];
             sample.values[3 * c + 1] = v[c];
@@ -706,9 +738,14 @@ pub fn simulate_using(
 
 /// Advances a model's state from sample time to sample time.
 trait Stepper<D: Dynamics> {
-    /// Integrates up to `t` and writes the state at `t` into `y`.
-    fn advance_to(&mut self, dynamics: &D, t: f64, y: &mut D::State)
-    -> Result<(), SimulationError>;
+    /// Integrates up to `t` and writes the state at `t` into `y`; `AVX2`
+    /// as in [`Dynamics::rhs_in`].
+    fn advance_to<const AVX2: bool>(
+        &mut self,
+        dynamics: &D,
+        t: f64,
+        y: &mut D::State,
+    ) -> Result<(), SimulationError>;
     fn stats(&self) -> OdeStats;
     /// The context for sampling at `t`, the time just advanced to.
     fn sampling_context(&self, dynamics: &D, t: f64) -> D::Step;
@@ -728,7 +765,7 @@ struct AdaptiveStepper<D: Dynamics> {
 
 impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
     #[inline(always)]
-    fn advance_to(
+    fn advance_to<const AVX2: bool>(
         &mut self,
         dynamics: &D,
         t: f64,
@@ -743,7 +780,7 @@ impl<D: Dynamics> Stepper<D> for AdaptiveStepper<D> {
                 self.next_event = dynamics.next_event(now);
                 self.stretch = dynamics.stretch(now, self.next_event);
             }
-            let system = InStep {
+            let system = InStep::<D, AVX2> {
                 dynamics,
                 step: dynamics.step_context(self.stretch, now),
             };
@@ -773,7 +810,7 @@ struct FixedStepper<V> {
 }
 
 impl<D: Dynamics> Stepper<D> for FixedStepper<D::State> {
-    fn advance_to(
+    fn advance_to<const AVX2: bool>(
         &mut self,
         dynamics: &D,
         t: f64,
@@ -880,10 +917,11 @@ fn record<D: Dynamics>(
         // SAFETY: the processor has AVX2 and FMA, checked just above.
         return unsafe { record_avx2_fma(dynamics, stepper, statics, case, workspace, sink) };
     }
-    record_baseline(dynamics, stepper, statics, case, workspace, sink)
+    record_with::<D, false>(dynamics, stepper, statics, case, workspace, sink)
 }
 
-/// [`record_baseline`] compiled for AVX2 and FMA.
+/// [`record_with`] compiled for AVX2 and FMA, with the kernels written out
+/// for them.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn record_avx2_fma<D: Dynamics>(
@@ -894,11 +932,12 @@ fn record_avx2_fma<D: Dynamics>(
     workspace: &mut Workspace,
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
-    record_baseline(dynamics, stepper, statics, case, workspace, sink)
+    record_with::<D, true>(dynamics, stepper, statics, case, workspace, sink)
 }
 
+/// The sampling loop; `AVX2` true only inside [`record_avx2_fma`].
 #[inline(always)]
-fn record_baseline<D: Dynamics>(
+fn record_with<D: Dynamics, const AVX2: bool>(
     dynamics: &D,
     stepper: &mut impl Stepper<D>,
     statics: StaticSolution,
@@ -918,9 +957,9 @@ fn record_baseline<D: Dynamics>(
     };
     for k in 0..sample_count {
         let t = recording.sample_time(k);
-        stepper.advance_to(dynamics, t, &mut y)?;
+        stepper.advance_to::<AVX2>(dynamics, t, &mut y)?;
         let step = stepper.sampling_context(dynamics, t);
-        dynamics.sample_in(&step, t, &y, &mut sample);
+        dynamics.sample_in::<AVX2>(&step, t, &y, &mut sample);
         stats.push(&sample.values);
         workspace
             .envelope_signal
