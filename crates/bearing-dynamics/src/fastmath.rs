@@ -128,9 +128,13 @@ pub fn ln_positive(x: f64) -> f64 {
     }
     let s = (mantissa - 1.0) / (mantissa + 1.0);
     let s2 = s * s;
-    let ln_mantissa =
-        2.0 * s * (1.0 + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 / 9.0))));
-    exponent as f64 * LN_2 + ln_mantissa
+    // `1 + s2/3 + s2^2/5 + s2^3/7 + s2^4/9` by Estrin's scheme: the pairs
+    // side by side, a shorter chain than Horner's (this sits between a
+    // step's error and the next step's size).
+    let s4 = s2 * s2;
+    let series =
+        (1.0 + s2 * (1.0 / 3.0)) + s4 * ((1.0 / 5.0 + s2 * (1.0 / 7.0)) + s4 * (1.0 / 9.0));
+    exponent as f64 * LN_2 + 2.0 * s * series
 }
 
 /// `e^y` to a relative error under 1e-8 for `|y| <= 700`: `y = k ln 2 + r`,
@@ -138,18 +142,19 @@ pub fn ln_positive(x: f64) -> f64 {
 /// range (and for NaN) the library's.
 #[inline]
 pub fn exp_moderate(y: f64) -> f64 {
-    use std::f64::consts::LN_2;
+    use std::f64::consts::{LN_2, LOG2_E};
     if y.is_nan() || y.abs() > 700.0 {
         return y.exp();
     }
-    let k = (y / LN_2 + ROUNDING_SHIFT) - ROUNDING_SHIFT;
+    let k = (y * LOG2_E + ROUNDING_SHIFT) - ROUNDING_SHIFT;
     let r = y - k * LN_2;
-    let exp_r = 1.0
-        + r * (1.0
-            + r * (0.5
-                + r * (1.0 / 6.0
-                    + r * (1.0 / 24.0
-                        + r * (1.0 / 120.0 + r * (1.0 / 720.0 + r * (1.0 / 5040.0)))))));
+    // The Taylor polynomial of degree 7 by Estrin's scheme, as in
+    // `ln_positive`.
+    let r2 = r * r;
+    let r4 = r2 * r2;
+    let low = (1.0 + r) + r2 * (0.5 + r * (1.0 / 6.0));
+    let high = (1.0 / 24.0 + r * (1.0 / 120.0)) + r2 * (1.0 / 720.0 + r * (1.0 / 5040.0));
+    let exp_r = low + r4 * high;
     exp_r * f64::from_bits(((k as i64 + 1023) as u64) << 52)
 }
 

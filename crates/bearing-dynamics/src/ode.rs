@@ -419,8 +419,12 @@ impl<V: StateVector> Dopri5<V> {
                     error[i] /= scale;
                 }
             }
-            let err = (sum_of_squares(self.error.as_slice()) / n as f64).sqrt();
-            if !err.is_finite() {
+            // The error norm `err` is the root of this mean square; the
+            // controller takes its logarithm, so the root is never formed
+            // (a square root and a division fewer between this step's error
+            // and the next step's size).
+            let mean_square = sum_of_squares(self.error.as_slice()) * (1.0 / n as f64);
+            if !mean_square.is_finite() {
                 if self.y_new.as_slice().iter().any(|v| !v.is_finite()) && h < 1e-12 {
                     return Err(OdeError::NonFinite { time: t });
                 }
@@ -430,29 +434,30 @@ impl<V: StateVector> Dopri5<V> {
                 self.rejected_last = true;
                 continue;
             }
-            let ln_error = ln_positive(err);
-            if err <= 1.0 {
-                let h_next = if h >= self.limits.max_step && err <= CAPPED_ERROR {
-                    // The controller would grow this step past the cap
-                    // whatever the previous error: skip its powers.
-                    self.limits.max_step
-                } else {
-                    // Accepted: PI control of the next step,
-                    // `h SAFETY err^-EXPONENT previous^BETA` within the
-                    // growth limits, as one exponential of logarithms:
-                    // nothing but multiplications and additions between
-                    // this step's error and the next step's size.
-                    let growth = exp_moderate(
-                        LN_SAFETY - EXPONENT * ln_error + BETA * self.previous_ln_error,
-                    )
-                    .clamp(MAX_SHRINK, MAX_GROWTH);
-                    let h_next = h * growth;
-                    if self.rejected_last {
-                        h_next.min(h)
+            let ln_error = 0.5 * ln_positive(mean_square);
+            if mean_square <= 1.0 {
+                let h_next =
+                    if h >= self.limits.max_step && mean_square <= CAPPED_ERROR * CAPPED_ERROR {
+                        // The controller would grow this step past the cap
+                        // whatever the previous error: skip its powers.
+                        self.limits.max_step
                     } else {
-                        h_next
-                    }
-                };
+                        // Accepted: PI control of the next step,
+                        // `h SAFETY err^-EXPONENT previous^BETA` within the
+                        // growth limits, as one exponential of logarithms:
+                        // nothing but multiplications and additions between
+                        // this step's error and the next step's size.
+                        let growth = exp_moderate(
+                            LN_SAFETY - EXPONENT * ln_error + BETA * self.previous_ln_error,
+                        )
+                        .clamp(MAX_SHRINK, MAX_GROWTH);
+                        let h_next = h * growth;
+                        if self.rejected_last {
+                            h_next.min(h)
+                        } else {
+                            h_next
+                        }
+                    };
                 self.previous_ln_error = ln_error.max(MIN_LN_ERROR);
                 self.rejected_last = false;
                 {
