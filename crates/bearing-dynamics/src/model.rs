@@ -506,13 +506,17 @@ impl RigidRingModel {
     fn healthy_sums_with<const AVX2: bool>(&self, frame: &BallFrame) -> ForceSums {
         #[cfg(target_arch = "x86_64")]
         if AVX2 {
+            // The frame goes in as numbers, not by reference: by reference
+            // it went through the stack, and the kernel's loads of it
+            // waited on stores they could not be forwarded from (6 % of
+            // paper-6307-ball's time).
             // SAFETY: `AVX2` is true only on a processor with AVX2 and FMA
             // (the contract of `contact_forces_with`).
             return unsafe {
                 if frame.dz == 0.0 {
-                    self.healthy_sums_aligned_avx2(frame)
+                    self.healthy_sums_aligned_avx2(frame.p, frame.q)
                 } else {
-                    self.healthy_sums_avx2(frame)
+                    self.healthy_sums_avx2(frame.p, frame.q, frame.dz)
                 }
             };
         }
@@ -530,10 +534,10 @@ impl RigidRingModel {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn healthy_sums_avx2(&self, frame: &BallFrame) -> ForceSums {
+    fn healthy_sums_avx2(&self, p: f64, q: f64, dz: f64) -> ForceSums {
         use std::arch::x86_64::*;
-        let kernel = Avx2Kernel::new(self, frame);
-        let dz_squared = _mm256_set1_pd(frame.dz * frame.dz);
+        let kernel = Avx2Kernel::new(self, p, q);
+        let dz_squared = _mm256_set1_pd(dz * dz);
         let zero = _mm256_setzero_pd();
         let (mut along, mut across, mut axial) = (zero, zero, zero);
         for block in &self.ball_blocks {
@@ -562,9 +566,9 @@ impl RigidRingModel {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn healthy_sums_aligned_avx2(&self, frame: &BallFrame) -> ForceSums {
+    fn healthy_sums_aligned_avx2(&self, p: f64, q: f64) -> ForceSums {
         use std::arch::x86_64::*;
-        let kernel = Avx2Kernel::new(self, frame);
+        let kernel = Avx2Kernel::new(self, p, q);
         let zero = _mm256_setzero_pd();
         let (mut along, mut across) = (zero, zero);
         for block in &self.ball_blocks {
@@ -709,14 +713,14 @@ struct Avx2Block {
 impl Avx2Kernel {
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn new(model: &RigidRingModel, frame: &BallFrame) -> Self {
+    fn new(model: &RigidRingModel, p: f64, q: f64) -> Self {
         use std::arch::x86_64::*;
         Self {
             radial_offset: _mm256_set1_pd(model.radial_offset),
             a0: _mm256_set1_pd(model.a0),
             stiffness: _mm256_set1_pd(model.stiffness),
-            p: _mm256_set1_pd(frame.p),
-            q: _mm256_set1_pd(frame.q),
+            p: _mm256_set1_pd(p),
+            q: _mm256_set1_pd(q),
         }
     }
 

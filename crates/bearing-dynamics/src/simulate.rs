@@ -112,11 +112,18 @@ fn series_index(channel: Channel, quantity: Quantity) -> usize {
 
 /// One sample of every recorded series.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(transparent)]
 pub struct Sample {
     pub values: [f64; SERIES_COUNT],
 }
 
 impl Sample {
+    /// A row of values seen as a sample, in place.
+    fn in_place(values: &mut [f64; SERIES_COUNT]) -> &mut Sample {
+        // SAFETY: `Sample` is `repr(transparent)` over the array.
+        unsafe { &mut *(values as *mut [f64; SERIES_COUNT]).cast::<Sample>() }
+    }
+
     pub fn get(&self, channel: Channel, quantity: Quantity) -> f64 {
         self.values[series_index(channel, quantity)]
     }
@@ -603,8 +610,7 @@ impl Dynamics for DeviationSystem<'_> {
         dydt: &mut Self::State,
     ) {
         let (_, v, a) = self.evaluate::<AVX2>(step, t, y);
-        dydt[..DOF].copy_from_slice(&v);
-        dydt[DOF..].copy_from_slice(&a);
+        write_derivative::<AVX2>(dydt, &v, &a);
     }
 
     #[inline]
@@ -627,6 +633,38 @@ impl Dynamics for DeviationSystem<'_> {
             sample.values[3 * c + 1] = v[c];
             sample.values[3 * c + 2] = a[c];
         }
+    }
+}
+
+/// `dydt = [v, a]`; `AVX2` as in [`Dynamics::rhs_in`].
+///
+/// The integrator reads a derivative back four components a register; one
+/// written a number at a time cannot be forwarded to those loads, which
+/// then wait for the stores to land, once a stage. The AVX2 copy writes it
+/// in registers of four.
+#[inline(always)]
+fn write_derivative<const AVX2: bool>(dydt: &mut [f64; STATE_LEN], v: &[f64; DOF], a: &[f64; DOF]) {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        // SAFETY: `AVX2` is true only on a processor with AVX2 and FMA.
+        return unsafe { write_derivative_avx2(dydt, v, a) };
+    }
+    dydt[..DOF].copy_from_slice(v);
+    dydt[DOF..].copy_from_slice(a);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn write_derivative_avx2(dydt: &mut [f64; STATE_LEN], v: &[f64; DOF], a: &[f64; DOF]) {
+    use std::arch::x86_64::*;
+    const { assert!(STATE_LEN == 12 && DOF == 6) };
+    let out = dydt.as_mut_ptr();
+    // SAFETY: three stores of four into twelve.
+    unsafe {
+        _mm256_storeu_pd(out, _mm256_set_pd(v[3], v[2], v[1], v[0]));
+        _mm256_storeu_pd(out.add(4), _mm256_set_pd(a[1], a[0], v[5], v[4]));
+        _mm256_storeu_pd(out.add(8), _mm256_set_pd(a[5], a[4], a[3], a[2]));
     }
 }
 
@@ -952,19 +990,18 @@ fn record_with<D: Dynamics, const AVX2: bool>(
     workspace.envelope_signal.reserve(sample_count);
     let envelope_series = series_index(Channel::ResonatorY, Quantity::Acceleration);
     let mut y = dynamics.initial_state();
-    let mut sample = Sample {
-        values: [0.0; SERIES_COUNT],
-    };
     for k in 0..sample_count {
         let t = recording.sample_time(k);
         stepper.advance_to::<AVX2>(dynamics, t, &mut y)?;
         let step = stepper.sampling_context(dynamics, t);
-        dynamics.sample_in::<AVX2>(&step, t, &y, &mut sample);
-        stats.push(&sample.values);
+        // Written straight into the statistics' block (`next_row`).
+        let sample = Sample::in_place(stats.next_row());
+        dynamics.sample_in::<AVX2>(&step, t, &y, sample);
         workspace
             .envelope_signal
             .push(sample.values[envelope_series]);
-        sink.record(k, t, &sample);
+        sink.record(k, t, sample);
+        stats.commit_row();
     }
     let ode: OdeStats = stepper.stats();
 

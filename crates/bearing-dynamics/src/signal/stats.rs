@@ -204,6 +204,24 @@ impl<const K: usize> BlockStats<K> {
         }
     }
 
+    /// The row the next sample is to be written into, for a caller that
+    /// fills it in place and then [`Self::commit_row`]s it: a row built
+    /// elsewhere and copied in ([`Self::push`]) is read back in wide loads
+    /// before its narrow stores have landed, which stalls the copy.
+    #[inline(always)]
+    pub fn next_row(&mut self) -> &mut [f64; K] {
+        &mut self.block[self.len]
+    }
+
+    /// Adds the row written through [`Self::next_row`].
+    #[inline(always)]
+    pub fn commit_row(&mut self) {
+        self.len += 1;
+        if self.len == BLOCK_ROWS {
+            self.flush();
+        }
+    }
+
     /// The statistics of every series pushed so far.
     pub fn summaries(&mut self) -> [ChannelStats; K] {
         self.flush();
