@@ -374,7 +374,6 @@ impl RigidRingModel {
         relative: [f64; 3],
     ) -> ContactForces {
         let [dx, dy, dz] = relative;
-        let theta_first = self.ball_angle(0, t);
         let (sin_first, cos_first) = self.cage_sin_cos(step, t);
         let frame = BallFrame {
             p: dx * cos_first + dy * sin_first,
@@ -383,6 +382,7 @@ impl RigidRingModel {
         };
         let mut sums = self.healthy_sums_with::<AVX2>(&frame);
         if step.with_defects {
+            let theta_first = self.ball_angle(0, t);
             for (index, defect) in self.defects.iter().enumerate() {
                 let Some((ball, lambda)) = self.touching(defect, theta_first, t) else {
                     continue;
