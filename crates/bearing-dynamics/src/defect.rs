@@ -6,6 +6,7 @@
 //! profile follows the ball centre rocking over the pit's edges.
 
 use crate::geometry::BearingGeometry;
+use crate::kinematics::Orbit;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_1_PI, FRAC_PI_2, PI};
 
@@ -176,20 +177,16 @@ pub struct ResolvedDefect {
 }
 
 /// The first time after `t` at which any of `defects` is not smooth
-/// ([`ResolvedDefect::next_kink_time`]), ball 0 at `cage_angle` at `t = 0`:
-/// the event times of every model whose balls orbit with the cage.
-/// `INFINITY` for none.
+/// ([`ResolvedDefect::next_kink_time`]): the event times of every model
+/// whose balls orbit with the cage. `INFINITY` for none.
 pub fn next_kink_time_of<'a>(
     defects: impl IntoIterator<Item = &'a ResolvedDefect>,
     t: f64,
-    cage_angle: f64,
-    cage_speed: f64,
-    spacing: f64,
-    shaft_speed: f64,
+    orbit: &Orbit,
 ) -> f64 {
     defects
         .into_iter()
-        .map(|d| d.next_kink_time(t, cage_angle, cage_speed, spacing, shaft_speed))
+        .map(|d| d.next_kink_time(t, orbit))
         .fold(f64::INFINITY, f64::min)
 }
 
@@ -224,19 +221,17 @@ impl ResolvedDefect {
     /// point where this defect's clearance is not smooth: an edge (every
     /// profile; the rectangular one jumps there, the others kink), the
     /// centre of a pivot pit, or where a pivot path meets the depth cap.
-    /// Ball 0 sits at `cage_angle` at `t = 0`; `INFINITY` if no contact
-    /// ever moves relative to the defect.
+    /// `INFINITY` if no contact ever moves relative to the defect.
     ///
     /// An integrator that ends a step on each of these never straddles a
     /// discontinuity, so its error estimate is not spent on locating it.
-    pub fn next_kink_time(
-        &self,
-        t: f64,
-        cage_angle: f64,
-        cage_speed: f64,
-        spacing: f64,
-        shaft_speed: f64,
-    ) -> f64 {
+    pub fn next_kink_time(&self, t: f64, orbit: &Orbit) -> f64 {
+        let Orbit {
+            first_ball_angle: cage_angle,
+            cage_speed,
+            ball_spacing: spacing,
+            shaft_speed,
+        } = *orbit;
         let Defect {
             width,
             depth,
@@ -668,8 +663,13 @@ mod tests {
                 let mut t = 0.0;
                 let mut events: usize = 0;
                 while t < 10.0 * period {
-                    let next =
-                        defect.next_kink_time(t, cage_angle, cage_speed, spacing, shaft_speed);
+                    let orbit = Orbit {
+                        first_ball_angle: cage_angle,
+                        cage_speed,
+                        ball_spacing: spacing,
+                        shaft_speed,
+                    };
+                    let next = defect.next_kink_time(t, &orbit);
                     assert!(next > t, "{location:?} {profile:?}: {next} after {t}");
                     // Every event is on a kink; the count below says none
                     // was skipped.

@@ -36,6 +36,29 @@ impl FaultFrequencies {
     }
 }
 
+/// How the balls and the inner ring turn: what a defect's event times
+/// depend on ([`crate::defect::next_kink_time_of`]), the same for every
+/// model whose balls orbit with the cage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Orbit {
+    /// Ball 0's angle `theta_0` at `t = 0` (rad).
+    pub first_ball_angle: f64,
+    /// `omega_c` (rad/s).
+    pub cage_speed: f64,
+    /// `2 pi / Z` (rad).
+    pub ball_spacing: f64,
+    /// `omega_s` (rad/s).
+    pub shaft_speed: f64,
+}
+
+impl Orbit {
+    /// `theta_j(t) = theta_0 + 2 pi j / Z + omega_c t`.
+    #[inline]
+    pub fn ball_angle(&self, ball: usize, t: f64) -> f64 {
+        self.first_ball_angle + self.ball_spacing * ball as f64 + self.cage_speed * t
+    }
+}
+
 /// Cage angular speed `omega_c = omega_s (1 - gamma) / 2` (rad/s).
 pub fn cage_speed(geometry: &BearingGeometry, shaft_speed: f64) -> f64 {
     shaft_speed * (1.0 - geometry.gamma()) / 2.0

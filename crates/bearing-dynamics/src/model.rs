@@ -19,7 +19,7 @@
 use crate::case::{Case, Support};
 use crate::contact::ContactStiffness;
 use crate::defect::ResolvedDefect;
-use crate::kinematics::{FaultFrequencies, cage_speed};
+use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 
 /// Generalised coordinates, in state order.
 pub const SHAFT_X: usize = 0;
@@ -67,10 +67,7 @@ pub struct ContactForces {
 #[derive(Debug, Clone)]
 pub struct RigidRingModel {
     ball_count: usize,
-    ball_spacing: f64,
-    cage_angle: f64,
-    cage_speed: f64,
-    shaft_speed: f64,
+    orbit: Orbit,
     /// `A0`, the curvature-centre distance at first contact.
     a0: f64,
     /// `A0 - P_d / 2`, the radial curvature-centre distance of a centred ring.
@@ -161,10 +158,12 @@ impl RigidRingModel {
         };
         Self {
             ball_count: geometry.ball_count,
-            ball_spacing,
-            cage_angle: case.cage_angle,
-            cage_speed: cage_speed(geometry, shaft_speed),
-            shaft_speed,
+            orbit: Orbit {
+                first_ball_angle: case.cage_angle,
+                cage_speed: cage_speed(geometry, shaft_speed),
+                ball_spacing,
+                shaft_speed,
+            },
             a0,
             radial_offset: a0 - geometry.diametral_clearance / 2.0,
             stiffness: ContactStiffness::new(geometry).combined,
@@ -217,16 +216,16 @@ impl RigidRingModel {
     }
 
     pub fn shaft_speed(&self) -> f64 {
-        self.shaft_speed
+        self.orbit.shaft_speed
     }
 
     pub fn cage_speed(&self) -> f64 {
-        self.cage_speed
+        self.orbit.cage_speed
     }
 
     /// `2 pi / Z` (rad).
     pub fn ball_spacing(&self) -> f64 {
-        self.ball_spacing
+        self.orbit.ball_spacing
     }
 
     /// `A0` (m).
@@ -246,7 +245,12 @@ impl RigidRingModel {
 
     /// `theta_j(t) = theta_0 + 2 pi j / Z + omega_c t`.
     pub fn ball_angle(&self, ball: usize, t: f64) -> f64 {
-        self.cage_angle + self.ball_spacing * ball as f64 + self.cage_speed * t
+        self.orbit.ball_angle(ball, t)
+    }
+
+    /// How its balls and inner ring turn, for the defect event times.
+    pub fn orbit(&self) -> Orbit {
+        self.orbit
     }
 
     /// The [`StepContext`] of a step starting at `t`; `with_defects` false
@@ -267,7 +271,7 @@ impl RigidRingModel {
     /// is too large for the short series.
     #[inline(always)]
     fn cage_sin_cos(&self, step: &StepContext, t: f64) -> (f64, f64) {
-        let turn = self.cage_speed * (t - step.time);
+        let turn = self.orbit.cage_speed * (t - step.time);
         if turn.abs() > crate::fastmath::SMALL_ANGLE || turn.is_nan() {
             return crate::fastmath::sin_cos(self.ball_angle(0, t));
         }
@@ -287,10 +291,10 @@ impl RigidRingModel {
         for defect in &self.defects {
             if let Some(contact) = defect.touching_ball(
                 theta_first,
-                self.ball_spacing,
+                self.orbit.ball_spacing,
                 self.ball_count,
                 t,
-                self.shaft_speed,
+                self.orbit.shaft_speed,
             ) {
                 touched[count] = contact;
                 count += 1;
@@ -413,10 +417,10 @@ impl RigidRingModel {
     fn touching(&self, defect: &ResolvedDefect, theta_first: f64, t: f64) -> Option<(usize, f64)> {
         defect.touching_ball(
             theta_first,
-            self.ball_spacing,
+            self.orbit.ball_spacing,
             self.ball_count,
             t,
-            self.shaft_speed,
+            self.orbit.shaft_speed,
         )
     }
 

@@ -566,14 +566,7 @@ impl Dynamics for DeviationSystem<'_> {
 
     fn next_event(&self, t: f64) -> f64 {
         let model = self.model;
-        crate::defect::next_kink_time_of(
-            model.defects(),
-            t,
-            model.ball_angle(0, 0.0),
-            model.cage_speed(),
-            model.ball_spacing(),
-            model.shaft_speed(),
-        )
+        crate::defect::next_kink_time_of(model.defects(), t, &model.orbit())
     }
 
     /// Between two events the defects are all empty or not throughout

@@ -29,7 +29,7 @@ use super::BallResolvedOptions;
 use super::defects::SplitDefect;
 use crate::case::{Case, Support};
 use crate::contact::ContactStiffness;
-use crate::kinematics::{FaultFrequencies, cage_speed};
+use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 use crate::model::{
     DOF, MAX_DEFECTS, PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y,
     SHAFT_Z,
@@ -46,12 +46,9 @@ pub const fn ball_index(ball: usize) -> usize {
 #[derive(Debug, Clone)]
 pub struct BallResolvedModel {
     pub(super) ball_count: usize,
-    pub(super) ball_spacing: f64,
+    pub(super) orbit: Orbit,
     spacing_cos: f64,
     spacing_sin: f64,
-    pub(super) cage_angle: f64,
-    pub(super) cage_speed: f64,
-    pub(super) shaft_speed: f64,
     /// `d_m / 2` (m).
     pub(super) pitch_radius: f64,
     /// `(f_i - 1/2) D`: ball centre to inner curvature centre at first
@@ -221,12 +218,14 @@ impl BallResolvedModel {
         let restraint_omega = 2.0 * std::f64::consts::PI * options.restraint_frequency;
         Self {
             ball_count: g.ball_count,
-            ball_spacing,
+            orbit: Orbit {
+                first_ball_angle: case.cage_angle,
+                cage_speed: cage,
+                ball_spacing,
+                shaft_speed,
+            },
             spacing_cos: ball_spacing.cos(),
             spacing_sin: ball_spacing.sin(),
-            cage_angle: case.cage_angle,
-            cage_speed: cage,
-            shaft_speed,
             pitch_radius: g.pitch_diameter / 2.0,
             inner_reach: (g.inner_groove_ratio - 0.5) * d,
             outer_reach: (g.outer_groove_ratio - 0.5) * d,
@@ -301,21 +300,26 @@ impl BallResolvedModel {
     }
 
     pub fn shaft_speed(&self) -> f64 {
-        self.shaft_speed
+        self.orbit.shaft_speed
     }
 
     pub fn cage_speed(&self) -> f64 {
-        self.cage_speed
+        self.orbit.cage_speed
     }
 
     /// `2 pi / Z` (rad).
     pub fn ball_spacing(&self) -> f64 {
-        self.ball_spacing
+        self.orbit.ball_spacing
     }
 
     /// `theta_j(t) = theta_0 + 2 pi j / Z + omega_c t`.
     pub fn ball_angle(&self, ball: usize, t: f64) -> f64 {
-        self.cage_angle + self.ball_spacing * ball as f64 + self.cage_speed * t
+        self.orbit.ball_angle(ball, t)
+    }
+
+    /// How its balls and inner ring turn, for the defect event times.
+    pub fn orbit(&self) -> Orbit {
+        self.orbit
     }
 
     /// Visits every ball at time `t` for the state's positions `pos(k)` and
@@ -344,17 +348,17 @@ impl BallResolvedModel {
             for (slot, defect) in touched.iter_mut().zip(&self.defects) {
                 let (ball, theta) = defect.resolved.candidate_ball(
                     theta_first,
-                    self.ball_spacing,
+                    self.orbit.ball_spacing,
                     self.ball_count,
                     t,
-                    self.shaft_speed,
+                    self.orbit.shaft_speed,
                 );
-                let c = defect.clearances(ball, theta, t, self.shaft_speed);
+                let c = defect.clearances(ball, theta, t, self.orbit.shaft_speed);
                 *slot = (ball, c.inner, c.outer);
             }
         }
         let touched = &touched[..if with_defects { self.defects.len() } else { 0 }];
-        let omega = self.cage_speed;
+        let omega = self.orbit.cage_speed;
         for (ball, (c, s)) in self.directions(t).enumerate() {
             // The rings' displacements projected on the ball's radial
             // direction, and their rates: the direction turns with the
@@ -506,7 +510,7 @@ impl BallResolvedModel {
         balls: &mut [f64],
     ) {
         let [o_x, o_y] = self.orbit_centre;
-        let omega = self.cage_speed;
+        let omega = self.orbit.cage_speed;
         // Sums of the two rings' coordinates: M is their mean.
         let x = q[SHAFT_X] + q[PEDESTAL_X] - 2.0 * o_x;
         let y = q[SHAFT_Y] + q[PEDESTAL_Y] - 2.0 * o_y;

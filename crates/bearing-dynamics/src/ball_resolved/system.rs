@@ -125,10 +125,7 @@ impl Dynamics for BallResolvedSystem {
         crate::defect::next_kink_time_of(
             model.defects().iter().map(|d| &d.resolved),
             t,
-            model.ball_angle(0, 0.0),
-            model.cage_speed(),
-            model.ball_spacing(),
-            model.shaft_speed(),
+            &model.orbit(),
         )
     }
 
