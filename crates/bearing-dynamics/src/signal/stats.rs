@@ -205,7 +205,8 @@ impl<const K: usize> BlockStats<K> {
     }
 
     /// The row the next sample is to be written into, for a caller that
-    /// fills it in place and then [`Self::commit_row`]s it: a row built
+    /// fills it in place (every one of its `K` values: the row holds an
+    /// earlier block's) and then [`Self::commit_row`]s it: a row built
     /// elsewhere and copied in ([`Self::push`]) is read back in wide loads
     /// before its narrow stores have landed, which stalls the copy.
     #[inline(always)]
