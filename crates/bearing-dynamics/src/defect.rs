@@ -604,6 +604,12 @@ mod tests {
             .geometry();
         let (shaft_speed, cage_speed, spin_rate, cage_angle) = (188.0, 75.3, 443.0, 0.1);
         let spacing = 2.0 * PI / geometry.ball_count as f64;
+        let orbit = Orbit {
+            first_ball_angle: cage_angle,
+            cage_speed,
+            ball_spacing: spacing,
+            shaft_speed,
+        };
         for location in EVERY_LOCATION {
             for (profile, depth, per_track) in [
                 // Kinks a contact passes per crossing of the defect.
@@ -663,12 +669,6 @@ mod tests {
                 let mut t = 0.0;
                 let mut events: usize = 0;
                 while t < 10.0 * period {
-                    let orbit = Orbit {
-                        first_ball_angle: cage_angle,
-                        cage_speed,
-                        ball_spacing: spacing,
-                        shaft_speed,
-                    };
                     let next = defect.next_kink_time(t, &orbit);
                     assert!(next > t, "{location:?} {profile:?}: {next} after {t}");
                     // Every event is on a kink; the count below says none

@@ -289,13 +289,7 @@ impl RigidRingModel {
         let mut touched = [(usize::MAX, 0.0); MAX_DEFECTS];
         let mut count = 0;
         for defect in &self.defects {
-            if let Some(contact) = defect.touching_ball(
-                theta_first,
-                self.orbit.ball_spacing,
-                self.ball_count,
-                t,
-                self.orbit.shaft_speed,
-            ) {
+            if let Some(contact) = self.touching(defect, theta_first, t) {
                 touched[count] = contact;
                 count += 1;
             }

@@ -195,13 +195,10 @@ impl<const K: usize> BlockStats<K> {
         // In two halves: a copy of 18 values (144 bytes) is past the size
         // the compiler copies inline and became a call to `memmove` per
         // sample, 3.6 % of a simulation; two of 72 bytes are a few moves.
-        let (low, high) = self.block[self.len].split_at_mut(K / 2);
+        let (low, high) = self.next_row().split_at_mut(K / 2);
         low.copy_from_slice(&row[..K / 2]);
         high.copy_from_slice(&row[K / 2..]);
-        self.len += 1;
-        if self.len == BLOCK_ROWS {
-            self.flush();
-        }
+        self.commit_row();
     }
 
     /// The row the next sample is to be written into, for a caller that
