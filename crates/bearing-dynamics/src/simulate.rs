@@ -412,7 +412,8 @@ pub trait Dynamics: OdeSystem<Self::State> {
     fn next_event(&self, _t: f64) -> f64 {
         f64::INFINITY
     }
-    /// The recorded channels of state `y` at time `t`.
+    /// The recorded channels of state `y` at time `t`: every value of
+    /// `sample`, which arrives holding an earlier sample's.
     fn sample(&self, t: f64, y: &Self::State, sample: &mut Sample);
     /// What the right-hand side has to look at between `t0` and `t1`, two
     /// successive events ([`Self::next_event`]): a model that can tell that
