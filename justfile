@@ -30,6 +30,21 @@ sweep NAME:
 simulate CASE:
     cargo run --release --locked -p bearing-cli -- simulate {{CASE}}
 
+# Both MODEL.md cases held to scripts/model_md.py, a second transcription of
+# MODEL.md in NumPy and SciPy (as CI does), then its method comparison for
+# paper-6307-ball (DOPRI5, DOP853, Bogacki-Shampine 3(2); about 2 minutes).
+crosscheck:
+    #!/usr/bin/env bash
+    set -euo pipefail
+    test -x target/methods-venv/bin/python || python3 -m venv target/methods-venv
+    target/methods-venv/bin/pip install --quiet --disable-pip-version-check numpy scipy
+    cargo build --release --locked -p bearing-cli
+    for case in cwru-6205-outer paper-6307-ball; do
+        target/release/bearing simulate "sweeps/cases/$case.toml" --json > "target/$case.json"
+        target/methods-venv/bin/python scripts/model_md.py check "$case" "target/$case.json"
+    done
+    target/methods-venv/bin/python scripts/model_md.py methods paper-6307-ball
+
 # Everything CI checks.
 ci:
     bash .ci/run

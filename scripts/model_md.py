@@ -1,0 +1,362 @@
+#!/usr/bin/env python3
+"""MODEL.md sections 1-6 transcribed again, in Python with SciPy, for the two
+benchmark cases of section 7: a check of the engine's dynamics from outside
+it, and a bench for integration methods.
+
+Why: MODEL.md section 8 lists static and closed-form values only; the
+dynamic statistics are "deliberately not listed", since they are checked
+against independent implementations. This file is one, written from
+MODEL.md and not from the Rust code: plain NumPy, SciPy's integrators
+(Hairer's DOP853 for the reference), nothing shared with the engine but the
+text of the model. Two uses:
+
+    check    holds `bearing simulate CASE.toml --json` to this
+             transcription: the static solution, and every pedestal
+             channel's peak and rms (the quantities MODEL.md's convergence
+             rule looks at), against DOP853 at tight tolerances. Run by
+             .ci/run.
+    methods  how many right-hand-side evaluations Dormand-Prince 5(4)
+             (SciPy's RK45), DOP853 (8th order, 5th and 3rd order
+             estimates, 7th order dense output) and Bogacki-Shampine 3(2)
+             take for a given accuracy of those statistics: issue 6's
+             question whether a higher-order pair would pay.
+
+Both integrate the state as the engine does (deviation from the static
+equilibrium; positions then velocities; tolerances `factor` times rtol
+1e-5, 1e-12 m, 1e-9 m/s, the engine's default being factor 50) with steps
+that end on every defect edge and pivot-profile centre. Only what the two
+cases need is transcribed: outer-race and ball defects, pivot profile.
+
+    python3 -m venv target/methods-venv
+    target/methods-venv/bin/pip install numpy scipy
+    bearing simulate sweeps/cases/paper-6307-ball.toml --json > target/paper.json
+    target/methods-venv/bin/python scripts/model_md.py check paper-6307-ball target/paper.json
+    target/methods-venv/bin/python scripts/model_md.py methods paper-6307-ball
+"""
+
+import argparse
+import json
+import multiprocessing
+import sys
+from dataclasses import dataclass
+from math import log, pi, sqrt
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import fsolve
+
+
+@dataclass(frozen=True)
+class Defect:
+    kind: str  # "outer" or "ball"
+    width: float  # w (m)
+    depth: float  # H (m)
+    angle: float = 0.0  # phi_d (rad), outer
+    ball: int = 0  # j_d, ball
+    spin_phase: float = 0.0  # phi_b0 (rad), ball
+
+
+@dataclass(frozen=True)
+class Case:
+    """MODEL.md section 7; parameters shared by both cases as defaults."""
+
+    ball_count: int
+    ball_diameter: float
+    pitch_diameter: float
+    speed_rpm: float
+    radial_load: float
+    axial_load: float
+    defect: Defect
+    clearance: float = 10e-6
+    groove_ratio: float = 0.52
+    elastic_modulus: float = 2.0e11
+    poisson_ratio: float = 0.3
+    shaft: tuple = (1.0, 0.0, 1400.0)  # mass, stiffness, damping
+    pedestal: tuple = (6.0, 1.5e7, 2200.0)
+    resonator: tuple = (1.0, 8.9e8, 9400.0)
+    settle: float = 0.05
+    record: float = 0.5
+    sample_rate: float = 50000.0
+
+
+CASES = {
+    "cwru-6205-outer": Case(9, 7.94e-3, 39.04e-3, 1797.0, 500.0, 0.0, Defect("outer", 0.5e-3, 0.1e-3, angle=-pi / 2)),
+    "paper-6307-ball": Case(
+        8, 13.494e-3, 57.5e-3, 3000.0, 2000.0, 3000.0, Defect("ball", 0.8e-3, 0.1e-3, ball=0, spin_phase=pi / 2)
+    ),
+}
+
+
+def wrap(angle):
+    """To (-pi, pi] (the boundary itself never matters here)."""
+    return angle - 2 * pi * np.round(angle / (2 * pi))
+
+
+class Model:
+    def __init__(self, case: Case):
+        self.case = c = case
+        d = c.ball_diameter
+        # Section 1.
+        self.gamma = d / c.pitch_diameter
+        self.inner_radius = (c.pitch_diameter - d) / 2
+        self.outer_radius = (c.pitch_diameter + d) / 2
+        self.a0 = (2 * c.groove_ratio - 1) * d
+        self.shaft_speed = 2 * pi * c.speed_rpm / 60
+        self.cage_speed = self.shaft_speed * (1 - self.gamma) / 2
+        self.bsf = self.shaft_speed / (2 * pi) * c.pitch_diameter / (2 * d) * (1 - self.gamma**2)
+        self.offsets = 2 * pi * np.arange(c.ball_count) / c.ball_count
+        # Section 2.
+        self.stiffness = (self.raceway_stiffness(True) ** (-2 / 3) + self.raceway_stiffness(False) ** (-2 / 3)) ** (-1.5)
+        # Section 4.
+        self.rho_outer = 2 / d - 1 / self.outer_radius
+        self.rho_inner = 2 / d + 1 / self.inner_radius
+        self.equilibrium = self.static_equilibrium()
+        self.sample_times = c.settle + np.arange(int(round(c.record * c.sample_rate))) / c.sample_rate
+
+    def raceway_stiffness(self, inner):
+        c, d = self.case, self.case.ball_diameter
+        e_prime = c.elastic_modulus / (1 - c.poisson_ratio**2)
+        rx = 1 / ((2 / d) / ((1 - self.gamma) if inner else (1 + self.gamma)))
+        ry = 1 / (2 / d - 1 / (c.groove_ratio * d))
+        r = 1 / (1 / rx + 1 / ry)
+        ratio = ry / rx
+        second_kind = 1 + (pi / 2 - 1) / ratio
+        first_kind = pi / 2 + (pi / 2 - 1) * log(ratio)
+        return pi * ratio ** (2 / pi) * e_prime * sqrt(r * second_kind / (4.5 * first_kind**3))
+
+    def pivot(self, xi, rho):
+        defect = self.defect
+        return min(defect.depth, (rho / 2) * ((defect.width / 2) * (1 - abs(xi))) ** 2) if abs(xi) <= 1 else 0.0
+
+    @property
+    def defect(self):
+        return self.case.defect
+
+    def clearances(self, theta, t):
+        """lambda_j of every ball (section 4), pivot profile."""
+        defect, half = self.defect, self.defect.width / 2
+        clearance = np.zeros(self.case.ball_count)
+        if defect.kind == "outer":
+            for j, angle in enumerate(theta):
+                clearance[j] = self.pivot(self.outer_radius * wrap(angle - defect.angle) / half, self.rho_outer)
+        else:
+            spin_phase = defect.spin_phase + 2 * pi * self.bsf * t
+            radius = self.case.ball_diameter / 2
+            clearance[defect.ball] = self.pivot(radius * wrap(spin_phase) / half, self.rho_outer) + self.pivot(
+                radius * wrap(spin_phase - pi) / half, self.rho_inner
+            )
+        return clearance
+
+    def contact_forces(self, t, dx, dy, dz, with_defect=True):
+        """Section 3: (F_x, F_y, F_z) on the inner ring, and the ball loads."""
+        theta = self.offsets + self.cage_speed * t
+        cos_theta, sin_theta = np.cos(theta), np.sin(theta)
+        radial = self.a0 - self.case.clearance / 2 + dx * cos_theta + dy * sin_theta
+        distance = np.sqrt(radial * radial + dz * dz)
+        deflection = distance - self.a0
+        if with_defect:
+            deflection = deflection - self.clearances(theta, t)
+        deflection = np.maximum(deflection, 0.0)
+        load = self.stiffness * deflection * np.sqrt(deflection)
+        cos_alpha, sin_alpha = radial / distance, dz / distance
+        forces = (
+            -np.sum(load * cos_alpha * cos_theta),
+            -np.sum(load * cos_alpha * sin_theta),
+            -np.sum(load * sin_alpha),
+        )
+        return forces, load
+
+    def static_equilibrium(self):
+        """Positions (x_s, y_s, z_s, x_p, y_p, y_r) of the healthy bearing at t = 0 (section 6)."""
+        c = self.case
+
+        def residual(relative):
+            (fx, fy, fz), _ = self.contact_forces(0.0, *relative, with_defect=False)
+            return [fx * 1e-3, (fy - c.radial_load) * 1e-3, (fz + c.axial_load) * 1e-3]
+
+        relative = fsolve(residual, [0.0, -2e-5, 5e-5 if c.axial_load > 0 else 0.0], xtol=1e-12)
+        (fx, fy, _), _ = self.contact_forces(0.0, *relative, with_defect=False)
+        x_p, y_p = -fx / c.pedestal[1], -fy / c.pedestal[1]
+        return np.array([relative[0] + x_p, relative[1] + y_p, relative[2], x_p, y_p, y_p])
+
+    def accelerations(self, t, q, v):
+        """Section 5, positions and velocities absolute."""
+        c = self.case
+        (fx, fy, fz), _ = self.contact_forces(t, q[0] - q[3], q[1] - q[4], q[2])
+        (m_s, k_s, c_s), (m_p, k_p, c_p), (m_r, k_r, c_r) = c.shaft, c.pedestal, c.resonator
+        resonator = c_r * (v[4] - v[5]) + k_r * (q[4] - q[5])
+        return np.array(
+            [
+                (fx - c_s * v[0] - k_s * q[0]) / m_s,
+                (fy - c.radial_load - c_s * v[1] - k_s * q[1]) / m_s,
+                (fz + c.axial_load - c_s * v[2] - k_s * q[2]) / m_s,
+                (-fx - c_p * v[3] - k_p * q[3]) / m_p,
+                (-fy - c_p * v[4] - k_p * q[4] - resonator) / m_p,
+                resonator / m_r,
+            ]
+        )
+
+    def events(self, t_end):
+        """Times in (0, t_end) at which a ball meets a defect edge or centre."""
+        defect, times = self.defect, []
+        if defect.kind == "outer":
+            half_angle = defect.width / 2 / self.outer_radius
+            period = 2 * pi / self.cage_speed
+            for offset in self.offsets:
+                for edge in (-half_angle, 0.0, half_angle):
+                    first = ((defect.angle + edge - offset) % (2 * pi)) / self.cage_speed
+                    times.extend(np.arange(first, t_end, period))
+        else:
+            half_angle = defect.width / self.case.ball_diameter
+            rate = 2 * pi * self.bsf
+            k = int(np.floor((defect.spin_phase - half_angle) / pi)) - 1
+            while (k * pi - half_angle - defect.spin_phase) / rate <= t_end:
+                for edge in (-half_angle, 0.0, half_angle):
+                    t = (k * pi + edge - defect.spin_phase) / rate
+                    if 0 < t < t_end:
+                        times.append(t)
+                k += 1
+        return sorted(t for t in times if 0 < t < t_end)
+
+
+class Deviation:
+    """y' = f(t, y), y = (positions - equilibrium, velocities); counts its calls."""
+
+    def __init__(self, model):
+        self.model = model
+        self.evaluations = 0
+
+    def __call__(self, t, y):
+        self.evaluations += 1
+        m = self.model
+        return np.concatenate([y[6:], m.accelerations(t, m.equilibrium + y[:6], y[6:])])
+
+
+PEDESTAL = (("pedestal_x", 3), ("pedestal_y", 4))
+
+
+def integrate(name, method, factor):
+    """Every pedestal channel's peak and rms for one method and tolerance factor."""
+    model = Model(CASES[name])
+    times = model.sample_times
+    rtol = 1e-5 * factor
+    atol = np.array([1e-12 * factor] * 6 + [1e-9 * factor] * 6)
+    t_end = times[-1]
+    bounds = [0.0] + model.events(t_end) + [t_end]
+    system = Deviation(model)
+    y = np.zeros(12)
+    columns = []
+    for start, end in zip(bounds[:-1], bounds[1:]):
+        if end <= start:
+            continue
+        inside = times[(times > start) & (times < end)]
+        solution = solve_ivp(
+            system, (start, end), y, method=method, rtol=rtol, atol=atol, t_eval=np.append(inside, end), max_step=1e-3
+        )
+        if not solution.success:
+            raise RuntimeError(f"{name}, {method} x{factor}: {solution.message}")
+        columns.append(solution.y[:, :-1])
+        y = solution.y[:, -1]
+    columns.append(y[:, None])
+    states = np.hstack(columns)
+    assert states.shape[1] == len(times), states.shape
+    statistics = {}
+    for channel, index in PEDESTAL:
+        acceleration = np.array(
+            [model.accelerations(t, model.equilibrium + s[:6], s[6:])[index] for t, s in zip(times, states.T)]
+        )
+        for quantity, series in (
+            ("displacement", states[index]),
+            ("velocity", states[6 + index]),
+            ("acceleration", acceleration),
+        ):
+            statistics[(channel, quantity, "peak")] = float(np.max(np.abs(series)))
+            statistics[(channel, quantity, "rms")] = float(np.sqrt(np.mean(series * series)))
+    return {"method": method, "factor": factor, "evaluations": system.evaluations, "statistics": statistics}
+
+
+def worst_deviation(statistics, reference):
+    key = max(reference, key=lambda k: abs(statistics[k] / reference[k] - 1))
+    return abs(statistics[key] / reference[key] - 1), ".".join(key)
+
+
+def check(args):
+    """Exit 1 unless the engine's report agrees with this transcription."""
+    model = Model(CASES[args.case])
+    engine = json.load(open(args.engine_json))
+    failures = []
+
+    def compare(what, here, there, bound):
+        off = abs(there - here) / max(abs(here), bound[1])
+        mark = "ok" if off <= bound[0] else "FAILED"
+        print(f"  {what:38s} here {here: .6e}  engine {there: .6e}  {mark}")
+        if off > bound[0]:
+            failures.append(what)
+
+    print(f"{args.case}: static solution")
+    relative = model.equilibrium[:3] - np.array([model.equilibrium[3], model.equilibrium[4], 0.0])
+    for axis, here, there in zip("xyz", relative, engine["static"]["shaft_displacement_m"]):
+        compare(f"d{axis} (m)", here, there, (1e-6, 1e-9))
+    compare("y_p (m)", model.equilibrium[4], engine["static"]["pedestal_position_m"][1], (1e-6, 1e-9))
+    _, loads = model.contact_forces(0.0, *relative, with_defect=False)
+    compare("max ball load (N)", float(np.max(loads)), engine["static"]["max_ball_load_n"], (1e-6, 1.0))
+
+    reference = integrate(args.case, "DOP853", args.factor)
+    print(
+        f"{args.case}: pedestal peak and rms, engine against DOP853 x{args.factor:g} here "
+        f"({reference['evaluations']} evaluations), bound {100 * args.bound:g} %"
+    )
+    worst = 0.0
+    for (channel, quantity, statistic), here in reference["statistics"].items():
+        there = engine["channels"][channel][quantity][statistic]
+        off = abs(there / here - 1)
+        worst = max(worst, off)
+        mark = "ok" if off <= args.bound else "FAILED"
+        what = f"{channel}.{quantity}.{statistic}"
+        print(f"  {what:38s} here {here: .6e}  engine {there: .6e}  {100 * off:.4f} %  {mark}")
+        if off > args.bound:
+            failures.append(what)
+    print(f"{args.case}: worst pedestal statistic {100 * worst:.4f} %")
+    if failures:
+        print(f"{args.case}: FAILED: {', '.join(failures)}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _integrate(task):
+    return integrate(*task)
+
+
+def methods(args):
+    scan = (
+        [(args.case, "RK45", f) for f in (10, 25, 50, 100, 200, 400)]
+        + [(args.case, "DOP853", f) for f in (10, 50, 100, 300, 1000, 3000)]
+        + [(args.case, "RK23", f) for f in (1, 3, 10)]
+    )
+    with multiprocessing.Pool(args.processes) as pool:
+        reference, *results = pool.map(_integrate, [(args.case, "DOP853", 0.001)] + scan)
+    print(f"{args.case}: reference DOP853 x0.001, {reference['evaluations']} evaluations")
+    print("method  factor  evaluations  worst pedestal peak or rms against the reference")
+    for result in results:
+        deviation, key = worst_deviation(result["statistics"], reference["statistics"])
+        print(f"{result['method']:7s} x{result['factor']:<6g} {result['evaluations']:11d}  {100 * deviation:.3f} % ({key})")
+    return 0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    check_parser = commands.add_parser("check", help="hold `bearing simulate --json` to this transcription")
+    check_parser.add_argument("case", choices=sorted(CASES))
+    check_parser.add_argument("engine_json")
+    check_parser.add_argument("--factor", type=float, default=1.0, help="DOP853's tolerance factor (default 1)")
+    check_parser.add_argument("--bound", type=float, default=0.002, help="relative bound (default 0.002)")
+    methods_parser = commands.add_parser("methods", help="evaluations against accuracy, per method")
+    methods_parser.add_argument("case", choices=sorted(CASES))
+    methods_parser.add_argument("--processes", type=int, default=2)
+    args = parser.parse_args()
+    return check(args) if args.command == "check" else methods(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
