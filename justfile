@@ -30,18 +30,27 @@ sweep NAME:
 simulate CASE:
     cargo run --release --locked -p bearing-cli -- simulate {{CASE}}
 
-# Both MODEL.md cases held to scripts/model_md.py, a second transcription of
-# MODEL.md in NumPy and SciPy (as CI does), then its method comparison for
-# paper-6307-ball (DOPRI5, DOP853, Bogacki-Shampine 3(2); about 2 minutes).
+# The MODEL.md cases and every defect kind and profile held to
+# scripts/model_md.py, a second transcription of MODEL.md in NumPy and SciPy
+# (as CI does), then its method comparison for paper-6307-ball (DOPRI5,
+# DOP853, Bogacki-Shampine 3(2); about 2 minutes).
 crosscheck:
     #!/usr/bin/env bash
     set -euo pipefail
     test -x target/methods-venv/bin/python || python3 -m venv target/methods-venv
     target/methods-venv/bin/pip install --quiet --disable-pip-version-check numpy scipy
     cargo build --release --locked -p bearing-cli
-    for case in cwru-6205-outer paper-6307-ball; do
-        target/release/bearing simulate "sweeps/cases/$case.toml" --json > "target/$case.json"
-        target/methods-venv/bin/python scripts/model_md.py check "$case" "target/$case.json"
+    mkdir -p target/model-md
+    cp sweeps/cases/cwru-6205-outer.toml sweeps/cases/paper-6307-ball.toml target/model-md/
+    for kind in outer inner ball; do
+        for profile in rectangular half_sine pivot; do
+            target/methods-venv/bin/python scripts/model_md.py toml "cwru-6205-$kind-$profile" > "target/model-md/cwru-6205-$kind-$profile.toml"
+        done
+    done
+    for file in target/model-md/*.toml; do
+        case=$(basename "$file" .toml)
+        target/release/bearing simulate "$file" --json > "target/model-md/$case.json"
+        target/methods-venv/bin/python scripts/model_md.py check "$case" "target/model-md/$case.json"
     done
     target/methods-venv/bin/python scripts/model_md.py methods paper-6307-ball
 

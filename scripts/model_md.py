@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """MODEL.md sections 1-6 transcribed again, in Python with SciPy, for the two
-benchmark cases of section 7: a check of the engine's dynamics from outside
-it, and a bench for integration methods.
+benchmark cases of section 7 and every defect kind and profile on the
+cwru-6205-outer rig: a check of the engine's dynamics from outside it, and a
+bench for integration methods.
 
 Why: MODEL.md section 8 lists static and closed-form values only; the
 dynamic statistics are "deliberately not listed", since they are checked
@@ -24,13 +25,19 @@ text of the model. Two uses:
 Both integrate the state as the engine does (deviation from the static
 equilibrium; positions then velocities; tolerances `factor` times rtol
 1e-5, 1e-12 m, 1e-9 m/s, the engine's default being factor 50) with steps
-that end on every defect edge and pivot-profile centre. Only what the two
-cases need is transcribed: outer-race and ball defects, pivot profile.
+that end on every defect edge and kink (a pivot profile's centre and depth
+cap), the balls inside a pit looked up once between two such events, as the
+engine does. Cases: `cwru-6205-outer` and `paper-6307-ball` (MODEL.md section
+7), and `cwru-6205-KIND-PROFILE` (the engine's
+`Case::cwru_6205_every_kind_and_profile`: KIND outer, inner or ball, PROFILE
+rectangular, half_sine or pivot, w = 0.5 mm, H = 0.1 mm, 0.2 s records),
+whose engine case files `toml` writes.
 
     python3 -m venv target/methods-venv
     target/methods-venv/bin/pip install numpy scipy
     bearing simulate sweeps/cases/paper-6307-ball.toml --json > target/paper.json
     target/methods-venv/bin/python scripts/model_md.py check paper-6307-ball target/paper.json
+    target/methods-venv/bin/python scripts/model_md.py toml cwru-6205-inner-rectangular > target/inner.toml
     target/methods-venv/bin/python scripts/model_md.py methods paper-6307-ball
 """
 
@@ -38,7 +45,7 @@ import argparse
 import json
 import multiprocessing
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from math import log, pi, sqrt
 
 import numpy as np
@@ -48,12 +55,13 @@ from scipy.optimize import fsolve
 
 @dataclass(frozen=True)
 class Defect:
-    kind: str  # "outer" or "ball"
+    kind: str  # "outer", "inner" or "ball"
     width: float  # w (m)
     depth: float  # H (m)
-    angle: float = 0.0  # phi_d (rad), outer
+    profile: str = "pivot"  # "rectangular", "half_sine" or "pivot"
+    angle: float = -pi / 2  # phi_d (rad), outer and inner (at t = 0)
     ball: int = 0  # j_d, ball
-    spin_phase: float = 0.0  # phi_b0 (rad), ball
+    spin_phase: float = pi / 2  # phi_b0 (rad), ball
 
 
 @dataclass(frozen=True)
@@ -80,11 +88,72 @@ class Case:
 
 
 CASES = {
-    "cwru-6205-outer": Case(9, 7.94e-3, 39.04e-3, 1797.0, 500.0, 0.0, Defect("outer", 0.5e-3, 0.1e-3, angle=-pi / 2)),
-    "paper-6307-ball": Case(
-        8, 13.494e-3, 57.5e-3, 3000.0, 2000.0, 3000.0, Defect("ball", 0.8e-3, 0.1e-3, ball=0, spin_phase=pi / 2)
-    ),
+    "cwru-6205-outer": Case(9, 7.94e-3, 39.04e-3, 1797.0, 500.0, 0.0, Defect("outer", 0.5e-3, 0.1e-3)),
+    "paper-6307-ball": Case(8, 13.494e-3, 57.5e-3, 3000.0, 2000.0, 3000.0, Defect("ball", 0.8e-3, 0.1e-3)),
 }
+# Every defect kind and profile on the cwru-6205-outer rig, w = 0.5 mm, H =
+# 0.1 mm, 0.2 s records: the set the engine's bench and reference-path test
+# run (outer at -pi/2, inner at 0, ball 0 at spin phase pi/2).
+for _kind in ("outer", "inner", "ball"):
+    for _profile in ("rectangular", "half_sine", "pivot"):
+        CASES[f"cwru-6205-{_kind}-{_profile}"] = replace(
+            CASES["cwru-6205-outer"],
+            defect=Defect(_kind, 0.5e-3, 0.1e-3, _profile, angle=0.0 if _kind == "inner" else -pi / 2),
+            record=0.2,
+        )
+
+
+def number(x):
+    """`x` for a TOML file, without the float's last-digit noise (7.94, not 7.9399999999999995)."""
+    return repr(float(f"{x:.12g}"))
+
+
+def case_toml(case: Case) -> str:
+    """The engine's case file for `case`, every MODEL.md parameter written out."""
+    d = case.defect
+    where = (
+        f"angle_deg = {number(d.angle * 180 / pi)}"
+        if d.kind != "ball"
+        else f"ball = {d.ball}\nspin_phase_deg = {number(d.spin_phase * 180 / pi)}"
+    )
+    (m_s, k_s, c_s), (m_p, k_p, c_p), (m_r, k_r, c_r) = case.shaft, case.pedestal, case.resonator
+    return f"""model = "rigid-ring-6dof"
+[bearing]
+ball_count = {case.ball_count}
+ball_diameter_mm = {number(case.ball_diameter * 1e3)}
+pitch_diameter_mm = {number(case.pitch_diameter * 1e3)}
+inner_groove_ratio = {number(case.groove_ratio)}
+outer_groove_ratio = {number(case.groove_ratio)}
+contact_angle_deg = 0.0
+clearance_um = {number(case.clearance * 1e6)}
+elastic_modulus_gpa = {number(case.elastic_modulus / 1e9)}
+poisson_ratio = {number(case.poisson_ratio)}
+[operating]
+speed_rpm = {number(case.speed_rpm)}
+radial_load_n = {number(case.radial_load)}
+axial_load_n = {number(case.axial_load)}
+[support]
+shaft_mass_kg = {number(m_s)}
+shaft_stiffness_n_per_m = {number(k_s)}
+shaft_damping_ns_per_m = {number(c_s)}
+pedestal_mass_kg = {number(m_p)}
+pedestal_stiffness_n_per_m = {number(k_p)}
+pedestal_damping_ns_per_m = {number(c_p)}
+resonator_mass_kg = {number(m_r)}
+resonator_stiffness_n_per_m = {number(k_r)}
+resonator_damping_ns_per_m = {number(c_r)}
+[[defects]]
+kind = "{d.kind}"
+width_mm = {number(d.width * 1e3)}
+depth_mm = {number(d.depth * 1e3)}
+profile = "{d.profile}"
+{where}
+[simulation]
+settle_s = {number(case.settle)}
+record_s = {number(case.record)}
+sample_rate_hz = {number(case.sample_rate)}
+cage_angle_deg = 0.0
+"""
 
 
 def wrap(angle):
@@ -110,6 +179,7 @@ class Model:
         # Section 4.
         self.rho_outer = 2 / d - 1 / self.outer_radius
         self.rho_inner = 2 / d + 1 / self.inner_radius
+        self.tracks = self.defect_tracks()
         self.equilibrium = self.static_equilibrium()
         self.sample_times = c.settle + np.arange(int(round(c.record * c.sample_rate))) / c.sample_rate
 
@@ -124,38 +194,89 @@ class Model:
         first_kind = pi / 2 + (pi / 2 - 1) * log(ratio)
         return pi * ratio ** (2 / pi) * e_prime * sqrt(r * second_kind / (4.5 * first_kind**3))
 
-    def pivot(self, xi, rho):
-        defect = self.defect
-        return min(defect.depth, (rho / 2) * ((defect.width / 2) * (1 - abs(xi))) ** 2) if abs(xi) <= 1 else 0.0
-
     @property
     def defect(self):
         return self.case.defect
 
-    def clearances(self, theta, t):
-        """lambda_j of every ball (section 4), pivot profile."""
-        defect, half = self.defect, self.defect.width / 2
+    def profile(self, xi, rho):
+        """lambda at `xi` of a pit known to hold the ball (section 4)."""
+        d = self.defect
+        xi = min(abs(xi), 1.0)
+        deepest = min(d.depth, (d.width**2 / 8) * rho)
+        if d.profile == "rectangular":
+            return deepest
+        if d.profile == "half_sine":
+            return deepest * np.cos(pi * xi / 2)
+        return min(d.depth, (rho / 2) * ((d.width / 2) * (1 - xi)) ** 2)
+
+    def defect_tracks(self):
+        """(ball, rate, phase, radius, rho_rel) of every ball and raceway the
+        defect can meet: the pit coordinate is `u = radius wrap(rate t +
+        phase)` (section 4)."""
+        d = self.defect
+        if d.kind == "outer":
+            return [(j, self.cage_speed, o - d.angle, self.outer_radius, self.rho_outer) for j, o in enumerate(self.offsets)]
+        if d.kind == "inner":
+            rate = self.cage_speed - self.shaft_speed
+            return [(j, rate, o - d.angle, self.inner_radius, self.rho_inner) for j, o in enumerate(self.offsets)]
+        rate, radius = 2 * pi * self.bsf, self.case.ball_diameter / 2
+        return [(d.ball, rate, d.spin_phase, radius, self.rho_outer), (d.ball, rate, d.spin_phase - pi, radius, self.rho_inner)]
+
+    def positions_in_pit(self, t):
+        """(ball, xi, rho_rel) of every track near the pit (|xi| <= 1.5)."""
+        half = self.defect.width / 2
+        found = []
+        for ball, rate, phase, radius, rho in self.tracks:
+            xi = radius * wrap(rate * t + phase) / half
+            if abs(xi) <= 1.5:
+                found.append((ball, xi, rho))
+        return found
+
+    def inside_between(self, start, end):
+        """Which (ball, rho_rel) tracks are inside the pit from `start` to
+        `end`, two events apart: looked up once, at the middle, so that a
+        rectangular pit's jump is never met by a stage on the wrong side."""
+        return {(j, rho) for j, xi, rho in self.positions_in_pit((start + end) / 2) if abs(xi) <= 1}
+
+    def clearances(self, t, inside):
+        """lambda_j of every ball (section 4); `inside` from `inside_between`."""
         clearance = np.zeros(self.case.ball_count)
-        if defect.kind == "outer":
-            for j, angle in enumerate(theta):
-                clearance[j] = self.pivot(self.outer_radius * wrap(angle - defect.angle) / half, self.rho_outer)
-        else:
-            spin_phase = defect.spin_phase + 2 * pi * self.bsf * t
-            radius = self.case.ball_diameter / 2
-            clearance[defect.ball] = self.pivot(radius * wrap(spin_phase) / half, self.rho_outer) + self.pivot(
-                radius * wrap(spin_phase - pi) / half, self.rho_inner
-            )
+        for j, xi, rho in self.positions_in_pit(t):
+            if (j, rho) in inside:
+                clearance[j] += self.profile(xi, rho)
         return clearance
 
-    def contact_forces(self, t, dx, dy, dz, with_defect=True):
-        """Section 3: (F_x, F_y, F_z) on the inner ring, and the ball loads."""
+    def events(self, t_end):
+        """Times in (0, t_end) where a ball meets a pit's edge, or a pivot
+        profile's centre or depth cap: where the force jumps or kinks."""
+        d, half = self.defect, self.defect.width / 2
+        times = []
+        for _, rate, phase, radius, rho in self.tracks:
+            xis = [-1.0, 1.0]
+            if d.profile == "pivot":
+                xis.append(0.0)
+                reach = sqrt(2 * d.depth / rho) / half  # (1 - |xi|) where the cap starts
+                if reach < 1:
+                    xis += [-(1 - reach), 1 - reach]
+            for xi in xis:
+                target = xi * half / radius
+                ends = [(rate * t + phase - target) / (2 * pi) for t in (0.0, t_end)]
+                for k in range(int(np.floor(min(ends))), int(np.ceil(max(ends))) + 1):
+                    t = (target - phase + 2 * pi * k) / rate
+                    if 0 < t < t_end:
+                        times.append(t)
+        return sorted(set(times))
+
+    def contact_forces(self, t, dx, dy, dz, inside=None):
+        """Section 3: (F_x, F_y, F_z) on the inner ring, and the ball loads;
+        healthy when `inside` is None."""
         theta = self.offsets + self.cage_speed * t
         cos_theta, sin_theta = np.cos(theta), np.sin(theta)
         radial = self.a0 - self.case.clearance / 2 + dx * cos_theta + dy * sin_theta
         distance = np.sqrt(radial * radial + dz * dz)
         deflection = distance - self.a0
-        if with_defect:
-            deflection = deflection - self.clearances(theta, t)
+        if inside is not None:
+            deflection = deflection - self.clearances(t, inside)
         deflection = np.maximum(deflection, 0.0)
         load = self.stiffness * deflection * np.sqrt(deflection)
         cos_alpha, sin_alpha = radial / distance, dz / distance
@@ -171,18 +292,18 @@ class Model:
         c = self.case
 
         def residual(relative):
-            (fx, fy, fz), _ = self.contact_forces(0.0, *relative, with_defect=False)
+            (fx, fy, fz), _ = self.contact_forces(0.0, *relative, inside=None)
             return [fx * 1e-3, (fy - c.radial_load) * 1e-3, (fz + c.axial_load) * 1e-3]
 
         relative = fsolve(residual, [0.0, -2e-5, 5e-5 if c.axial_load > 0 else 0.0], xtol=1e-12)
-        (fx, fy, _), _ = self.contact_forces(0.0, *relative, with_defect=False)
+        (fx, fy, _), _ = self.contact_forces(0.0, *relative, inside=None)
         x_p, y_p = -fx / c.pedestal[1], -fy / c.pedestal[1]
         return np.array([relative[0] + x_p, relative[1] + y_p, relative[2], x_p, y_p, y_p])
 
-    def accelerations(self, t, q, v):
+    def accelerations(self, t, q, v, inside):
         """Section 5, positions and velocities absolute."""
         c = self.case
-        (fx, fy, fz), _ = self.contact_forces(t, q[0] - q[3], q[1] - q[4], q[2])
+        (fx, fy, fz), _ = self.contact_forces(t, q[0] - q[3], q[1] - q[4], q[2], inside)
         (m_s, k_s, c_s), (m_p, k_p, c_p), (m_r, k_r, c_r) = c.shaft, c.pedestal, c.resonator
         resonator = c_r * (v[4] - v[5]) + k_r * (q[4] - q[5])
         return np.array(
@@ -196,28 +317,6 @@ class Model:
             ]
         )
 
-    def events(self, t_end):
-        """Times in (0, t_end) at which a ball meets a defect edge or centre."""
-        defect, times = self.defect, []
-        if defect.kind == "outer":
-            half_angle = defect.width / 2 / self.outer_radius
-            period = 2 * pi / self.cage_speed
-            for offset in self.offsets:
-                for edge in (-half_angle, 0.0, half_angle):
-                    first = ((defect.angle + edge - offset) % (2 * pi)) / self.cage_speed
-                    times.extend(np.arange(first, t_end, period))
-        else:
-            half_angle = defect.width / self.case.ball_diameter
-            rate = 2 * pi * self.bsf
-            k = int(np.floor((defect.spin_phase - half_angle) / pi)) - 1
-            while (k * pi - half_angle - defect.spin_phase) / rate <= t_end:
-                for edge in (-half_angle, 0.0, half_angle):
-                    t = (k * pi + edge - defect.spin_phase) / rate
-                    if 0 < t < t_end:
-                        times.append(t)
-                k += 1
-        return sorted(t for t in times if 0 < t < t_end)
-
 
 class Deviation:
     """y' = f(t, y), y = (positions - equilibrium, velocities); counts its calls."""
@@ -225,11 +324,12 @@ class Deviation:
     def __init__(self, model):
         self.model = model
         self.evaluations = 0
+        self.inside = set()  # of the stretch being integrated
 
     def __call__(self, t, y):
         self.evaluations += 1
         m = self.model
-        return np.concatenate([y[6:], m.accelerations(t, m.equilibrium + y[:6], y[6:])])
+        return np.concatenate([y[6:], m.accelerations(t, m.equilibrium + y[:6], y[6:], self.inside)])
 
 
 PEDESTAL = (("pedestal_x", 3), ("pedestal_y", 4))
@@ -245,25 +345,29 @@ def integrate(name, method, factor):
     bounds = [0.0] + model.events(t_end) + [t_end]
     system = Deviation(model)
     y = np.zeros(12)
-    columns = []
+    columns, insides = [], []
     for start, end in zip(bounds[:-1], bounds[1:]):
-        if end <= start:
-            continue
-        inside = times[(times > start) & (times < end)]
+        system.inside = model.inside_between(start, end)
+        within = times[(times > start) & (times < end)]
         solution = solve_ivp(
-            system, (start, end), y, method=method, rtol=rtol, atol=atol, t_eval=np.append(inside, end), max_step=1e-3
+            system, (start, end), y, method=method, rtol=rtol, atol=atol, t_eval=np.append(within, end), max_step=1e-3
         )
         if not solution.success:
             raise RuntimeError(f"{name}, {method} x{factor}: {solution.message}")
         columns.append(solution.y[:, :-1])
+        insides += [system.inside] * len(within)
         y = solution.y[:, -1]
     columns.append(y[:, None])
+    insides.append(system.inside)
     states = np.hstack(columns)
     assert states.shape[1] == len(times), states.shape
     statistics = {}
     for channel, index in PEDESTAL:
         acceleration = np.array(
-            [model.accelerations(t, model.equilibrium + s[:6], s[6:])[index] for t, s in zip(times, states.T)]
+            [
+                model.accelerations(t, model.equilibrium + s[:6], s[6:], inside)[index]
+                for t, s, inside in zip(times, states.T, insides)
+            ]
         )
         for quantity, series in (
             ("displacement", states[index]),
@@ -298,7 +402,7 @@ def check(args):
     for axis, here, there in zip("xyz", relative, engine["static"]["shaft_displacement_m"]):
         compare(f"d{axis} (m)", here, there, (1e-6, 1e-9))
     compare("y_p (m)", model.equilibrium[4], engine["static"]["pedestal_position_m"][1], (1e-6, 1e-9))
-    _, loads = model.contact_forces(0.0, *relative, with_defect=False)
+    _, loads = model.contact_forces(0.0, *relative, inside=None)
     compare("max ball load (N)", float(np.max(loads)), engine["static"]["max_ball_load_n"], (1e-6, 1.0))
 
     reference = integrate(args.case, "DOP853", args.factor)
@@ -351,10 +455,15 @@ def main():
     check_parser.add_argument("engine_json")
     check_parser.add_argument("--factor", type=float, default=1.0, help="DOP853's tolerance factor (default 1)")
     check_parser.add_argument("--bound", type=float, default=0.002, help="relative bound (default 0.002)")
+    toml_parser = commands.add_parser("toml", help="the engine's case file for a case")
+    toml_parser.add_argument("case", choices=sorted(CASES))
     methods_parser = commands.add_parser("methods", help="evaluations against accuracy, per method")
     methods_parser.add_argument("case", choices=sorted(CASES))
     methods_parser.add_argument("--processes", type=int, default=2)
     args = parser.parse_args()
+    if args.command == "toml":
+        print(case_toml(CASES[args.case]), end="")
+        return 0
     return check(args) if args.command == "check" else methods(args)
 
 
