@@ -247,3 +247,25 @@ fn bad_case_files_are_rejected_naming_the_field() {
         );
     }
 }
+
+/// A pure axial load leaves the pedestal where it was: the summary says `0`,
+/// not the `-0` that `-F_y / k_p` gives.
+#[test]
+fn summary_of_a_pure_axial_load_prints_no_negative_zero() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("axial.toml");
+    std::fs::write(
+        &path,
+        "[bearing]\nname = \"6205\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = 0\naxial_load_n = 500\n[simulation]\nsettle_s = 0.01\nrecord_s = 0.02\n",
+    )
+    .unwrap();
+    let output = bearing().arg("simulate").arg(&path).output().unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success(), "{stdout}");
+    let statics = stdout
+        .lines()
+        .find(|line| line.starts_with("static"))
+        .expect("a static line");
+    assert!(statics.contains("pedestal y_p 0.0000e0 m"), "{statics}");
+    assert!(!statics.contains("-0.0000e0"), "{statics}");
+}

@@ -144,6 +144,12 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
     })
 }
 
+/// `x`, with a negative zero (a pure axial load's `-F_y / k_p`) printed as
+/// `0` rather than `-0`.
+fn positive_zero(x: f64) -> f64 {
+    x + 0.0
+}
+
 fn print_summary(args: &Args, report: &SimulationReport, wall_s: f64) {
     let f = &report.frequencies;
     let k = &report.stiffness;
@@ -160,7 +166,11 @@ fn print_summary(args: &Args, report: &SimulationReport, wall_s: f64) {
     );
     println!(
         "static      max ball load {:.3} N; inner ring vs outer (dx, dy, dz) = ({:.4e}, {:.4e}, {:.4e}) m; pedestal y_p {:.4e} m",
-        s.max_ball_load, s.relative[0], s.relative[1], s.relative[2], s.positions[4]
+        s.max_ball_load,
+        positive_zero(s.relative[0]),
+        positive_zero(s.relative[1]),
+        positive_zero(s.relative[2]),
+        positive_zero(s.positions[4])
     );
     println!(
         "\n{:<12} {:<13} {:>12} {:>12} {:>12} {:>7} {:>8}",
