@@ -335,12 +335,15 @@ class Deviation:
 PEDESTAL = (("pedestal_x", 3), ("pedestal_y", 4))
 
 
-def integrate(name, method, factor):
-    """Every pedestal channel's peak and rms for one method and tolerance factor."""
+def integrate(name, method, factor, free_components=()):
+    """Every pedestal channel's peak and rms for one method and tolerance
+    factor; `free_components` (state indices) are left out of the error norm
+    (absolute tolerances 1e6 times looser)."""
     model = Model(CASES[name])
     times = model.sample_times
     rtol = 1e-5 * factor
     atol = np.array([1e-12 * factor] * 6 + [1e-9 * factor] * 6)
+    atol[list(free_components)] *= 1e6
     t_end = times[-1]
     bounds = [0.0] + model.events(t_end) + [t_end]
     system = Deviation(model)
@@ -432,11 +435,11 @@ def _integrate(task):
 
 
 def methods(args):
-    scan = (
-        [(args.case, "RK45", f) for f in (10, 25, 50, 100, 200, 400)]
-        + [(args.case, "DOP853", f) for f in (10, 50, 100, 300, 1000, 3000)]
-        + [(args.case, "RK23", f) for f in (1, 3, 10)]
-    )
+    factors = {"RK45": (10, 25, 50, 100, 200, 400), "DOP853": (10, 50, 100, 300, 1000, 3000), "RK23": (1, 3, 10)}
+    free = tuple(int(i) for i in args.free_components.split(",")) if args.free_components else ()
+    scan = [(args.case, method, f, free) for method in args.methods.split(",") for f in factors[method]]
+    if free:
+        print(f"state components {list(free)} left out of the scanned runs' error norm")
     with multiprocessing.Pool(args.processes) as pool:
         reference, *results = pool.map(_integrate, [(args.case, "DOP853", 0.001)] + scan)
     print(f"{args.case}: reference DOP853 x0.001, {reference['evaluations']} evaluations")
@@ -460,6 +463,11 @@ def main():
     methods_parser = commands.add_parser("methods", help="evaluations against accuracy, per method")
     methods_parser.add_argument("case", choices=sorted(CASES))
     methods_parser.add_argument("--processes", type=int, default=2)
+    methods_parser.add_argument("--methods", default="RK45,DOP853,RK23", help="of RK45, DOP853, RK23")
+    methods_parser.add_argument(
+        "--free-components",
+        help="state indices left out of the error norm, e.g. 5,11 (the resonator; positions 0-5, velocities 6-11)",
+    )
     args = parser.parse_args()
     if args.command == "toml":
         print(case_toml(CASES[args.case]), end="")
