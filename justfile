@@ -30,7 +30,7 @@ sweep NAME:
 simulate CASE:
     cargo run --release --locked -p bearing-cli -- simulate {{CASE}}
 
-# The MODEL.md cases and every defect kind and profile held to
+# The MODEL.md cases, every defect kind and profile, and a few more held to
 # scripts/model_md.py, a second transcription of MODEL.md in NumPy and SciPy
 # (as CI does), then its method comparison for paper-6307-ball (DOPRI5,
 # DOP853, Bogacki-Shampine 3(2); about 2 minutes).
@@ -40,12 +40,12 @@ crosscheck:
     test -x target/methods-venv/bin/python || python3 -m venv target/methods-venv
     target/methods-venv/bin/pip install --quiet --disable-pip-version-check numpy scipy
     cargo build --release --locked -p bearing-cli
+    rm -rf target/model-md
     mkdir -p target/model-md
     cp sweeps/cases/cwru-6205-outer.toml sweeps/cases/paper-6307-ball.toml target/model-md/
-    for kind in outer inner ball; do
-        for profile in rectangular half_sine pivot; do
-            target/methods-venv/bin/python scripts/model_md.py toml "cwru-6205-$kind-$profile" > "target/model-md/cwru-6205-$kind-$profile.toml"
-        done
+    names=$(target/methods-venv/bin/python scripts/model_md.py names)
+    for case in $names; do
+        target/methods-venv/bin/python scripts/model_md.py toml "$case" > "target/model-md/$case.toml"
     done
     for file in target/model-md/*.toml; do
         case=$(basename "$file" .toml)

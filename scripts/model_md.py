@@ -31,7 +31,9 @@ engine does. Cases: `cwru-6205-outer` and `paper-6307-ball` (MODEL.md section
 7), and `cwru-6205-KIND-PROFILE` (the engine's
 `Case::cwru_6205_every_kind_and_profile`: KIND outer, inner or ball, PROFILE
 rectangular, half_sine or pivot, w = 0.5 mm, H = 0.1 mm, 0.2 s records),
-whose engine case files `toml` writes.
+`paper-6307-KIND-r0.6` (the seed paper's largest outer and ball pits) and
+two pits shallower than the ball's sag (`...-shallow`); `names` lists the
+cases besides the two MODEL.md ones, `toml` writes their engine case files.
 
     python3 -m venv target/methods-venv
     target/methods-venv/bin/pip install numpy scipy
@@ -101,6 +103,19 @@ for _kind in ("outer", "inner", "ball"):
             defect=Defect(_kind, 0.5e-3, 0.1e-3, _profile, angle=0.0 if _kind == "inner" else -pi / 2),
             record=0.2,
         )
+# The seed paper's largest pits (radius 0.6 mm) on the 6307 under its axial
+# load, and pits shallower than the ball's sag, where the depth H bounds the
+# clearance (the pivot profile's depth cap, a rectangular pit's lambda = H).
+for _kind in ("outer", "ball"):
+    CASES[f"paper-6307-{_kind}-r0.6"] = replace(
+        CASES["paper-6307-ball"], defect=Defect(_kind, 1.2e-3, 0.1e-3), record=0.2
+    )
+for _kind, _profile in (("outer", "pivot"), ("inner", "rectangular")):
+    CASES[f"cwru-6205-{_kind}-{_profile}-shallow"] = replace(
+        CASES[f"cwru-6205-{_kind}-{_profile}"],
+        defect=replace(CASES[f"cwru-6205-{_kind}-{_profile}"].defect, depth=2e-6),
+    )
+SHIPPED = ("cwru-6205-outer", "paper-6307-ball")  # as sweeps/cases/NAME.toml
 
 
 def number(x):
@@ -460,6 +475,7 @@ def main():
     check_parser.add_argument("--bound", type=float, default=0.002, help="relative bound (default 0.002)")
     toml_parser = commands.add_parser("toml", help="the engine's case file for a case")
     toml_parser.add_argument("case", choices=sorted(CASES))
+    commands.add_parser("names", help="the cases not shipped in sweeps/cases/, one a line")
     methods_parser = commands.add_parser("methods", help="evaluations against accuracy, per method")
     methods_parser.add_argument("case", choices=sorted(CASES))
     methods_parser.add_argument("--processes", type=int, default=2)
@@ -469,6 +485,9 @@ def main():
         help="state indices left out of the error norm, e.g. 5,11 (the resonator; positions 0-5, velocities 6-11)",
     )
     args = parser.parse_args()
+    if args.command == "names":
+        print("\n".join(name for name in CASES if name not in SHIPPED))
+        return 0
     if args.command == "toml":
         print(case_toml(CASES[args.case]), end="")
         return 0
