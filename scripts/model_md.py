@@ -1,15 +1,15 @@
 #!/usr/bin/env python3
 """MODEL.md sections 1-6 transcribed again, in Python with SciPy, for the two
-benchmark cases of section 7 and every defect kind and profile on the
-cwru-6205-outer rig: a check of the engine's dynamics from outside it, and a
-bench for integration methods.
+benchmark cases of section 7 and variants of them (every defect kind and
+profile among them): a check of the engine's dynamics from outside it, and
+a bench for integration methods.
 
 Why: MODEL.md section 8 lists static and closed-form values only; the
 dynamic statistics are "deliberately not listed", since they are checked
 against independent implementations. This file is one, written from
 MODEL.md and not from the Rust code: plain NumPy, SciPy's integrators
 (Hairer's DOP853 for the reference), nothing shared with the engine but the
-text of the model. Two uses:
+text of the model. Two uses (`toml` and `names` serve the first):
 
     check    holds `bearing simulate CASE.toml --json` to this
              transcription: the static solution, and every pedestal
