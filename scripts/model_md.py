@@ -12,10 +12,10 @@ MODEL.md and not from the Rust code: plain NumPy, SciPy's integrators
 text of the model. Two uses (`toml` and `names` serve the first):
 
     check    holds `bearing simulate CASE.toml --json` to this
-             transcription: the static solution, and every pedestal
-             channel's peak and rms (the quantities MODEL.md's convergence
-             rule looks at), against DOP853 at tight tolerances. Run by
-             .ci/run.
+             transcription: the static solution, and every channel's peak
+             and rms against DOP853 at tight tolerances, the pedestal's
+             (what MODEL.md's convergence rule looks at) to 0.2 %, the
+             shaft's and resonator's to 0.5 %. Run by .ci/run.
     methods  how many right-hand-side evaluations Dormand-Prince 5(4)
              (SciPy's RK45), DOP853 (8th order, 5th and 3rd order
              estimates, 7th order dense output) and Bogacki-Shampine 3(2)
@@ -347,12 +347,17 @@ class Deviation:
         return np.concatenate([y[6:], m.accelerations(t, m.equilibrium + y[:6], y[6:], self.inside)])
 
 
-PEDESTAL = (("pedestal_x", 3), ("pedestal_y", 4))
+CHANNELS = (
+    ("shaft_x", 0), ("shaft_y", 1), ("shaft_z", 2), ("pedestal_x", 3), ("pedestal_y", 4), ("resonator_y", 5),
+)  # fmt: skip
+PEDESTAL = CHANNELS[3:5]
+# Section 6: a value under its floor counts as zero.
+FLOORS = {"displacement": 1e-12, "velocity": 1e-9, "acceleration": 1e-6}
 
 
-def integrate(name, method, factor, free_components=()):
-    """Every pedestal channel's peak and rms for one method and tolerance
-    factor; `free_components` (state indices) are left out of the error norm
+def integrate(name, method, factor, free_components=(), channels=PEDESTAL):
+    """Peak and rms of `channels` for one method and tolerance factor;
+    `free_components` (state indices) are left out of the error norm
     (absolute tolerances 1e6 times looser)."""
     model = Model(CASES[name])
     times = model.sample_times
@@ -379,18 +384,18 @@ def integrate(name, method, factor, free_components=()):
     insides.append(system.inside)
     states = np.hstack(columns)
     assert states.shape[1] == len(times), states.shape
+    accelerations = np.array(
+        [
+            model.accelerations(t, model.equilibrium + s[:6], s[6:], inside)
+            for t, s, inside in zip(times, states.T, insides)
+        ]
+    ).T
     statistics = {}
-    for channel, index in PEDESTAL:
-        acceleration = np.array(
-            [
-                model.accelerations(t, model.equilibrium + s[:6], s[6:], inside)[index]
-                for t, s, inside in zip(times, states.T, insides)
-            ]
-        )
+    for channel, index in channels:
         for quantity, series in (
             ("displacement", states[index]),
             ("velocity", states[6 + index]),
-            ("acceleration", acceleration),
+            ("acceleration", accelerations[index]),
         ):
             statistics[(channel, quantity, "peak")] = float(np.max(np.abs(series)))
             statistics[(channel, quantity, "rms")] = float(np.sqrt(np.mean(series * series)))
@@ -423,22 +428,30 @@ def check(args):
     _, loads = model.contact_forces(0.0, *relative, inside=None)
     compare("max ball load (N)", float(np.max(loads)), engine["static"]["max_ball_load_n"], (1e-6, 1.0))
 
-    reference = integrate(args.case, "DOP853", args.factor)
+    reference = integrate(args.case, "DOP853", args.factor, channels=CHANNELS)
     print(
-        f"{args.case}: pedestal peak and rms, engine against DOP853 x{args.factor:g} here "
-        f"({reference['evaluations']} evaluations), bound {100 * args.bound:g} %"
+        f"{args.case}: peak and rms of every channel, engine against DOP853 x{args.factor:g} here "
+        f"({reference['evaluations']} evaluations), bound {100 * args.bound:g} % for the pedestal, "
+        f"{100 * args.bound_other:g} % for the rest (values under MODEL.md's floors as zero)"
     )
-    worst = 0.0
+    worst = {"pedestal": 0.0, "every": 0.0}
     for (channel, quantity, statistic), here in reference["statistics"].items():
         there = engine["channels"][channel][quantity][statistic]
-        off = abs(there / here - 1)
-        worst = max(worst, off)
-        mark = "ok" if off <= args.bound else "FAILED"
+        floor = FLOORS[quantity]
+        off = 0.0 if max(abs(here), abs(there)) < floor else abs(there - here) / max(abs(here), floor)
+        worst["every"] = max(worst["every"], off)
+        if channel.startswith("pedestal"):
+            worst["pedestal"] = max(worst["pedestal"], off)
+        bound = args.bound if channel.startswith("pedestal") else args.bound_other
+        mark = "ok" if off <= bound else "FAILED"
         what = f"{channel}.{quantity}.{statistic}"
         print(f"  {what:38s} here {here: .6e}  engine {there: .6e}  {100 * off:.4f} %  {mark}")
-        if off > args.bound:
+        if off > bound:
             failures.append(what)
-    print(f"{args.case}: worst pedestal statistic {100 * worst:.4f} %")
+    print(
+        f"{args.case}: worst pedestal statistic {100 * worst['pedestal']:.4f} %, "
+        f"worst of every channel {100 * worst['every']:.4f} %"
+    )
     if failures:
         print(f"{args.case}: FAILED: {', '.join(failures)}", file=sys.stderr)
         return 1
@@ -472,7 +485,15 @@ def main():
     check_parser.add_argument("case", choices=sorted(CASES))
     check_parser.add_argument("engine_json")
     check_parser.add_argument("--factor", type=float, default=1.0, help="DOP853's tolerance factor (default 1)")
-    check_parser.add_argument("--bound", type=float, default=0.002, help="relative bound (default 0.002)")
+    check_parser.add_argument("--bound", type=float, default=0.002, help="relative bound, pedestal (default 0.002)")
+    check_parser.add_argument(
+        "--bound-other",
+        type=float,
+        default=0.005,
+        help="relative bound, shaft and resonator (default 0.005: MODEL.md's convergence rule covers the pedestal only,"
+        " and at the engine's default tolerances the resonator's acceleration peak moves by up to 0.33 %% at"
+        " tolerance / 10)",
+    )
     toml_parser = commands.add_parser("toml", help="the engine's case file for a case")
     toml_parser.add_argument("case", choices=sorted(CASES))
     commands.add_parser("names", help="the cases not shipped in sweeps/cases/, one a line")
