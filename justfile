@@ -40,18 +40,7 @@ crosscheck:
     test -x target/methods-venv/bin/python || python3 -m venv target/methods-venv
     target/methods-venv/bin/pip install --quiet --disable-pip-version-check numpy scipy
     cargo build --release --locked -p bearing-cli
-    rm -rf target/model-md
-    mkdir -p target/model-md
-    cp sweeps/cases/cwru-6205-outer.toml sweeps/cases/paper-6307-ball.toml target/model-md/
-    names=$(target/methods-venv/bin/python scripts/model_md.py names)
-    for case in $names; do
-        target/methods-venv/bin/python scripts/model_md.py toml "$case" > "target/model-md/$case.toml"
-    done
-    for file in target/model-md/*.toml; do
-        case=$(basename "$file" .toml)
-        target/release/bearing simulate "$file" --json > "target/model-md/$case.json"
-        target/methods-venv/bin/python scripts/model_md.py check "$case" "target/model-md/$case.json"
-    done
+    target/methods-venv/bin/python scripts/model_md.py suite target/release/bearing --out target/model-md
     target/methods-venv/bin/python scripts/model_md.py methods paper-6307-ball
 
 # Everything CI checks.

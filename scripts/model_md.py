@@ -9,13 +9,15 @@ dynamic statistics are "deliberately not listed", since they are checked
 against independent implementations. This file is one, written from
 MODEL.md and not from the Rust code: plain NumPy, SciPy's integrators
 (Hairer's DOP853 for the reference), nothing shared with the engine but the
-text of the model. Two uses (`toml` and `names` serve the first):
+text of the model. Two uses:
 
     check    holds `bearing simulate CASE.toml --json` to this
              transcription: the static solution, and every channel's peak
              and rms against DOP853 at tight tolerances, the pedestal's
              (what MODEL.md's convergence rule looks at) to 0.2 %, the
-             shaft's and resonator's to 0.5 %. Run by .ci/run.
+             shaft's and resonator's to 0.5 %. `suite BEARING` runs the
+             engine on every case below and checks each (.ci/run, `just
+             crosscheck`); `toml` writes a case's engine case file.
     methods  how many right-hand-side evaluations Dormand-Prince 5(4)
              (SciPy's RK45), DOP853 (8th order, 5th and 3rd order
              estimates, 7th order dense output) and Bogacki-Shampine 3(2)
@@ -32,23 +34,28 @@ engine does. Cases: `cwru-6205-outer` and `paper-6307-ball` (MODEL.md section
 `Case::cwru_6205_every_kind_and_profile`: KIND outer, inner or ball, PROFILE
 rectangular, half_sine or pivot, w = 0.5 mm, H = 0.1 mm, 0.2 s records),
 `paper-6307-KIND-r0.6` (the seed paper's largest outer and ball pits) and
-two pits shallower than the ball's sag (`...-shallow`); `names` lists the
-cases besides the two MODEL.md ones, `toml` writes their engine case files.
+two pits shallower than the ball's sag (`...-shallow`).
 
     python3 -m venv target/methods-venv
     target/methods-venv/bin/pip install numpy scipy
     bearing simulate sweeps/cases/paper-6307-ball.toml --json > target/paper.json
     target/methods-venv/bin/python scripts/model_md.py check paper-6307-ball target/paper.json
+    target/methods-venv/bin/python scripts/model_md.py suite target/release/bearing
     target/methods-venv/bin/python scripts/model_md.py toml cwru-6205-inner-rectangular > target/inner.toml
     target/methods-venv/bin/python scripts/model_md.py methods paper-6307-ball
 """
 
 import argparse
+import contextlib
+import io
 import json
 import multiprocessing
+import shutil
+import subprocess
 import sys
 from dataclasses import dataclass, replace
 from math import log, pi, sqrt
+from pathlib import Path
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -458,6 +465,41 @@ def check(args):
     return 0
 
 
+def suite(args):
+    """`check` for every case, the engine run on each: the shipped MODEL.md
+    cases as they stand in sweeps/cases/, the others from `case_toml`. One
+    line a case; a failing case's whole comparison."""
+    out = Path(args.out)
+    shutil.rmtree(out, ignore_errors=True)  # no stale case from an older run
+    out.mkdir(parents=True)
+    failed = []
+    for name, case in CASES.items():
+        case_file = out / f"{name}.toml"
+        if name in SHIPPED:
+            shutil.copy(Path(args.cases) / f"{name}.toml", case_file)
+        else:
+            case_file.write_text(case_toml(case))
+        engine = subprocess.run([args.bearing, "simulate", str(case_file), "--json"], capture_output=True, text=True)
+        if engine.returncode != 0:
+            print(f"{name}: bearing simulate failed: {engine.stderr.strip()}", file=sys.stderr)
+            failed.append(name)
+            continue
+        engine_json = out / f"{name}.json"
+        engine_json.write_text(engine.stdout)
+        report = io.StringIO()
+        with contextlib.redirect_stdout(report), contextlib.redirect_stderr(report):
+            status = check(argparse.Namespace(**{**vars(args), "case": name, "engine_json": engine_json}))
+        if status == 0:
+            print(report.getvalue().splitlines()[-1])
+        else:
+            print(report.getvalue(), end="", file=sys.stderr)
+            failed.append(name)
+    if failed:
+        print(f"FAILED: {', '.join(failed)}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def _integrate(task):
     return integrate(*task)
 
@@ -481,12 +523,10 @@ def methods(args):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     commands = parser.add_subparsers(dest="command", required=True)
-    check_parser = commands.add_parser("check", help="hold `bearing simulate --json` to this transcription")
-    check_parser.add_argument("case", choices=sorted(CASES))
-    check_parser.add_argument("engine_json")
-    check_parser.add_argument("--factor", type=float, default=1.0, help="DOP853's tolerance factor (default 1)")
-    check_parser.add_argument("--bound", type=float, default=0.002, help="relative bound, pedestal (default 0.002)")
-    check_parser.add_argument(
+    bounds = argparse.ArgumentParser(add_help=False)
+    bounds.add_argument("--factor", type=float, default=1.0, help="DOP853's tolerance factor (default 1)")
+    bounds.add_argument("--bound", type=float, default=0.002, help="relative bound, pedestal (default 0.002)")
+    bounds.add_argument(
         "--bound-other",
         type=float,
         default=0.005,
@@ -494,9 +534,19 @@ def main():
         " and at the engine's default tolerances the resonator's acceleration peak moves by up to 0.33 %% at"
         " tolerance / 10)",
     )
+    check_parser = commands.add_parser(
+        "check", parents=[bounds], help="hold `bearing simulate --json` to this transcription"
+    )
+    check_parser.add_argument("case", choices=sorted(CASES))
+    check_parser.add_argument("engine_json")
+    suite_parser = commands.add_parser(
+        "suite", parents=[bounds], help="run BEARING on every case into --out and `check` each"
+    )
+    suite_parser.add_argument("bearing", help="the `bearing` binary")
+    suite_parser.add_argument("--out", default="target/model-md", help="emptied, then case files and JSON reports")
+    suite_parser.add_argument("--cases", default="sweeps/cases", help="where the shipped MODEL.md case files are")
     toml_parser = commands.add_parser("toml", help="the engine's case file for a case")
     toml_parser.add_argument("case", choices=sorted(CASES))
-    commands.add_parser("names", help="the cases not shipped in sweeps/cases/, one a line")
     methods_parser = commands.add_parser("methods", help="evaluations against accuracy, per method")
     methods_parser.add_argument("case", choices=sorted(CASES))
     methods_parser.add_argument("--processes", type=int, default=2)
@@ -506,13 +556,10 @@ def main():
         help="state indices left out of the error norm, e.g. 5,11 (the resonator; positions 0-5, velocities 6-11)",
     )
     args = parser.parse_args()
-    if args.command == "names":
-        print("\n".join(name for name in CASES if name not in SHIPPED))
-        return 0
     if args.command == "toml":
         print(case_toml(CASES[args.case]), end="")
         return 0
-    return check(args) if args.command == "check" else methods(args)
+    return {"check": check, "suite": suite, "methods": methods}[args.command](args)
 
 
 if __name__ == "__main__":
