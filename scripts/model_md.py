@@ -54,6 +54,7 @@ import shutil
 import subprocess
 import sys
 from dataclasses import dataclass, replace
+from itertools import pairwise
 from math import log, pi, sqrt
 from pathlib import Path
 
@@ -203,7 +204,7 @@ class Model:
         self.rho_inner = 2 / d + 1 / self.inner_radius
         self.tracks = self.defect_tracks()
         self.equilibrium = self.static_equilibrium()
-        self.sample_times = c.settle + np.arange(int(round(c.record * c.sample_rate))) / c.sample_rate
+        self.sample_times = c.settle + np.arange(round(c.record * c.sample_rate)) / c.sample_rate
 
     def raceway_stiffness(self, inner):
         c, d = self.case, self.case.ball_diameter
@@ -376,7 +377,7 @@ def integrate(name, method, factor, free_components=(), channels=PEDESTAL):
     system = Deviation(model)
     y = np.zeros(12)
     columns, insides = [], []
-    for start, end in zip(bounds[:-1], bounds[1:]):
+    for start, end in pairwise(bounds):
         system.inside = model.inside_between(start, end)
         within = times[(times > start) & (times < end)]
         solution = solve_ivp(
@@ -417,7 +418,8 @@ def worst_deviation(statistics, reference):
 def check(args):
     """Exit 1 unless the engine's report agrees with this transcription."""
     model = Model(CASES[args.case])
-    engine = json.load(open(args.engine_json))
+    with open(args.engine_json) as engine_file:
+        engine = json.load(engine_file)
     failures = []
 
     def compare(what, here, there, bound):
@@ -479,7 +481,9 @@ def suite(args):
             shutil.copy(Path(args.cases) / f"{name}.toml", case_file)
         else:
             case_file.write_text(case_toml(case))
-        engine = subprocess.run([args.bearing, "simulate", str(case_file), "--json"], capture_output=True, text=True)
+        engine = subprocess.run(
+            [args.bearing, "simulate", str(case_file), "--json"], capture_output=True, text=True, check=False
+        )
         if engine.returncode != 0:
             print(f"{name}: bearing simulate failed: {engine.stderr.strip()}", file=sys.stderr)
             failed.append(name)
