@@ -31,9 +31,10 @@ simulate CASE:
     cargo run --release --locked -p bearing-cli -- simulate {{CASE}}
 
 # The MODEL.md cases, every defect kind and profile, and a few more held to
-# scripts/model_md.py, a second transcription of MODEL.md in NumPy and SciPy
-# (as CI does), then its method comparison for paper-6307-ball (DOPRI5,
-# DOP853, Bogacki-Shampine 3(2); about 2 minutes).
+# scripts/model_md.py, a second transcription of MODEL.md in NumPy and SciPy,
+# and five of them under the ball-resolved model to scripts/ball_resolved.py
+# (both as CI does), then the method comparison for paper-6307-ball (DOPRI5,
+# DOP853, Bogacki-Shampine 3(2); about 6 minutes in all).
 crosscheck:
     #!/usr/bin/env bash
     set -euo pipefail
@@ -41,6 +42,7 @@ crosscheck:
     target/methods-venv/bin/pip install --quiet --disable-pip-version-check numpy scipy
     cargo build --release --locked -p bearing-cli
     target/methods-venv/bin/python scripts/model_md.py suite target/release/bearing --out target/model-md
+    target/methods-venv/bin/python scripts/ball_resolved.py suite target/release/bearing --out target/ball-resolved-md
     target/methods-venv/bin/python scripts/model_md.py methods paper-6307-ball
 
 # Everything CI checks.

@@ -129,9 +129,10 @@ pub(super) struct BallEval {
     /// The restraint's pull on `M` (spring plus dashpot), `(rho, z)` (N):
     /// the ball gets minus this, each ring half of it.
     pub restraint_force: [f64; 2],
-    /// The ball centre's radial distance from the outer ring's centre,
-    /// `d_m/2 + u - (x_p cos theta + y_p sin theta)` (m): the radius of its
-    /// orbit, since the cage turns about the outer ring.
+    /// The ball centre's distance from the orbit centre `O`, `d_m/2 + u`
+    /// (m): the radius of its orbit, the cage turning about `O`. The orbit's
+    /// kinetic energy `1/2 m (d_m/2 + u)^2 omega_c^2` makes the centrifugal
+    /// force `m omega_c^2` times this (docs/ball-resolved-model.md section 4).
     pub orbit_radius: f64,
 }
 
@@ -413,7 +414,7 @@ impl BallResolvedModel {
                     restraint_offset: offset,
                     velocity: [du, dz],
                     restraint_force,
-                    orbit_radius: self.pitch_radius + u - proj_p,
+                    orbit_radius: self.pitch_radius + u,
                 },
             );
         }
