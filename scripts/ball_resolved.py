@@ -56,18 +56,15 @@ rig `cwru-6205-inner-pivot`, `cwru-6205-ball-pivot` and
 
 import argparse
 import io
-import itertools
 import json
 import multiprocessing
 import shutil
-import subprocess
 import sys
 from dataclasses import replace
 from math import pi
 from pathlib import Path
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import model_md  # MODEL.md sections 1-6, beside this file
@@ -386,43 +383,19 @@ def integrate(case, factor=1.0):
     rtol 1e-5 factor, atol 1e-12 factor m and 1e-9 factor m/s, steps ending
     on every defect edge and kink; balls start on their steady path, w' = 0."""
     model = BallResolved(case)
-    rigid = model.rigid
-    times = model.sample_times
     system = Deviation(model)
     n = system.size
     atol = np.array([1e-12 * factor] * n + [1e-9 * factor] * n)
-    t_end = times[-1]
-    bounds = [0.0, *rigid.events(t_end), t_end]
-    y = np.zeros(2 * n)
-    columns, insides = [], []
-    for start, end in itertools.pairwise(bounds):
-        system.inside = rigid.inside_between(start, end)
-        within = times[(times > start) & (times < end)]
-        solution = solve_ivp(
-            system, (start, end), y, method="DOP853", rtol=1e-5 * factor, atol=atol,
-            t_eval=np.append(within, end), max_step=1e-3,
-        )  # fmt: skip
-        if not solution.success:
-            raise RuntimeError(f"DOP853 x{factor}: {solution.message}")
-        columns.append(solution.y[:, :-1])
-        insides += [system.inside] * len(within)
-        y = solution.y[:, -1]
-    columns.append(y[:, None])
-    insides.append(system.inside)
-    states = np.hstack(columns)
-    assert states.shape[1] == len(times), states.shape
+    states, insides = model_md.integrate_between_events(
+        model.rigid, system, np.zeros(2 * n), "DOP853", 1e-5 * factor, atol, f"DOP853 x{factor}"
+    )
     accelerations = np.array(
-        [system.accelerations(t, s, inside)[0] for t, s, inside in zip(times, states.T, insides, strict=True)]
+        [
+            system.accelerations(t, s, inside)[0]
+            for t, s, inside in zip(model.sample_times, states.T, insides, strict=True)
+        ]
     ).T
-    statistics = {}
-    for channel, index in model_md.CHANNELS:
-        for quantity, series in (
-            ("displacement", states[index]),
-            ("velocity", states[n + index]),
-            ("acceleration", accelerations[index]),
-        ):
-            statistics[(channel, quantity, "peak")] = float(np.max(np.abs(series)))
-            statistics[(channel, quantity, "rms")] = float(np.sqrt(np.mean(series * series)))
+    statistics = model_md.peak_and_rms(states, accelerations, n, model_md.CHANNELS)
     return {"evaluations": system.evaluations, "statistics": statistics, "model": model}
 
 
@@ -517,13 +490,11 @@ def _run_case(task):
     out = Path(args.out)
     case_file = out / f"{name}.toml"
     case_file.write_text(case_toml(CASES[name]))
-    engine = subprocess.run(
-        [args.bearing, "simulate", str(case_file), "--json"], capture_output=True, text=True, check=False
-    )
-    if engine.returncode != 0:
-        return name, 1, f"{name}: bearing simulate failed: {engine.stderr.strip()}\n"
+    engine_text, error = model_md.run_engine(args.bearing, case_file)
+    if error:
+        return name, 1, f"{name}: {error}\n"
     engine_json = out / f"{name}.json"
-    engine_json.write_text(engine.stdout)
+    engine_json.write_text(engine_text)
     report = io.StringIO()
     status = comparison(argparse.Namespace(**{**vars(args), "case": name, "engine_json": engine_json}), report)
     return name, status, report.getvalue()

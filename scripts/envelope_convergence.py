@@ -16,7 +16,7 @@ error. Engine only: no second transcription here.
     target/methods-venv/bin/python scripts/envelope_convergence.py target/release/bearing
 
 (the venv of scripts/model_md.py, whose cases it imports: numpy and scipy;
-about 10 s).
+about 2 s).
 
 Columns: each value's deviation at the defaults from the run 100 times
 tighter, and in brackets the run 10 times tighter's: where the bracket is
@@ -29,7 +29,6 @@ the median, `others` the worst of the lines the defect does not excite.
 import argparse
 import json
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -55,10 +54,10 @@ def case_file(case, divisor):
 
 
 def run(bearing, path):
-    engine = subprocess.run([bearing, "simulate", str(path), "--json"], capture_output=True, text=True, check=False)
-    if engine.returncode != 0:
-        raise SystemExit(f"{path}: bearing simulate failed: {engine.stderr.strip()}")
-    return json.loads(engine.stdout)
+    engine_text, error = model_md.run_engine(bearing, path)
+    if error:
+        raise SystemExit(f"{path}: {error}")
+    return json.loads(engine_text)
 
 
 def features(report, kind):

@@ -363,19 +363,15 @@ PEDESTAL = CHANNELS[3:5]
 FLOORS = {"displacement": 1e-12, "velocity": 1e-9, "acceleration": 1e-6}
 
 
-def integrate(name, method, factor, free_components=(), channels=PEDESTAL):
-    """Peak and rms of `channels` for one method and tolerance factor;
-    `free_components` (state indices) are left out of the error norm
-    (absolute tolerances 1e6 times looser)."""
-    model = Model(CASES[name])
+def integrate_between_events(model, system, y, method, rtol, atol, what):
+    """`system` (y' = f(t, y), with the set `inside` of the stretch being
+    integrated) from y at t = 0 to `model`'s last sample, in stretches that
+    end on every defect edge and kink (`model.events`), the balls inside a
+    pit looked up once a stretch: the states at the sample times (columns)
+    and the `inside` set of each sample."""
     times = model.sample_times
-    rtol = 1e-5 * factor
-    atol = np.array([1e-12 * factor] * 6 + [1e-9 * factor] * 6)
-    atol[list(free_components)] *= 1e6
     t_end = times[-1]
-    bounds = [0.0] + model.events(t_end) + [t_end]
-    system = Deviation(model)
-    y = np.zeros(12)
+    bounds = [0.0, *model.events(t_end), t_end]
     columns, insides = [], []
     for start, end in pairwise(bounds):
         system.inside = model.inside_between(start, end)
@@ -384,7 +380,7 @@ def integrate(name, method, factor, free_components=(), channels=PEDESTAL):
             system, (start, end), y, method=method, rtol=rtol, atol=atol, t_eval=np.append(within, end), max_step=1e-3
         )
         if not solution.success:
-            raise RuntimeError(f"{name}, {method} x{factor}: {solution.message}")
+            raise RuntimeError(f"{what}: {solution.message}")
         columns.append(solution.y[:, :-1])
         insides += [system.inside] * len(within)
         y = solution.y[:, -1]
@@ -392,21 +388,43 @@ def integrate(name, method, factor, free_components=(), channels=PEDESTAL):
     insides.append(system.inside)
     states = np.hstack(columns)
     assert states.shape[1] == len(times), states.shape
-    accelerations = np.array(
-        [
-            model.accelerations(t, model.equilibrium + s[:6], s[6:], inside)
-            for t, s, inside in zip(times, states.T, insides)
-        ]
-    ).T
+    return states, insides
+
+
+def peak_and_rms(states, accelerations, velocity_offset, channels):
+    """MODEL.md section 6's peak and rms of each channel's displacement
+    (state row `index`), velocity (row `velocity_offset + index`) and
+    acceleration (row `index` of `accelerations`)."""
     statistics = {}
     for channel, index in channels:
         for quantity, series in (
             ("displacement", states[index]),
-            ("velocity", states[6 + index]),
+            ("velocity", states[velocity_offset + index]),
             ("acceleration", accelerations[index]),
         ):
             statistics[(channel, quantity, "peak")] = float(np.max(np.abs(series)))
             statistics[(channel, quantity, "rms")] = float(np.sqrt(np.mean(series * series)))
+    return statistics
+
+
+def integrate(name, method, factor, free_components=(), channels=PEDESTAL):
+    """Peak and rms of `channels` for one method and tolerance factor;
+    `free_components` (state indices) are left out of the error norm
+    (absolute tolerances 1e6 times looser)."""
+    model = Model(CASES[name])
+    atol = np.array([1e-12 * factor] * 6 + [1e-9 * factor] * 6)
+    atol[list(free_components)] *= 1e6
+    system = Deviation(model)
+    states, insides = integrate_between_events(
+        model, system, np.zeros(12), method, 1e-5 * factor, atol, f"{name}, {method} x{factor}"
+    )
+    accelerations = np.array(
+        [
+            model.accelerations(t, model.equilibrium + s[:6], s[6:], inside)
+            for t, s, inside in zip(model.sample_times, states.T, insides)
+        ]
+    ).T
+    statistics = peak_and_rms(states, accelerations, 6, channels)
     return {"method": method, "factor": factor, "evaluations": system.evaluations, "statistics": statistics}
 
 
@@ -467,6 +485,15 @@ def check(args):
     return 0
 
 
+def run_engine(bearing, case_file):
+    """`bearing simulate CASE_FILE --json`: (its JSON text, None), or (None,
+    why it failed) when the engine exits non-zero."""
+    engine = subprocess.run([bearing, "simulate", str(case_file), "--json"], capture_output=True, text=True, check=False)
+    if engine.returncode != 0:
+        return None, f"bearing simulate failed: {engine.stderr.strip()}"
+    return engine.stdout, None
+
+
 def suite(args):
     """`check` for every case, the engine run on each: the shipped MODEL.md
     cases as they stand in sweeps/cases/, the others from `case_toml`. One
@@ -481,15 +508,13 @@ def suite(args):
             shutil.copy(Path(args.cases) / f"{name}.toml", case_file)
         else:
             case_file.write_text(case_toml(case))
-        engine = subprocess.run(
-            [args.bearing, "simulate", str(case_file), "--json"], capture_output=True, text=True, check=False
-        )
-        if engine.returncode != 0:
-            print(f"{name}: bearing simulate failed: {engine.stderr.strip()}", file=sys.stderr)
+        engine_text, error = run_engine(args.bearing, case_file)
+        if error:
+            print(f"{name}: {error}", file=sys.stderr)
             failed.append(name)
             continue
         engine_json = out / f"{name}.json"
-        engine_json.write_text(engine.stdout)
+        engine_json.write_text(engine_text)
         report = io.StringIO()
         with contextlib.redirect_stdout(report), contextlib.redirect_stderr(report):
             status = check(argparse.Namespace(**{**vars(args), "case": name, "engine_json": engine_json}))
