@@ -5,4 +5,5 @@ mod check_values;
 mod dynamics;
 mod instruction_sets;
 mod kinematics_contact;
+mod measurement_noise;
 mod reference_path;

@@ -4,9 +4,9 @@
 //! (`[operating] speed_rpm` is `speed_rpm`; keys are unique across
 //! sections), except `bearing.name`, which is `bearing_name`, and defect
 //! fields, which are `defect{i}_{key}` with `i` the `[[defects]]` index
-//! (`defect0_width_mm`). Columns come in the order of `docs/case-format.md`:
-//! `model`, bearing, operating, support, defects, simulation, solver,
-//! envelope. A field that is absent from the resolved file is left out: the
+//! (`defect0_width_mm`), and `noise.seed`, which is `noise_seed`. Columns
+//! come in the order of `docs/case-format.md`: `model`, bearing, operating,
+//! support, defects, simulation, solver, envelope, noise. A field that is absent from the resolved file is left out: the
 //! "choose automatically" options (`max_step_s`, the envelope band) when not
 //! set, and the fields a defect kind does not use (`angle_deg` on a ball
 //! defect, everything but `kind` on a `none` one). A table of many cases
@@ -116,5 +116,12 @@ pub fn flatten_user_columns(user: &CaseFile) -> Vec<(String, ColumnValue)> {
     let e = &user.envelope;
     c.f64("band_low_hz", e.band_low_hz);
     c.f64("band_high_hz", e.band_high_hz);
+
+    let n = &user.noise;
+    c.f64("snr_db", n.snr_db);
+    c.f64("displacement_rms_m", n.displacement_rms_m);
+    c.f64("velocity_rms_m_per_s", n.velocity_rms_m_per_s);
+    c.f64("acceleration_rms_m_per_s2", n.acceleration_rms_m_per_s2);
+    c.int("noise_seed", n.seed);
     c.0
 }

@@ -45,8 +45,8 @@ pub use columns::{ColumnValue, flatten_user_columns};
 pub use error::{CaseFileError, LoadError};
 pub use resolve::{CUSTOM_BEARING, CaseLabels, ResolvedCase};
 pub use schema::{
-    BearingSpec, CaseFile, DefectKind, DefectSpec, EnvelopeSpec, OperatingSpec, ProfileName,
-    SimulationSpec, SolverSpec, SupportSpec,
+    BearingSpec, CaseFile, DefectKind, DefectSpec, EnvelopeSpec, NoiseSpec, OperatingSpec,
+    ProfileName, SimulationSpec, SolverSpec, SupportSpec,
 };
 
 use serde::Deserialize;

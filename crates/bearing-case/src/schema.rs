@@ -32,6 +32,11 @@ pub struct CaseFile {
     pub solver: SolverSpec,
     #[serde(default)]
     pub envelope: EnvelopeSpec,
+    /// Absent: the record as integrated. Left out of the written file when
+    /// empty, so a case without noise keeps the id it had before the table
+    /// existed.
+    #[serde(default, skip_serializing_if = "NoiseSpec::is_empty")]
+    pub noise: NoiseSpec,
 }
 
 /// `[bearing]`: a catalogue name, a full geometry, or a name with overrides.
@@ -223,4 +228,35 @@ pub struct EnvelopeSpec {
     pub band_low_hz: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub band_high_hz: Option<f64>,
+}
+
+/// `[noise]`: white Gaussian sensor noise on every recorded series, before
+/// the statistics and the envelope. Either `snr_db`, or one or more of the
+/// three floors (a floor not given is 0).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoiseSpec {
+    /// Signal-to-noise ratio (dB) against each series' own standard
+    /// deviation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub snr_db: Option<f64>,
+    /// Standard deviation of the noise on every displacement series (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub displacement_rms_m: Option<f64>,
+    /// ... on every velocity series (m/s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_rms_m_per_s: Option<f64>,
+    /// ... on every acceleration series (m/s^2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acceleration_rms_m_per_s2: Option<f64>,
+    /// Selects the noise, with the rest of the case (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+}
+
+impl NoiseSpec {
+    /// No key given: no noise.
+    pub fn is_empty(&self) -> bool {
+        *self == NoiseSpec::default()
+    }
 }

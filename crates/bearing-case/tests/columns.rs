@@ -88,3 +88,54 @@ fn ball_defect_columns_and_unique_names() {
     unique.dedup();
     assert_eq!(unique.len(), names.len(), "duplicate column names");
 }
+
+#[test]
+fn noise_columns_come_last_and_only_with_a_noise_table() {
+    let path = shipped_case("cwru-6205-outer.toml");
+    let clean = load_case(&path).unwrap();
+    let names = |columns: &[(String, ColumnValue)]| -> Vec<String> {
+        columns.iter().map(|(n, _)| n.clone()).collect()
+    };
+    let clean_names = names(&flatten_user_columns(&clean.user));
+    assert!(
+        !clean_names
+            .iter()
+            .any(|n| n.contains("rms") || n.contains("noise"))
+    );
+
+    let text = std::fs::read_to_string(&path).unwrap();
+    let floor = bearing_case::parse_case_toml(&format!(
+        "{text}\n[noise]\nacceleration_rms_m_per_s2 = 0.5\n"
+    ))
+    .unwrap();
+    let columns = flatten_user_columns(&floor.user);
+    let tail: Vec<(String, ColumnValue)> = columns[clean_names.len()..].to_vec();
+    assert_eq!(
+        tail,
+        [
+            ("displacement_rms_m".to_string(), ColumnValue::F64(0.0)),
+            ("velocity_rms_m_per_s".to_string(), ColumnValue::F64(0.0)),
+            (
+                "acceleration_rms_m_per_s2".to_string(),
+                ColumnValue::F64(0.5)
+            ),
+            ("noise_seed".to_string(), ColumnValue::I64(0)),
+        ]
+    );
+    let snr = bearing_case::parse_case_toml(&format!("{text}\n[noise]\nsnr_db = -3\nseed = 9\n"))
+        .unwrap();
+    let columns = flatten_user_columns(&snr.user);
+    assert_eq!(
+        columns[clean_names.len()..].to_vec(),
+        [
+            ("snr_db".to_string(), ColumnValue::F64(-3.0)),
+            ("noise_seed".to_string(), ColumnValue::I64(9)),
+        ]
+    );
+    // The filled-in file resolves to the same case, noise included.
+    let again =
+        bearing_case::resolve_case_value(&toml::Value::try_from(&snr.user).unwrap()).unwrap();
+    assert_eq!(again.case, snr.case);
+    assert!(snr.case.noise.is_some());
+    assert!(clean.case.noise.is_none());
+}

@@ -365,3 +365,43 @@ fn a_value_case_names_the_field_without_a_line() {
     let e = resolve_case_value(&value).unwrap_err();
     assert_eq!(e.field, "operating.speed_rpm");
 }
+
+/// The shipped 6205 case with a `[noise]` table of `lines` at its end.
+fn with_noise_table(lines: &str) -> String {
+    format!("{}\n[noise]\n{lines}\n", cwru())
+}
+
+#[test]
+fn noise_levels_are_one_kind_finite_and_not_negative() {
+    let text = with_noise_table("snr_db = 10.0\nseed = 2");
+    let e = rejected(&text, "snr_db", "snr_db = nan", "noise.snr_db");
+    assert!(e.message.contains("finite"), "{e}");
+    let e = rejected(
+        &with_noise_table("acceleration_rms_m_per_s2 = 0.5"),
+        "acceleration_rms_m_per_s2",
+        "acceleration_rms_m_per_s2 = -0.5",
+        "noise.acceleration_rms_m_per_s2",
+    );
+    assert!(e.message.contains("got -0.5 m/s^2"), "{e}");
+    let e = rejected(
+        &with_noise_table("snr_db = 10.0\nvelocity_rms_m_per_s = 1e-5"),
+        "snr_db",
+        "snr_db = 10.0",
+        "noise.snr_db",
+    );
+    assert!(e.message.contains("not both"), "{e}");
+    let e = rejected(&with_noise_table("seed = 2"), "[noise]", "[noise]", "noise");
+    assert!(e.message.contains("leave the table out"), "{e}");
+    rejected(
+        &with_noise_table("snr = 10.0"),
+        "snr",
+        "snr = 10.0",
+        "noise.snr",
+    );
+    rejected(
+        &with_noise_table("seed = -1"),
+        "seed",
+        "seed = -1",
+        "noise.seed",
+    );
+}

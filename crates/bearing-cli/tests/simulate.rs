@@ -269,3 +269,46 @@ fn summary_of_a_pure_axial_load_prints_no_negative_zero() {
     assert!(statics.contains("pedestal y_p 0.0000e0 m"), "{statics}");
     assert!(!statics.contains("-0.0000e0"), "{statics}");
 }
+
+#[test]
+fn json_output_says_the_noise_and_the_summary_prints_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = short_case(
+        dir.path(),
+        "[[defects]]\nkind = \"outer\"\nwidth_mm = 0.5\ndepth_mm = 0.1\n[noise]\nacceleration_rms_m_per_s2 = 0.5\nseed = 7\n",
+    );
+    let output = bearing()
+        .arg("simulate")
+        .arg(&case)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(v["noise"]["seed"], 7);
+    assert_eq!(v["noise"]["stream_key"].as_str().unwrap().len(), 16);
+    for channel in ["pedestal_x", "pedestal_y", "shaft_z", "resonator_y"] {
+        assert_eq!(v["noise"]["levels"][channel]["acceleration"], 0.5);
+        assert_eq!(v["noise"]["levels"][channel]["velocity"], 0.0);
+    }
+    let summary = bearing().arg("simulate").arg(&case).output().unwrap();
+    let text = String::from_utf8(summary.stdout).unwrap();
+    assert!(
+        text.contains("noise       white Gaussian, seed 7"),
+        "{text}"
+    );
+
+    // Without `[noise]` there is no `noise` key.
+    let clean = short_case(
+        dir.path(),
+        "[[defects]]\nkind = \"outer\"\nwidth_mm = 0.5\ndepth_mm = 0.1\n",
+    );
+    let output = bearing()
+        .arg("simulate")
+        .arg(&clean)
+        .arg("--json")
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert!(v.get("noise").is_none());
+}

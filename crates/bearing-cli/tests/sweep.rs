@@ -368,3 +368,90 @@ fn resume_against_an_edited_spec_is_refused() {
         stderr(&run)
     );
 }
+
+fn float_column(batch: &RecordBatch, name: &str) -> Vec<f64> {
+    batch
+        .column_by_name(name)
+        .unwrap_or_else(|| panic!("no column {name}"))
+        .as_any()
+        .downcast_ref::<arrow_array::Float64Array>()
+        .unwrap()
+        .values()
+        .to_vec()
+}
+
+#[test]
+fn noise_is_a_swept_field_and_a_sweep_case_measures_as_simulate_does() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = write_spec(
+        dir.path(),
+        "noisy.toml",
+        "name = \"noisy\"",
+        r#"
+[[axes]]
+path = "noise.snr_db"
+values = [20.0, 0.0]
+
+[[axes]]
+path = "noise.seed"
+values = [0, 1]
+
+[series]
+channels = ["pedestal_y_acceleration"]
+"#,
+    );
+    let table = dir.path().join("noisy.parquet");
+    let output = bearing(&["sweep", s(&spec), "--quiet", "--out", s(&table)]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let batch = read_batch(&table).unwrap();
+    assert_eq!(batch.num_rows(), 4);
+    let snr = float_column(&batch, "snr_db");
+    let rms = float_column(&batch, "pedestal_y_acceleration_rms");
+    assert_eq!(snr, [20.0, 20.0, 0.0, 0.0]);
+    // 0 dB doubles the power: rms times sqrt(2), against 1.005 at 20 dB.
+    for (quiet, loud) in [(0, 2), (1, 3)] {
+        let ratio = rms[loud] / rms[quiet];
+        assert!(
+            (ratio / 2f64.sqrt() * 1.005f64.sqrt() - 1.0).abs() < 0.05,
+            "{ratio}"
+        );
+    }
+    assert_ne!(rms[0], rms[1], "two seeds, two draws");
+
+    // The last case again, as a single case file through `simulate`: the
+    // same noisy series, bit for bit.
+    let ids = case_ids(&table);
+    let series = dir
+        .path()
+        .join("series")
+        .join(format!("{}.parquet", ids[3]));
+    let file = std::fs::File::open(&series).unwrap();
+    let reader =
+        parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file).unwrap();
+    let case_json = reader
+        .metadata()
+        .file_metadata()
+        .key_value_metadata()
+        .unwrap()
+        .iter()
+        .find(|kv| kv.key == "bearing_sweep.case")
+        .and_then(|kv| kv.value.clone())
+        .unwrap();
+    assert!(case_json.contains("\"snr_db\":0.0") && case_json.contains("\"seed\":1"));
+    let case = dir.path().join("case.json");
+    std::fs::write(&case, case_json).unwrap();
+    let single = dir.path().join("single.parquet");
+    let output = bearing(&[
+        "simulate",
+        s(&case),
+        "--series",
+        s(&single),
+        "--channels",
+        "pedestal_y_acceleration",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let from_sweep = float_column(&read_batch(&series).unwrap(), "pedestal_y_acceleration");
+    let from_simulate = float_column(&read_batch(&single).unwrap(), "pedestal_y_acceleration");
+    assert_eq!(from_sweep.len(), 2500);
+    assert_eq!(from_sweep, from_simulate);
+}

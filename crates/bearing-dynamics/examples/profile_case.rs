@@ -1,14 +1,19 @@
 //! `cargo run --release -p bearing-dynamics --example profile_case -- CASE N`:
 //! runs one benchmark case N times, for `perf record`. CASE is
 //! `cwru-6205-outer` or `paper-6307-ball`, either with `-ball-resolved`
-//! appended for the ball-resolved model.
-use bearing_dynamics::{Case, NoSink, Workspace, simulate};
+//! appended for the ball-resolved model, and any of them with `-noisy`
+//! appended for measurement noise at 10 dB (what `[noise]` costs).
+use bearing_dynamics::{Case, MeasurementNoise, NoSink, NoiseLevel, Workspace, simulate};
 
 fn main() {
     let mut args = std::env::args().skip(1);
     let name = args.next().unwrap_or_else(|| "cwru-6205-outer".into());
     let repeats: usize = args.next().map_or(50, |n| n.parse().expect("repeat count"));
-    let case = match name.as_str() {
+    let (base, noisy) = match name.strip_suffix("-noisy") {
+        Some(base) => (base, true),
+        None => (name.as_str(), false),
+    };
+    let mut case = match base {
         "cwru-6205-outer" => Case::cwru_6205_outer(),
         "paper-6307-ball" => Case::paper_6307_ball(),
         "cwru-6205-outer-ball-resolved" => Case {
@@ -21,6 +26,12 @@ fn main() {
         },
         other => panic!("unknown case {other}"),
     };
+    if noisy {
+        case.noise = Some(MeasurementNoise {
+            level: NoiseLevel::SignalToNoise { snr_db: 10.0 },
+            seed: 0,
+        });
+    }
     let mut workspace = Workspace::new();
     let mut steps = 0;
     let mut walls = Vec::with_capacity(repeats);

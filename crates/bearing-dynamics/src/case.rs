@@ -175,6 +175,34 @@ pub struct EnvelopeOptions {
     pub band_high: Option<f64>,
 }
 
+/// How much sensor noise a measured record carries: one level for every
+/// recorded series, or fixed floors per quantity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum NoiseLevel {
+    /// Each series gets noise of standard deviation `std(s) 10^(-snr_db / 20)`,
+    /// `std(s)` its own clean standard deviation (its vibration about its
+    /// mean, so a static offset does not count as signal).
+    SignalToNoise { snr_db: f64 },
+    /// Fixed standard deviations: displacement (m), velocity (m/s),
+    /// acceleration (m/s^2), the same for a healthy and a damaged bearing,
+    /// as one instrument's floor would be.
+    Floor {
+        displacement: f64,
+        velocity: f64,
+        acceleration: f64,
+    },
+}
+
+/// White Gaussian measurement noise added to the recorded series before
+/// they are summarised (`crate::noise`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MeasurementNoise {
+    pub level: NoiseLevel,
+    /// With the rest of the case, selects the noise streams: the same case
+    /// and seed give the same noise, bit for bit.
+    pub seed: u64,
+}
+
 /// One simulation case, SI units throughout.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Case {
@@ -189,6 +217,10 @@ pub struct Case {
     pub recording: Recording,
     pub solver: SolverOptions,
     pub envelope: EnvelopeOptions,
+    /// Sensor noise on the recorded series; `None` records the model's
+    /// response as integrated.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<MeasurementNoise>,
 }
 
 /// What is wrong with a case. `field` is a path into [`Case`] such as
@@ -367,6 +399,26 @@ impl Case {
                 .validate(&self.geometry)
                 .map_err(|e| defect_error(index, e))?;
         }
+        if let Some(noise) = &self.noise {
+            match noise.level {
+                NoiseLevel::SignalToNoise { snr_db } => {
+                    check("noise.snr_db", snr_db, true, "must be a finite number")?
+                }
+                NoiseLevel::Floor {
+                    displacement,
+                    velocity,
+                    acceleration,
+                } => {
+                    for (field, value) in [
+                        ("noise.displacement", displacement),
+                        ("noise.velocity", velocity),
+                        ("noise.acceleration", acceleration),
+                    ] {
+                        check(field, value, value >= 0.0, "must be zero or positive")?;
+                    }
+                }
+            }
+        }
         Ok(())
     }
 
@@ -421,6 +473,7 @@ impl Case {
             recording: Recording::default(),
             solver: SolverOptions::default(),
             envelope: EnvelopeOptions::default(),
+            noise: None,
         }
     }
 
@@ -496,6 +549,7 @@ impl Case {
             recording: Recording::default(),
             solver: SolverOptions::default(),
             envelope: EnvelopeOptions::default(),
+            noise: None,
         }
     }
 }

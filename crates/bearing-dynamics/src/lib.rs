@@ -25,13 +25,15 @@ pub mod fastmath;
 pub mod geometry;
 pub mod kinematics;
 pub mod model;
+pub mod noise;
 pub mod ode;
 pub mod signal;
 pub mod simulate;
 pub mod statics;
 
 pub use case::{
-    Case, CaseError, EnvelopeOptions, ModelKind, Operating, Recording, SolverOptions, Support,
+    Case, CaseError, EnvelopeOptions, MeasurementNoise, ModelKind, NoiseLevel, Operating,
+    Recording, SolverOptions, Support,
 };
 pub use contact::ContactStiffness;
 pub use defect::{Defect, DefectLocation, DefectProfile};
@@ -39,8 +41,8 @@ pub use geometry::BearingGeometry;
 pub use kinematics::FaultFrequencies;
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{
-    Channel, ChannelTable, InstructionSet, Integrator, NoSink, PedestalStatistics, Quantity,
-    Sample, SampleSink, SimulationError, SimulationReport, SolverStats, Workspace,
+    AppliedNoise, Channel, ChannelTable, InstructionSet, Integrator, NoSink, PedestalStatistics,
+    Quantity, Sample, SampleSink, SimulationError, SimulationReport, SolverStats, Workspace,
     pedestal_deviation, simulate, simulate_using,
 };
 pub use statics::StaticSolution;

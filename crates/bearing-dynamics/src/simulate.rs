@@ -9,7 +9,7 @@
 //! [`SampleSink`]; only the one channel that the envelope spectrum needs is
 //! kept, in a buffer of the reusable [`Workspace`].
 
-use crate::case::{Case, CaseError, ModelKind, SolverOptions};
+use crate::case::{Case, CaseError, MeasurementNoise, ModelKind, SolverOptions};
 use crate::contact::ContactStiffness;
 use crate::defect::EVENT_RESOLUTION;
 use crate::kinematics::FaultFrequencies;
@@ -106,7 +106,7 @@ impl Quantity {
 /// Number of recorded series: every channel times every quantity.
 pub const SERIES_COUNT: usize = DOF * 3;
 
-fn series_index(channel: Channel, quantity: Quantity) -> usize {
+pub(crate) fn series_index(channel: Channel, quantity: Quantity) -> usize {
     channel.index() * 3 + quantity as usize
 }
 
@@ -187,6 +187,29 @@ pub struct SimulationReport {
     pub envelope_band: (f64, f64),
     pub sample_count: usize,
     pub solver: SolverStats,
+    /// The measurement noise in the statistics, the envelope and the
+    /// samples sent to the sink; `None` for a clean record.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<AppliedNoise>,
+}
+
+/// The noise a record was given (`crate::noise`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AppliedNoise {
+    /// The case's seed.
+    pub seed: u64,
+    /// The key of its streams (`crate::noise::stream_key`).
+    pub stream_key: u64,
+    /// Standard deviation of the noise on each series, in [`Sample`]
+    /// order (SI units).
+    pub levels: [f64; SERIES_COUNT],
+}
+
+impl AppliedNoise {
+    /// The noise's standard deviation on one series.
+    pub fn level(&self, channel: Channel, quantity: Quantity) -> f64 {
+        self.levels[series_index(channel, quantity)]
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -338,6 +361,8 @@ pub struct Workspace {
     envelope_signal: Vec<f64>,
     envelope_spectrum: Vec<f64>,
     envelope_bin_width: f64,
+    /// The samples of a record that gets measurement noise.
+    noisy_samples: Vec<Sample>,
     instruction_set: InstructionSet,
 }
 
@@ -348,6 +373,7 @@ impl Default for Workspace {
             envelope_signal: Vec::new(),
             envelope_spectrum: Vec::new(),
             envelope_bin_width: 0.0,
+            noisy_samples: Vec::new(),
             instruction_set: InstructionSet::detected(),
         }
     }
@@ -748,6 +774,19 @@ pub fn simulate_using(
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
     case.validate()?;
+    match case.noise {
+        None => simulate_clean(case, integrator, workspace, sink),
+        Some(noise) => simulate_measured(case, noise, integrator, workspace, sink),
+    }
+}
+
+/// The record as integrated, streamed to the statistics and the sink.
+fn simulate_clean(
+    case: &Case,
+    integrator: Integrator,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
     match case.model {
         ModelKind::RigidRing6Dof => {
             let model = RigidRingModel::new(case);
@@ -766,6 +805,84 @@ pub fn simulate_using(
             sink,
         ),
     }
+}
+
+/// Keeps every sample, for noise that needs the whole clean record.
+struct KeepSamples<'a>(&'a mut Vec<Sample>);
+
+impl SampleSink for KeepSamples<'_> {
+    fn record(&mut self, _index: usize, _t: f64, sample: &Sample) {
+        self.0.push(*sample);
+    }
+}
+
+/// The record with measurement noise: integrated clean and kept (the level
+/// of a signal-to-noise ratio needs each series' whole vibration), then the
+/// noise added, and the statistics, the envelope and the sink's samples
+/// taken from the noisy record. Costs the record's samples in memory
+/// (144 bytes a sample) and a second pass over them.
+fn simulate_measured(
+    case: &Case,
+    noise: MeasurementNoise,
+    integrator: Integrator,
+    workspace: &mut Workspace,
+    sink: &mut dyn SampleSink,
+) -> Result<SimulationReport, SimulationError> {
+    let mut samples = std::mem::take(&mut workspace.noisy_samples);
+    samples.clear();
+    let clean = simulate_clean(case, integrator, workspace, &mut KeepSamples(&mut samples));
+    let mut report = match clean {
+        Ok(report) => report,
+        Err(e) => {
+            workspace.noisy_samples = samples;
+            return Err(e);
+        }
+    };
+    let levels = crate::noise::noise_levels(&noise.level, &samples);
+    let stream_key = crate::noise::stream_key(case);
+    crate::noise::add_noise(&mut samples, &levels, stream_key);
+
+    let recording = case.recording;
+    let envelope_series = series_index(Channel::ResonatorY, Quantity::Acceleration);
+    let mut stats = BlockStats::<SERIES_COUNT>::new();
+    workspace.envelope_signal.clear();
+    for (k, sample) in samples.iter().enumerate() {
+        stats.push(&sample.values);
+        workspace
+            .envelope_signal
+            .push(sample.values[envelope_series]);
+        sink.record(k, recording.sample_time(k), sample);
+    }
+    report.channels = ChannelTable {
+        stats: stats.summaries(),
+    };
+    report.envelope = envelope_of_signal(case, workspace);
+    report.noise = Some(AppliedNoise {
+        seed: noise.seed,
+        stream_key,
+        levels,
+    });
+    workspace.noisy_samples = samples;
+    Ok(report)
+}
+
+/// The squared envelope spectrum of the workspace's envelope signal, kept
+/// in the workspace, and its summary.
+fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> EnvelopeSummary {
+    let recording = case.recording;
+    let frequencies = FaultFrequencies::new(&case.geometry, case.operating.shaft_speed);
+    let signal = std::mem::take(&mut workspace.envelope_signal);
+    let mut kept = std::mem::take(&mut workspace.envelope_spectrum);
+    let analyzer = workspace.analyzer(signal.len(), recording.sample_rate);
+    let bin_width = analyzer.bin_width_hz();
+    let spectrum = analyzer.squared_envelope_spectrum(&signal, case.envelope_band());
+    let envelope = summarize(spectrum, bin_width, &frequencies);
+    kept.clear();
+    kept.extend_from_slice(spectrum);
+    workspace.envelope_spectrum = kept;
+    workspace.envelope_bin_width = bin_width;
+    workspace.envelope_signal = signal;
+    envelope
 }
 
 /// Advances a model's state from sample time to sample time.
@@ -999,36 +1116,25 @@ fn record_with<D: Dynamics, const AVX2: bool>(
     }
     let ode: OdeStats = stepper.stats();
 
-    let frequencies = FaultFrequencies::new(&case.geometry, case.operating.shaft_speed);
-    let envelope_band = case.envelope_band();
-    let signal = std::mem::take(&mut workspace.envelope_signal);
-    let mut kept = std::mem::take(&mut workspace.envelope_spectrum);
-    let analyzer = workspace.analyzer(sample_count, recording.sample_rate);
-    let bin_width = analyzer.bin_width_hz();
-    let spectrum = analyzer.squared_envelope_spectrum(&signal, envelope_band);
-    let envelope = summarize(spectrum, bin_width, &frequencies);
-    kept.clear();
-    kept.extend_from_slice(spectrum);
-    workspace.envelope_spectrum = kept;
-    workspace.envelope_bin_width = bin_width;
-    workspace.envelope_signal = signal;
+    let envelope = envelope_of_signal(case, workspace);
 
     Ok(SimulationReport {
         model: case.model,
-        frequencies,
         stiffness: ContactStiffness::new(&case.geometry),
         statics,
         channels: ChannelTable {
             stats: stats.summaries(),
         },
         envelope,
-        envelope_band,
+        envelope_band: case.envelope_band(),
+        frequencies: FaultFrequencies::new(&case.geometry, case.operating.shaft_speed),
         sample_count,
         solver: SolverStats {
             steps: ode.accepted_steps,
             rejected_steps: ode.rejected_steps,
             rhs_evals: ode.rhs_evals + sample_count,
         },
+        noise: None,
     })
 }
 

@@ -57,6 +57,10 @@ fn user_field(core: &str, origins: &[DefectOrigin]) -> (String, bool) {
         "solver.max_steps" => ("solver.max_steps", true),
         "envelope.band_low" => ("envelope.band_low_hz", true),
         "envelope.band_high" => ("envelope.band_high_hz", true),
+        "noise.snr_db" => ("noise.snr_db", true),
+        "noise.displacement" => ("noise.displacement_rms_m", true),
+        "noise.velocity" => ("noise.velocity_rms_m_per_s", true),
+        "noise.acceleration" => ("noise.acceleration_rms_m_per_s2", true),
         // A field this crate does not know yet: name the core's path
         // rather than guess.
         other => return (other.to_string(), false),

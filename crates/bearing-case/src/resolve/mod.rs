@@ -70,6 +70,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, CaseFileError> {
     let (defect_specs, defects, origins) = defects::resolve_defects(&file.defects, &geometry)?;
     let (simulation, recording, cage_angle) = sections::resolve_simulation(&file.simulation)?;
     let (solver_spec, solver) = sections::resolve_solver(&file.solver)?;
+    let (noise_spec, noise) = sections::resolve_noise(&file.noise)?;
     let envelope = EnvelopeOptions {
         band_low: file.envelope.band_low_hz,
         band_high: file.envelope.band_high_hz,
@@ -85,6 +86,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, CaseFileError> {
         recording,
         solver,
         envelope,
+        noise,
     };
     case.validate()
         .map_err(|e| backstop::map_core_error(e, &origins))?;
@@ -101,6 +103,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, CaseFileError> {
             band_low_hz: file.envelope.band_low_hz,
             band_high_hz: file.envelope.band_high_hz,
         },
+        noise: noise_spec,
     };
     let labels = labels(&user);
     Ok(ResolvedCase { case, user, labels })

@@ -1,10 +1,13 @@
 //! The sections that are plain numbers: `[operating]`, `[support]`,
-//! `[simulation]` and `[solver]`, each filled from the core's defaults.
+//! `[simulation]`, `[solver]` and `[noise]`, each filled from the core's
+//! defaults.
 
 use super::checks::{check, err, finite, non_negative, positive};
 use crate::error::CaseFileError;
-use crate::schema::{OperatingSpec, SimulationSpec, SolverSpec, SupportSpec};
-use bearing_dynamics::{Operating, Recording, SolverOptions, Support};
+use crate::schema::{NoiseSpec, OperatingSpec, SimulationSpec, SolverSpec, SupportSpec};
+use bearing_dynamics::{
+    MeasurementNoise, NoiseLevel, Operating, Recording, SolverOptions, Support,
+};
 use std::f64::consts::PI;
 
 fn rpm_to_rad_per_s(rpm: f64) -> f64 {
@@ -181,4 +184,68 @@ pub(super) fn resolve_solver(
         max_steps: Some(solver.max_steps as u64),
     };
     Ok((filled, solver))
+}
+
+/// `[noise]`: a signal-to-noise ratio or floors, never both; an empty table
+/// is no noise.
+pub(super) fn resolve_noise(
+    spec: &NoiseSpec,
+) -> Result<(NoiseSpec, Option<MeasurementNoise>), CaseFileError> {
+    if spec.is_empty() {
+        return Ok((NoiseSpec::default(), None));
+    }
+    let seed = spec.seed.unwrap_or(0);
+    let floors = [
+        spec.displacement_rms_m,
+        spec.velocity_rms_m_per_s,
+        spec.acceleration_rms_m_per_s2,
+    ];
+    let level = match (spec.snr_db, floors.iter().any(Option::is_some)) {
+        (Some(_), true) => {
+            return Err(err(
+                "noise.snr_db",
+                "give a signal-to-noise ratio or floors (displacement_rms_m, velocity_rms_m_per_s, acceleration_rms_m_per_s2), not both",
+            ));
+        }
+        (None, false) => {
+            return Err(err(
+                "noise",
+                "give `snr_db` or at least one floor (displacement_rms_m, velocity_rms_m_per_s, acceleration_rms_m_per_s2); leave the table out for a clean record",
+            ));
+        }
+        (Some(snr_db), false) => {
+            finite("noise.snr_db", snr_db, "dB")?;
+            NoiseLevel::SignalToNoise { snr_db }
+        }
+        (None, true) => {
+            let [displacement, velocity, acceleration] = floors.map(|f| f.unwrap_or(0.0));
+            non_negative("noise.displacement_rms_m", displacement, "m")?;
+            non_negative("noise.velocity_rms_m_per_s", velocity, "m/s")?;
+            non_negative("noise.acceleration_rms_m_per_s2", acceleration, "m/s^2")?;
+            NoiseLevel::Floor {
+                displacement,
+                velocity,
+                acceleration,
+            }
+        }
+    };
+    let filled = match level {
+        NoiseLevel::SignalToNoise { snr_db } => NoiseSpec {
+            snr_db: Some(snr_db),
+            seed: Some(seed),
+            ..NoiseSpec::default()
+        },
+        NoiseLevel::Floor {
+            displacement,
+            velocity,
+            acceleration,
+        } => NoiseSpec {
+            snr_db: None,
+            displacement_rms_m: Some(displacement),
+            velocity_rms_m_per_s: Some(velocity),
+            acceleration_rms_m_per_s2: Some(acceleration),
+            seed: Some(seed),
+        },
+    };
+    Ok((filled, Some(MeasurementNoise { level, seed })))
 }

@@ -4,7 +4,7 @@
 use anyhow::Context;
 use bearing_case::load_case;
 use bearing_dynamics::{
-    Channel, NoSink, Quantity, SampleSink, SimulationReport, Workspace, simulate,
+    AppliedNoise, Channel, NoSink, Quantity, SampleSink, SimulationReport, Workspace, simulate,
 };
 use bearing_sweep::series::{SeriesRecorder, parse_series};
 use serde_json::{Value, json};
@@ -103,7 +103,7 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
         channels.insert(channel.name().into(), stats_json(report, channel));
     }
     let e = &report.envelope;
-    json!({
+    let mut object = json!({
         "model": report.model.name(),
         "frequencies_hz": {"shaft": f.shaft, "ftf": f.ftf, "bpfo": f.bpfo, "bpfi": f.bpfi, "bsf": f.bsf},
         "stiffness": {
@@ -141,6 +141,29 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
             "rhs_evals": report.solver.rhs_evals,
             "wall_s": wall_s,
         },
+    });
+    if let Some(noise) = &report.noise {
+        object["noise"] = noise_json(noise);
+    }
+    object
+}
+
+/// `noise` {`seed`, `stream_key` (16 hex digits), `levels` {channel
+/// {quantity: standard deviation, SI}}}: present only for a case with
+/// `[noise]`.
+fn noise_json(noise: &AppliedNoise) -> Value {
+    let mut levels = serde_json::Map::new();
+    for channel in Channel::ALL {
+        let quantities: serde_json::Map<String, Value> = Quantity::ALL
+            .into_iter()
+            .map(|q| (q.name().to_string(), json!(noise.level(channel, q))))
+            .collect();
+        levels.insert(channel.name().into(), Value::Object(quantities));
+    }
+    json!({
+        "seed": noise.seed,
+        "stream_key": format!("{:016x}", noise.stream_key),
+        "levels": levels,
     })
 }
 
@@ -187,6 +210,16 @@ fn print_summary(args: &Args, report: &SimulationReport, wall_s: f64) {
             stats.crest,
             stats.kurtosis,
             quantity.unit().replace("_per_", "/")
+        );
+    }
+    if let Some(noise) = &report.noise {
+        println!(
+            "\nnoise       white Gaussian, seed {} (stream key {:016x}); standard deviation on pedestal_y: {:.3e} m, {:.3e} m/s, {:.3e} m/s^2 (all in the statistics above)",
+            noise.seed,
+            noise.stream_key,
+            noise.level(Channel::PedestalY, Quantity::Displacement),
+            noise.level(Channel::PedestalY, Quantity::Velocity),
+            noise.level(Channel::PedestalY, Quantity::Acceleration),
         );
     }
     let e = &report.envelope;
