@@ -22,6 +22,11 @@ bench:
 smoke:
     cargo run --release --locked -p bearing-cli -- sweep sweeps/smoke.toml --threads 2 --force --out results/scratch/smoke/smoke.parquet
 
+# The labelled data set of sweeps/dataset-6205.toml (80 cases under an
+# accelerometer floor, with their series), as CI runs and checks it.
+dataset:
+    cargo run --release --locked -p bearing-cli -- sweep sweeps/dataset-6205.toml --threads 2 --force --out results/scratch/dataset-6205/dataset.parquet
+
 # Run or continue a shipped sweep, e.g. `just sweep doe-6205`.
 sweep NAME:
     cargo run --release --locked -p bearing-cli -- sweep sweeps/{{NAME}}.toml --resume --out results/{{NAME}}.parquet

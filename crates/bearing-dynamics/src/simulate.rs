@@ -830,6 +830,7 @@ fn simulate_measured(
 ) -> Result<SimulationReport, SimulationError> {
     let mut samples = std::mem::take(&mut workspace.noisy_samples);
     samples.clear();
+    samples.reserve(case.recording.sample_count());
     let clean = simulate_clean(case, integrator, workspace, &mut KeepSamples(&mut samples));
     let mut report = match clean {
         Ok(report) => report,
