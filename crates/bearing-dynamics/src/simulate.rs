@@ -7,7 +7,10 @@
 //! a tolerance on the vibration itself. Samples are produced one at a time
 //! from the dense output and pushed to the statistics and to the caller's
 //! [`SampleSink`]; only the one channel that the envelope spectrum needs is
-//! kept, in a buffer of the reusable [`Workspace`].
+//! kept, in a buffer of the reusable [`Workspace`]. A case with measurement
+//! noise is the exception: a signal-to-noise ratio is relative to the whole
+//! clean record, so that record is kept and measured once it is complete
+//! (`simulate_measured`).
 
 use crate::case::{Case, CaseError, MeasurementNoise, ModelKind, SolverOptions};
 use crate::contact::ContactStiffness;
