@@ -248,10 +248,10 @@ fn bad_case_files_are_rejected_naming_the_field() {
     }
 }
 
-/// A pure axial load leaves the pedestal where it was: the summary says `0`,
-/// not the `-0` that `-F_y / k_p` gives.
+/// A pure axial load leaves the pedestal where it was: the summary and the
+/// JSON say `0`, not the `-0` that `-F_y / k_p` gives.
 #[test]
-fn summary_of_a_pure_axial_load_prints_no_negative_zero() {
+fn a_pure_axial_load_prints_no_negative_zero_in_the_summary_or_the_json() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("axial.toml");
     std::fs::write(
@@ -268,6 +268,21 @@ fn summary_of_a_pure_axial_load_prints_no_negative_zero() {
         .expect("a static line");
     assert!(statics.contains("pedestal y_p 0.0000e0 m"), "{statics}");
     assert!(!statics.contains("-0.0000e0"), "{statics}");
+
+    // Nor does the JSON object, anywhere.
+    let output = bearing()
+        .arg("simulate")
+        .arg(&path)
+        .arg("--json")
+        .output()
+        .unwrap();
+    let json = String::from_utf8(output.stdout).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["static"]["pedestal_position_m"][1], 0.0);
+    assert!(
+        !json.contains("-0.0,") && !json.contains("-0.0]") && !json.contains("-0.0}"),
+        "{json}"
+    );
 }
 
 #[test]

@@ -145,7 +145,22 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
     if let Some(noise) = &report.noise {
         object["noise"] = noise_json(noise);
     }
+    without_negative_zeros(&mut object);
     object
+}
+
+/// Every `-0.0` in `value` written as `0.0`: a pure axial load's pedestal
+/// position, `-F_y / k_p` with `F_y = 0`, is no displacement, and a reader
+/// that compares text or signs should not see one.
+fn without_negative_zeros(value: &mut Value) {
+    match value {
+        Value::Number(n) if n.as_f64().is_some_and(|x| x == 0.0 && x.is_sign_negative()) => {
+            *value = json!(0.0);
+        }
+        Value::Array(items) => items.iter_mut().for_each(without_negative_zeros),
+        Value::Object(fields) => fields.values_mut().for_each(without_negative_zeros),
+        _ => {}
+    }
 }
 
 /// `noise` {`seed`, `stream_key` (16 hex digits), `levels` {channel
