@@ -525,12 +525,7 @@ def suite(args):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     commands = parser.add_subparsers(dest="command", required=True)
-    bounds = argparse.ArgumentParser(add_help=False)
-    bounds.add_argument("--factor", type=float, default=1.0, help="DOP853's tolerance factor (default 1)")
-    bounds.add_argument("--bound", type=float, default=0.002, help="relative bound, pedestal (default 0.002)")
-    bounds.add_argument(
-        "--bound-other", type=float, default=0.005, help="relative bound, shaft and resonator (default 0.005)"
-    )
+    bounds = model_md.bounds_arguments()
     bounds.add_argument(
         "--static-bound", type=float, default=1e-8, help="relative bound, static solution (default 1e-8)"
     )

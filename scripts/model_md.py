@@ -549,9 +549,9 @@ def methods(args):
     return 0
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    commands = parser.add_subparsers(dest="command", required=True)
+def bounds_arguments():
+    """The options `check` and `suite` share, here and in ball_resolved.py:
+    DOP853's tolerance factor and the bounds on the statistics."""
     bounds = argparse.ArgumentParser(add_help=False)
     bounds.add_argument("--factor", type=float, default=1.0, help="DOP853's tolerance factor (default 1)")
     bounds.add_argument("--bound", type=float, default=0.002, help="relative bound, pedestal (default 0.002)")
@@ -563,6 +563,13 @@ def main():
         " and at the engine's default tolerances the resonator's acceleration peak moves by up to 0.33 %% at"
         " tolerance / 10)",
     )
+    return bounds
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    bounds = bounds_arguments()
     check_parser = commands.add_parser(
         "check", parents=[bounds], help="hold `bearing simulate --json` to this transcription"
     )

@@ -12,6 +12,25 @@ fn bearing() -> Command {
     Command::new(env!("CARGO_BIN_EXE_bearing"))
 }
 
+/// `bearing simulate CASE --json`, which must succeed: its stdout and the
+/// object parsed from it.
+fn simulate_json(case: &Path) -> (String, serde_json::Value) {
+    let output = bearing()
+        .arg("simulate")
+        .arg(case)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let stdout = String::from_utf8(output.stdout).unwrap();
+    let value = serde_json::from_str(&stdout).unwrap();
+    (stdout, value)
+}
+
 fn short_case(dir: &Path, defect: &str) -> PathBuf {
     let text = format!(
         r#"
@@ -34,24 +53,12 @@ record_s = 0.05
 #[test]
 fn json_output_is_one_object_with_every_documented_field() {
     let case = workspace_root().join("sweeps/cases/cwru-6205-outer.toml");
-    let output = bearing()
-        .arg("simulate")
-        .arg(&case)
-        .arg("--json")
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let stdout = String::from_utf8(output.stdout).unwrap();
+    let (stdout, v) = simulate_json(&case);
     assert_eq!(
         stdout.trim().lines().count(),
         1,
         "one JSON object on one line"
     );
-    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
     for key in ["shaft", "ftf", "bpfo", "bpfi", "bsf"] {
         assert!(v["frequencies_hz"][key].is_f64(), "frequencies_hz.{key}");
     }
@@ -270,14 +277,7 @@ fn a_pure_axial_load_prints_no_negative_zero_in_the_summary_or_the_json() {
     assert!(!statics.contains("-0.0000e0"), "{statics}");
 
     // Nor does the JSON object, anywhere.
-    let output = bearing()
-        .arg("simulate")
-        .arg(&path)
-        .arg("--json")
-        .output()
-        .unwrap();
-    let json = String::from_utf8(output.stdout).unwrap();
-    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let (json, v) = simulate_json(&path);
     assert_eq!(v["static"]["pedestal_position_m"][1], 0.0);
     assert!(
         !json.contains("-0.0,") && !json.contains("-0.0]") && !json.contains("-0.0}"),
@@ -292,14 +292,7 @@ fn json_output_says_the_noise_and_the_summary_prints_it() {
         dir.path(),
         "[[defects]]\nkind = \"outer\"\nwidth_mm = 0.5\ndepth_mm = 0.1\n[noise]\nacceleration_rms_m_per_s2 = 0.5\nseed = 7\n",
     );
-    let output = bearing()
-        .arg("simulate")
-        .arg(&case)
-        .arg("--json")
-        .output()
-        .unwrap();
-    assert!(output.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let (_, v) = simulate_json(&case);
     assert_eq!(v["noise"]["seed"], 7);
     assert_eq!(v["noise"]["stream_key"].as_str().unwrap().len(), 16);
     for channel in ["pedestal_x", "pedestal_y", "shaft_z", "resonator_y"] {
@@ -318,12 +311,6 @@ fn json_output_says_the_noise_and_the_summary_prints_it() {
         dir.path(),
         "[[defects]]\nkind = \"outer\"\nwidth_mm = 0.5\ndepth_mm = 0.1\n",
     );
-    let output = bearing()
-        .arg("simulate")
-        .arg(&clean)
-        .arg("--json")
-        .output()
-        .unwrap();
-    let v: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let (_, v) = simulate_json(&clean);
     assert!(v.get("noise").is_none());
 }

@@ -2,7 +2,7 @@
 //! messages, a real `kill -9` in the middle of a sweep and its resume.
 
 use arrow_array::RecordBatch;
-use bearing_sweep::store::{parts_dir, read_batch, without_column};
+use bearing_sweep::store::{parts_dir, read_batch, read_table, without_column};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
@@ -425,18 +425,11 @@ channels = ["pedestal_y_acceleration"]
         .path()
         .join("series")
         .join(format!("{}.parquet", ids[3]));
-    let file = std::fs::File::open(&series).unwrap();
-    let reader =
-        parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file).unwrap();
-    let case_json = reader
-        .metadata()
-        .file_metadata()
-        .key_value_metadata()
+    let case_json = read_table(&series)
         .unwrap()
-        .iter()
-        .find(|kv| kv.key == "bearing_sweep.case")
-        .and_then(|kv| kv.value.clone())
-        .unwrap();
+        .get("bearing_sweep.case")
+        .unwrap()
+        .to_string();
     assert!(case_json.contains("\"snr_db\":0.0") && case_json.contains("\"seed\":1"));
     let case = dir.path().join("case.json");
     std::fs::write(&case, case_json).unwrap();

@@ -21,6 +21,7 @@
 //! a replicate) get independent noise, without a seed axis for it.
 
 use crate::case::{Case, NoiseLevel};
+use crate::signal::{BlockStats, RunningStats};
 use crate::simulate::{Channel, Quantity, SERIES_COUNT, Sample, series_index};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
@@ -35,28 +36,18 @@ pub fn stream_key(case: &Case) -> u64 {
     })
 }
 
-/// Standard deviation of every series of `samples` about its mean (two
-/// passes; population), in [`Sample`] order.
+/// Standard deviation of every series of `samples` about its mean
+/// (population), in [`Sample`] order: the statistics' own accumulator, exact
+/// under a static offset.
 pub fn standard_deviations(samples: &[Sample]) -> [f64; SERIES_COUNT] {
-    if samples.is_empty() {
-        return [0.0; SERIES_COUNT];
-    }
-    let n = samples.len() as f64;
-    let mut mean = [0.0; SERIES_COUNT];
+    let mut stats = BlockStats::<SERIES_COUNT>::new();
     for s in samples {
-        for (m, v) in mean.iter_mut().zip(s.values) {
-            *m += v;
-        }
+        stats.push(&s.values);
     }
-    mean.iter_mut().for_each(|m| *m /= n);
-    let mut square = [0.0; SERIES_COUNT];
-    for s in samples {
-        for k in 0..SERIES_COUNT {
-            let d = s.values[k] - mean[k];
-            square[k] += d * d;
-        }
-    }
-    square.map(|q| (q / n).sqrt())
+    stats
+        .totals()
+        .each_ref()
+        .map(RunningStats::standard_deviation)
 }
 
 /// The noise's standard deviation for every series, in [`Sample`] order:

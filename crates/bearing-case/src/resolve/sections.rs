@@ -200,7 +200,7 @@ pub(super) fn resolve_noise(
         spec.velocity_rms_m_per_s,
         spec.acceleration_rms_m_per_s2,
     ];
-    let level = match (spec.snr_db, floors.iter().any(Option::is_some)) {
+    let (level, filled) = match (spec.snr_db, floors.iter().any(Option::is_some)) {
         (Some(_), true) => {
             return Err(err(
                 "noise.snr_db",
@@ -215,37 +215,32 @@ pub(super) fn resolve_noise(
         }
         (Some(snr_db), false) => {
             finite("noise.snr_db", snr_db, "dB")?;
-            NoiseLevel::SignalToNoise { snr_db }
+            let filled = NoiseSpec {
+                snr_db: Some(snr_db),
+                seed: Some(seed),
+                ..NoiseSpec::default()
+            };
+            (NoiseLevel::SignalToNoise { snr_db }, filled)
         }
         (None, true) => {
             let [displacement, velocity, acceleration] = floors.map(|f| f.unwrap_or(0.0));
             non_negative("noise.displacement_rms_m", displacement, "m")?;
             non_negative("noise.velocity_rms_m_per_s", velocity, "m/s")?;
             non_negative("noise.acceleration_rms_m_per_s2", acceleration, "m/s^2")?;
-            NoiseLevel::Floor {
+            let filled = NoiseSpec {
+                snr_db: None,
+                displacement_rms_m: Some(displacement),
+                velocity_rms_m_per_s: Some(velocity),
+                acceleration_rms_m_per_s2: Some(acceleration),
+                seed: Some(seed),
+            };
+            let level = NoiseLevel::Floor {
                 displacement,
                 velocity,
                 acceleration,
-            }
+            };
+            (level, filled)
         }
-    };
-    let filled = match level {
-        NoiseLevel::SignalToNoise { snr_db } => NoiseSpec {
-            snr_db: Some(snr_db),
-            seed: Some(seed),
-            ..NoiseSpec::default()
-        },
-        NoiseLevel::Floor {
-            displacement,
-            velocity,
-            acceleration,
-        } => NoiseSpec {
-            snr_db: None,
-            displacement_rms_m: Some(displacement),
-            velocity_rms_m_per_s: Some(velocity),
-            acceleration_rms_m_per_s2: Some(acceleration),
-            seed: Some(seed),
-        },
     };
     Ok((filled, Some(MeasurementNoise { level, seed })))
 }

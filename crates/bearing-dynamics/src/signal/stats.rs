@@ -86,6 +86,14 @@ impl RunningStats {
         self.mean
     }
 
+    /// Population standard deviation of the samples, 0 if there are none.
+    pub fn standard_deviation(&self) -> f64 {
+        if self.count == 0 {
+            return 0.0;
+        }
+        (self.m2 / self.count as f64).sqrt()
+    }
+
     /// The statistics of everything pushed so far.
     pub fn summary(&self) -> ChannelStats {
         if self.count == 0 {
