@@ -5,12 +5,12 @@ SciPy: a check of the engine's `model = "ball-resolved"` from outside it.
 Why: the ball-resolved model's own tests and its validation table (section
 12) come from the engine's code; nothing held its dynamics to a second,
 independent reading of the text. This file is one, written from
-docs/ball-resolved-model.md and MODEL.md only, not from the Rust code. What
-MODEL.md defines and the ball-resolved model reuses (geometry, the Hertz
+docs/ball-resolved-model.md and docs/model.md only, not from the Rust code.
+What docs/model.md defines and the ball-resolved model reuses (geometry, the Hertz
 constants K_i and K_o, the defect profiles and positions, the defect edge and
 kink times, the rigid-ring static solution it starts from, the statistics
 and floors) is taken from scripts/model_md.py, the already checked
-transcription of MODEL.md; what the ball-resolved document adds (every ball
+transcription of docs/model.md; what the ball-resolved document adds (every ball
 a body with its own inner and outer Hertz contact, its centrifugal force,
 contact dashpots at zeta_c = 0.05, the restraint to the midpoint of its
 curvature centres at 50 Hz and damping ratio 1, ball density 7850 kg/m^3,
@@ -25,7 +25,7 @@ integration in w = B - M) is written here.
              1e-5, atol 1e-12 m and 1e-9 m/s), its steps ending on every
              defect edge and kink as the engine's do: the pedestal's to
              0.2 %, the shaft's and resonator's to 0.5 % (values under
-             MODEL.md's floors as zero), the bounds of scripts/model_md.py.
+             the floors of docs/model.md as zero), the bounds of scripts/model_md.py.
              One line when it passes (--verbose: the whole comparison), the
              whole comparison on stderr and exit status 1 when it fails.
     suite    writes every case below, runs the engine on each and checks
@@ -43,7 +43,7 @@ rms by 0.3-0.4 % and fails the check; a 1 % change of the pedestal damping
 moves it by 0.04-0.09 % only, under the bound.
 
 Cases (model_md.py's, under `model = "ball-resolved"`, records shortened to
-0.1 s so that the suite stays within about three minutes): the MODEL.md
+0.1 s so that the suite stays within about three minutes): the docs/model.md
 section 7 cases `cwru-6205-outer` and `paper-6307-ball`, and on the 6205
 rig `cwru-6205-inner-pivot`, `cwru-6205-ball-pivot` and
 `cwru-6205-outer-rectangular` (a pit whose force jumps at its edges).
@@ -67,9 +67,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-import model_md  # MODEL.md sections 1-6, beside this file
+import model_md  # docs/model.md sections 1-6, beside this file
 
-RECORD = 0.1  # s, every case's record here (MODEL.md's cases have 0.5 s)
+RECORD = 0.1  # s, every case's record here (the benchmark cases have 0.5 s)
 CASES = {
     name: replace(model_md.CASES[name], record=RECORD)
     for name in (
@@ -92,7 +92,7 @@ def case_toml(case):
 class BallResolved:
     """The ball-resolved model of one case (docs/ball-resolved-model.md).
 
-    Ring coordinates q = (x_s, y_s, z_s, x_p, y_p, y_r) as in MODEL.md; ball
+    Ring coordinates q = (x_s, y_s, z_s, x_p, y_p, y_r) as in docs/model.md; ball
     j's centre B_j = (rho, z) in its orbital plane, rho the radial offset from
     the pitch circle about the orbit centre O, z the axial position
     (section 1)."""
@@ -106,13 +106,13 @@ class BallResolved:
         restraint_damping_ratio=1.0,
     ):
         self.case = case
-        self.rigid = rigid = model_md.Model(case)  # MODEL.md sections 1-4, 6
+        self.rigid = rigid = model_md.Model(case)  # docs/model.md sections 1-4, 6
         d = case.ball_diameter
         self.ball_count = case.ball_count
         self.cage_speed = rigid.cage_speed
         self.offsets = rigid.offsets
         self.half_pitch = case.pitch_diameter / 2
-        # Section 2 of MODEL.md, each contact on its own (section 3).
+        # Section 2 of docs/model.md, each contact on its own (section 3).
         self.inner_stiffness = rigid.raceway_stiffness(True)
         self.outer_stiffness = rigid.raceway_stiffness(False)
         # Section 3: a ball touches a raceway when its centre is (f - 1/2) D
@@ -218,7 +218,7 @@ class BallResolved:
         line = inner - outer
         length = np.hypot(line[:, 0], line[:, 1])
         direction = line / length[:, None]
-        approach = length - self.inner_reach - self.outer_reach  # MODEL.md's delta, healthy
+        approach = length - self.inner_reach - self.outer_reach  # docs/model.md's delta, healthy
         k_n = self.rigid.stiffness
         outer_share = np.where(
             approach > 0,
@@ -305,7 +305,7 @@ class BallResolved:
         ball_force = -inner_load[:, None] * inner_normal - outer_load[:, None] * outer_normal - restraint
         ball_force[:, 0] += m * omega**2 * (self.half_pitch + ball[:, 0])
         ball_acceleration = ball_force / m
-        # Rings and resonator (MODEL.md section 5 with these forces).
+        # Rings and resonator (docs/model.md section 5 with these forces).
         on_inner = inner_load[:, None] * inner_normal + restraint / 2
         on_outer = outer_load[:, None] * outer_normal + restraint / 2
         fx, fy, fz = np.sum(on_inner[:, 0] * cos_t), np.sum(on_inner[:, 0] * sin_t), np.sum(on_inner[:, 1])
@@ -379,7 +379,7 @@ class Deviation:
 
 
 def integrate(case, factor=1.0):
-    """Peak and rms of every ring channel (MODEL.md section 6), DOP853 at
+    """Peak and rms of every ring channel (docs/model.md section 6), DOP853 at
     rtol 1e-5 factor, atol 1e-12 factor m and 1e-9 factor m/s, steps ending
     on every defect edge and kink; balls start on their steady path, w' = 0."""
     model = BallResolved(case)
@@ -400,8 +400,10 @@ def integrate(case, factor=1.0):
 
 
 def comparison(args, out):
-    """The whole comparison of one case, printed to `out`; 0 when every value
-    is within its bound, else 1."""
+    """The whole comparison of one case, printed to `out`: (the values
+    outside their bounds, the worst relative deviation of each group: the
+    static solution, the pedestal's, the shaft's and the resonator's
+    statistics)."""
     case = CASES[args.case]
     with open(args.engine_json) as file:
         engine = json.load(file)
@@ -444,7 +446,7 @@ def comparison(args, out):
     print(
         f"{args.case}: peak and rms of every channel, engine against DOP853 x{args.factor:g} here "
         f"({reference['evaluations']} evaluations), bound {100 * args.bound:g} % for the pedestal, "
-        f"{100 * args.bound_other:g} % for the rest (values under MODEL.md's floors as zero)",
+        f"{100 * args.bound_other:g} % for the rest (values under the floors of docs/model.md section 6 as zero)",
         file=out,
     )
     for (channel, quantity, statistic), here in reference["statistics"].items():
@@ -466,8 +468,7 @@ def comparison(args, out):
     )
     if failures:
         print(f"{args.case}: FAILED: {', '.join(failures)}", file=out)
-        return 1
-    return 0
+    return failures, worst
 
 
 def check(args):
@@ -475,47 +476,55 @@ def check(args):
     whole comparison too with --verbose); else the whole comparison on
     stderr and exit status 1."""
     report = io.StringIO()
-    status = comparison(args, report)
+    failures, _ = comparison(args, report)
     lines = report.getvalue().splitlines()
-    if status == 0:
+    if not failures:
         print("\n".join(lines) if args.verbose else lines[-1], flush=True)
-    else:
-        print(report.getvalue(), end="", file=sys.stderr, flush=True)
-    return status
+        return 0
+    print(report.getvalue(), end="", file=sys.stderr, flush=True)
+    return 1
 
 
 def _run_case(task):
-    """One suite case: case file, engine run, check. (name, status, report)."""
+    """One suite case: case file, engine run, check. (name, failures, worst,
+    the whole comparison); a case the engine fails on has no worst."""
     args, name = task
     out = Path(args.out)
     case_file = out / f"{name}.toml"
     case_file.write_text(case_toml(CASES[name]))
     engine_text, error = model_md.run_engine(args.bearing, case_file)
     if error:
-        return name, 1, f"{name}: {error}\n"
+        return name, [error], None, f"{name}: {error}\n"
     engine_json = out / f"{name}.json"
     engine_json.write_text(engine_text)
     report = io.StringIO()
-    status = comparison(argparse.Namespace(**{**vars(args), "case": name, "engine_json": engine_json}), report)
-    return name, status, report.getvalue()
+    failures, worst = comparison(argparse.Namespace(**{**vars(args), "case": name, "engine_json": engine_json}), report)
+    return name, failures, worst, report.getvalue()
 
 
-def suite(args):
-    """`check` for every case, the engine run on each; one line a case, a
-    failing case's whole comparison on stderr."""
+def run_suite(args):
+    """`comparison` for every case, the engine run on each, on
+    `args.processes` processes: yields `_run_case`'s (name, failures, worst,
+    the whole comparison) a case."""
     out = Path(args.out)
     shutil.rmtree(out, ignore_errors=True)  # no stale case from an older run
     out.mkdir(parents=True)
-    failed = []
     # The slowest cases first, so that two processes finish together.
     names = sorted(CASES, key=lambda name: name != "cwru-6205-outer-rectangular")
     with multiprocessing.Pool(args.processes) as pool:
-        for name, status, report in pool.imap(_run_case, [(args, name) for name in names]):
-            if status == 0:
-                print(report.splitlines()[-1], flush=True)
-            else:
-                print(report, end="", file=sys.stderr, flush=True)
-                failed.append(name)
+        yield from pool.imap(_run_case, [(args, name) for name in names])
+
+
+def suite(args):
+    """`check` for every case: one line a case, a failing case's whole
+    comparison on stderr."""
+    failed = []
+    for name, failures, _, report in run_suite(args):
+        if failures:
+            print(report, end="", file=sys.stderr, flush=True)
+            failed.append(name)
+        else:
+            print(report.splitlines()[-1], flush=True)
     if failed:
         print(f"FAILED: {', '.join(failed)}", file=sys.stderr)
         return 1

@@ -6,7 +6,7 @@ tighter, and the envelope's levels (`median` and the lines at FTF, BPFO,
 BPFI, BSF and 2 x BSF) and the resonator's acceleration (the envelope's
 signal) compared with the tightest run.
 
-Why: MODEL.md's convergence rule, and the defaults chosen by it, look at the
+Why: the convergence rule of docs/model.md section 7, and the defaults chosen by it, look at the
 pedestal's statistics only. A fault-diagnosis data set also takes the
 envelope's line levels and their ratios to the spectrum's median as
 features, so a user needs to know which of them carry the integrator's
@@ -76,23 +76,31 @@ def deviation(value, reference):
     return abs(value - reference) / abs(reference)
 
 
+def reports(bearing, out):
+    """Each case of scripts/model_md.py run at every divisor of `TIGHTER`,
+    case files into the emptied folder `out`: yields (name, case, the
+    engine's JSON reports, defaults first)."""
+    out = Path(out)
+    shutil.rmtree(out, ignore_errors=True)
+    out.mkdir(parents=True)
+    for name, case in model_md.CASES.items():
+        runs = []
+        for divisor in TIGHTER:
+            path = out / f"{name}-tol{divisor}.toml"
+            path.write_text(case_file(case, divisor))
+            runs.append(run(bearing, path))
+        yield name, case, runs
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("bearing", help="the `bearing` binary")
     parser.add_argument("--out", default="target/envelope-convergence", help="emptied, then case files")
     args = parser.parse_args()
-    out = Path(args.out)
-    shutil.rmtree(out, ignore_errors=True)
-    out.mkdir(parents=True)
     header = ("own", "own/median", "median", "others", "resonator peak", "resonator rms")
     print(f"{'case':38s}" + "".join(f"{h:>20s}" for h in header))
-    for name, case in model_md.CASES.items():
-        reports = []
-        for divisor in TIGHTER:
-            path = out / f"{name}-tol{divisor}.toml"
-            path.write_text(case_file(case, divisor))
-            reports.append(features(run(args.bearing, path), case.defect.kind))
-        default, tenth, reference = reports
+    for name, case, runs in reports(args.bearing, args.out):
+        default, tenth, reference = (features(report, case.defect.kind) for report in runs)
         cells = {}
         for key in reference:
             cells[key] = (deviation(default[key], reference[key]), deviation(tenth[key], reference[key]))

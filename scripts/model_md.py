@@ -1,20 +1,20 @@
 #!/usr/bin/env python3
-"""MODEL.md sections 1-6 transcribed again, in Python with SciPy, for the two
+"""docs/model.md sections 1-6 transcribed again, in Python with SciPy, for the two
 benchmark cases of section 7 and variants of them (every defect kind and
 profile among them): a check of the engine's dynamics from outside it, and
 a bench for integration methods.
 
-Why: MODEL.md section 8 lists static and closed-form values only; the
+Why: docs/model.md section 8 lists static and closed-form values only; the
 dynamic statistics are "deliberately not listed", since they are checked
 against independent implementations. This file is one, written from
-MODEL.md and not from the Rust code: plain NumPy, SciPy's integrators
+docs/model.md and not from the Rust code: plain NumPy, SciPy's integrators
 (Hairer's DOP853 for the reference), nothing shared with the engine but the
 text of the model. Two uses:
 
     check    holds `bearing simulate CASE.toml --json` to this
              transcription: the static solution, and every channel's peak
              and rms against DOP853 at tight tolerances, the pedestal's
-             (what MODEL.md's convergence rule looks at) to 0.2 %, the
+             (what the convergence rule of section 7 looks at) to 0.2 %, the
              shaft's and resonator's to 0.5 %. `suite BEARING` runs the
              engine on every case below and checks each (.ci/run, `just
              crosscheck`); `toml` writes a case's engine case file.
@@ -29,8 +29,8 @@ equilibrium; positions then velocities; tolerances `factor` times rtol
 1e-5, 1e-12 m, 1e-9 m/s, the engine's default being factor 50) with steps
 that end on every defect edge and kink (a pivot profile's centre and depth
 cap), the balls inside a pit looked up once between two such events, as the
-engine does. Cases: `cwru-6205-outer` and `paper-6307-ball` (MODEL.md section
-7), and `cwru-6205-KIND-PROFILE` (the engine's
+engine does. Cases: `cwru-6205-outer` and `paper-6307-ball` (docs/model.md
+section 7), and `cwru-6205-KIND-PROFILE` (the engine's
 `Case::cwru_6205_every_kind_and_profile`: KIND outer, inner or ball, PROFILE
 rectangular, half_sine or pivot, w = 0.5 mm, H = 0.1 mm, 0.2 s records),
 `paper-6307-KIND-r0.6` (the seed paper's largest outer and ball pits) and
@@ -46,7 +46,6 @@ two pits shallower than the ball's sag (`...-shallow`).
 """
 
 import argparse
-import contextlib
 import io
 import json
 import multiprocessing
@@ -76,7 +75,7 @@ class Defect:
 
 @dataclass(frozen=True)
 class Case:
-    """MODEL.md section 7; parameters shared by both cases as defaults."""
+    """docs/model.md section 7; parameters shared by both cases as defaults."""
 
     ball_count: int
     ball_diameter: float
@@ -132,7 +131,7 @@ def number(x):
 
 
 def case_toml(case: Case) -> str:
-    """The engine's case file for `case`, every MODEL.md parameter written out."""
+    """The engine's case file for `case`, every parameter of docs/model.md written out."""
     d = case.defect
     where = (
         f"angle_deg = {number(d.angle * 180 / pi)}"
@@ -392,7 +391,7 @@ def integrate_between_events(model, system, y, method, rtol, atol, what):
 
 
 def peak_and_rms(states, accelerations, velocity_offset, channels):
-    """MODEL.md section 6's peak and rms of each channel's displacement
+    """docs/model.md section 6's peak and rms of each channel's displacement
     (state row `index`), velocity (row `velocity_offset + index`) and
     acceleration (row `index` of `accelerations`)."""
     statistics = {}
@@ -433,21 +432,25 @@ def worst_deviation(statistics, reference):
     return abs(statistics[key] / reference[key] - 1), ".".join(key)
 
 
-def check(args):
-    """Exit 1 unless the engine's report agrees with this transcription."""
+def comparison(args, out):
+    """The whole comparison of one case, printed to `out`: (the values
+    outside their bounds, the worst relative deviation of the static
+    solution, of a pedestal statistic and of any channel's)."""
     model = Model(CASES[args.case])
     with open(args.engine_json) as engine_file:
         engine = json.load(engine_file)
     failures = []
+    worst = {"static": 0.0, "pedestal": 0.0, "every": 0.0}
 
     def compare(what, here, there, bound):
         off = abs(there - here) / max(abs(here), bound[1])
+        worst["static"] = max(worst["static"], off)
         mark = "ok" if off <= bound[0] else "FAILED"
-        print(f"  {what:38s} here {here: .6e}  engine {there: .6e}  {mark}")
+        print(f"  {what:38s} here {here: .6e}  engine {there: .6e}  {mark}", file=out)
         if off > bound[0]:
             failures.append(what)
 
-    print(f"{args.case}: static solution")
+    print(f"{args.case}: static solution", file=out)
     relative = model.equilibrium[:3] - np.array([model.equilibrium[3], model.equilibrium[4], 0.0])
     for axis, here, there in zip("xyz", relative, engine["static"]["shaft_displacement_m"]):
         compare(f"d{axis} (m)", here, there, (1e-6, 1e-9))
@@ -459,9 +462,9 @@ def check(args):
     print(
         f"{args.case}: peak and rms of every channel, engine against DOP853 x{args.factor:g} here "
         f"({reference['evaluations']} evaluations), bound {100 * args.bound:g} % for the pedestal, "
-        f"{100 * args.bound_other:g} % for the rest (values under MODEL.md's floors as zero)"
+        f"{100 * args.bound_other:g} % for the rest (values under the floors of docs/model.md section 6 as zero)",
+        file=out,
     )
-    worst = {"pedestal": 0.0, "every": 0.0}
     for (channel, quantity, statistic), here in reference["statistics"].items():
         there = engine["channels"][channel][quantity][statistic]
         floor = FLOORS[quantity]
@@ -472,13 +475,20 @@ def check(args):
         bound = args.bound if channel.startswith("pedestal") else args.bound_other
         mark = "ok" if off <= bound else "FAILED"
         what = f"{channel}.{quantity}.{statistic}"
-        print(f"  {what:38s} here {here: .6e}  engine {there: .6e}  {100 * off:.4f} %  {mark}")
+        print(f"  {what:38s} here {here: .6e}  engine {there: .6e}  {100 * off:.4f} %  {mark}", file=out)
         if off > bound:
             failures.append(what)
     print(
-        f"{args.case}: worst pedestal statistic {100 * worst['pedestal']:.4f} %, "
-        f"worst of every channel {100 * worst['every']:.4f} %"
+        f"{args.case}: worst static {worst['static']:.1e}, worst pedestal statistic {100 * worst['pedestal']:.4f} %, "
+        f"worst of every channel {100 * worst['every']:.4f} %",
+        file=out,
     )
+    return failures, worst
+
+
+def check(args):
+    """Exit 1 unless the engine's report agrees with this transcription."""
+    failures, _ = comparison(args, sys.stdout)
     if failures:
         print(f"{args.case}: FAILED: {', '.join(failures)}", file=sys.stderr)
         return 1
@@ -494,14 +504,14 @@ def run_engine(bearing, case_file):
     return engine.stdout, None
 
 
-def suite(args):
-    """`check` for every case, the engine run on each: the shipped MODEL.md
-    cases as they stand in sweeps/cases/, the others from `case_toml`. One
-    line a case; a failing case's whole comparison."""
+def run_suite(args):
+    """`comparison` for every case, the engine run on each: the shipped
+    cases as they stand in sweeps/cases/, the others from `case_toml`.
+    Yields (name, failures, worst, the whole comparison) a case; a case the
+    engine fails on has failures [its error] and no worst."""
     out = Path(args.out)
     shutil.rmtree(out, ignore_errors=True)  # no stale case from an older run
     out.mkdir(parents=True)
-    failed = []
     for name, case in CASES.items():
         case_file = out / f"{name}.toml"
         if name in SHIPPED:
@@ -510,19 +520,27 @@ def suite(args):
             case_file.write_text(case_toml(case))
         engine_text, error = run_engine(args.bearing, case_file)
         if error:
-            print(f"{name}: {error}", file=sys.stderr)
-            failed.append(name)
+            yield name, [error], None, f"{name}: {error}\n"
             continue
         engine_json = out / f"{name}.json"
         engine_json.write_text(engine_text)
         report = io.StringIO()
-        with contextlib.redirect_stdout(report), contextlib.redirect_stderr(report):
-            status = check(argparse.Namespace(**{**vars(args), "case": name, "engine_json": engine_json}))
-        if status == 0:
-            print(report.getvalue().splitlines()[-1])
-        else:
-            print(report.getvalue(), end="", file=sys.stderr)
+        failures, worst = comparison(argparse.Namespace(**{**vars(args), "case": name, "engine_json": engine_json}), report)
+        if failures:
+            print(f"{name}: FAILED: {', '.join(failures)}", file=report)
+        yield name, failures, worst, report.getvalue()
+
+
+def suite(args):
+    """`check` for every case: one line a case, a failing case's whole
+    comparison on stderr."""
+    failed = []
+    for name, failures, _, report in run_suite(args):
+        if failures:
+            print(report, end="", file=sys.stderr)
             failed.append(name)
+        else:
+            print(report.splitlines()[-1])
     if failed:
         print(f"FAILED: {', '.join(failed)}", file=sys.stderr)
         return 1
@@ -559,7 +577,7 @@ def bounds_arguments():
         "--bound-other",
         type=float,
         default=0.005,
-        help="relative bound, shaft and resonator (default 0.005: MODEL.md's convergence rule covers the pedestal only,"
+        help="relative bound, shaft and resonator (default 0.005: the convergence rule of docs/model.md covers the pedestal only,"
         " and at the engine's default tolerances the resonator's acceleration peak moves by up to 0.33 %% at"
         " tolerance / 10)",
     )
@@ -580,7 +598,7 @@ def main():
     )
     suite_parser.add_argument("bearing", help="the `bearing` binary")
     suite_parser.add_argument("--out", default="target/model-md", help="emptied, then case files and JSON reports")
-    suite_parser.add_argument("--cases", default="sweeps/cases", help="where the shipped MODEL.md case files are")
+    suite_parser.add_argument("--cases", default="sweeps/cases", help="where the shipped benchmark case files are")
     toml_parser = commands.add_parser("toml", help="the engine's case file for a case")
     toml_parser.add_argument("case", choices=sorted(CASES))
     methods_parser = commands.add_parser("methods", help="evaluations against accuracy, per method")
