@@ -75,6 +75,6 @@ slurm-test:
     scripts/slurm-local.sh start
     cargo test -p bearing-cli --test slurm --locked -- --ignored --nocapture
 
-# Write the Slurm scripts of a sweep for review, e.g. `just slurm doe-6205 32 /scratch/me/doe`.
+# Write the Slurm scripts of a sweep for review, e.g. `just slurm doe-6205 32 "$SCRATCH/doe"`.
 slurm NAME SHARDS DIR:
     cargo run --release --locked -p bearing-cli -- slurm sweeps/{{NAME}}.toml --shards {{SHARDS}} --out {{DIR}}
