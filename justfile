@@ -35,11 +35,12 @@ sweep NAME:
 simulate CASE:
     cargo run --release --locked -p bearing-cli -- simulate {{CASE}}
 
-# The MODEL.md cases, every defect kind and profile, and a few more held to
-# scripts/model_md.py, a second transcription of MODEL.md in NumPy and SciPy,
-# and five of them under the ball-resolved model to scripts/ball_resolved.py
-# (both as CI does), then the method comparison for paper-6307-ball (DOPRI5,
-# DOP853, Bogacki-Shampine 3(2); about 6 minutes in all).
+# The benchmark cases of docs/model.md, every defect kind and profile, and a
+# few more held to scripts/model_md.py, a second transcription of the model
+# in NumPy and SciPy, and five of them under the ball-resolved model to
+# scripts/ball_resolved.py (both as CI does), then the method comparison for
+# paper-6307-ball (DOPRI5, DOP853, Bogacki-Shampine 3(2); about 6 minutes in
+# all).
 crosscheck:
     #!/usr/bin/env bash
     set -euo pipefail
