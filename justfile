@@ -51,6 +51,19 @@ crosscheck:
     target/methods-venv/bin/python scripts/ball_resolved.py suite target/release/bearing --out target/ball-resolved-md
     target/methods-venv/bin/python scripts/model_md.py methods paper-6307-ball
 
+# scripts/validation.py runs every check with a number on a release build
+# (the check values of docs/model.md section 8, closed forms, the convergence
+# rule, the envelope, the fixed-step reference and both second
+# transcriptions): docs/validation.md regenerated, about 6 minutes once built.
+validation:
+    #!/usr/bin/env bash
+    set -euo pipefail
+    test -x target/methods-venv/bin/python || python3 -m venv target/methods-venv
+    target/methods-venv/bin/pip install --quiet --disable-pip-version-check numpy scipy
+    cargo build --release --locked -p bearing-cli
+    cargo build --release --locked -p bearing-dynamics --example tolerance_scan
+    target/methods-venv/bin/python scripts/validation.py target/release/bearing --tolerance-scan target/release/examples/tolerance_scan --out docs/validation.md
+
 # Everything CI checks.
 ci:
     bash .ci/run
