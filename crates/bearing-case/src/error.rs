@@ -1,23 +1,31 @@
-//! Errors a user can act on: the field as they spelled it, the line when the
-//! case came from text, and what is wrong in their units.
+//! Errors a user can act on: the file, the line when the field came from
+//! text, the field as they spelled it, and what is wrong in their units.
+//! Case files and sweep specs (`bearing-sweep`) report through this one
+//! type.
 
 use std::fmt;
 use std::path::PathBuf;
 
-/// What is wrong with a case file.
+/// What is wrong with a field of a case file or a sweep spec.
 ///
 /// `field` is the user's spelling of the key, such as `defects[0].width_mm`
-/// or `operating.radial_load_n` (defect indices count every `[[defects]]`
-/// entry, `kind = "none"` ones included); `line` is 1-based.
+/// or `axes[1].range.step` (defect indices count every `[[defects]]`
+/// entry, `kind = "none"` ones included), empty when the error is about the
+/// whole text; `line` is 1-based; `file` is the file the text came from,
+/// when it came from one.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub struct CaseFileError {
-    pub field: String,
+pub struct FieldError {
+    pub file: Option<PathBuf>,
     pub line: Option<usize>,
+    pub field: String,
     pub message: String,
 }
 
-impl fmt::Display for CaseFileError {
+impl fmt::Display for FieldError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(file) = &self.file {
+            write!(f, "{}: ", file.display())?;
+        }
         if let Some(line) = self.line {
             write!(f, "line {line}: ")?;
         }
@@ -29,12 +37,27 @@ impl fmt::Display for CaseFileError {
     }
 }
 
-impl CaseFileError {
-    pub(crate) fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
+impl FieldError {
+    /// An error of `field`, without a line or a file yet.
+    pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
         Self {
-            field: field.into(),
+            file: None,
             line: None,
+            field: field.into(),
             message: message.into(),
+        }
+    }
+
+    /// The error at `line`.
+    pub fn at_line(self, line: Option<usize>) -> Self {
+        Self { line, ..self }
+    }
+
+    /// The error in `file`.
+    pub fn in_file(self, file: impl Into<PathBuf>) -> Self {
+        Self {
+            file: Some(file.into()),
+            ..self
         }
     }
 }
@@ -48,6 +71,7 @@ pub enum LoadError {
         #[source]
         source: std::io::Error,
     },
-    #[error("{}: {error}", path.display())]
-    Case { path: PathBuf, error: CaseFileError },
+    /// The error names the file.
+    #[error(transparent)]
+    Case(FieldError),
 }

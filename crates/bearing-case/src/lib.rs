@@ -5,8 +5,10 @@
 //! `clearance_um`). This crate reads it, fills the gaps from the bearing
 //! catalogue and the MODEL.md section 7 defaults, checks every value in the
 //! user's units, and converts it into the SI [`bearing_dynamics::Case`] the
-//! core integrates. Errors name the field as the user spelled it and, for
-//! text, its line. `docs/case-format.md` documents every field.
+//! core integrates. Errors ([`FieldError`]) name the field as the user
+//! spelled it and, for text, its line. Every field is declared once, in
+//! [`fields`]: its unit and conversion ([`units`]), its rule, its default,
+//! its results-table column and its row in `docs/case-format.md`.
 //!
 //! ```
 //! let resolved = bearing_case::parse_case_toml(
@@ -35,14 +37,15 @@
 //! );
 //! ```
 
-mod columns;
 mod error;
+pub mod fields;
 mod resolve;
 mod schema;
 pub mod spans;
+pub mod units;
 
-pub use columns::{ColumnValue, flatten_user_columns};
-pub use error::{CaseFileError, LoadError};
+pub use error::{FieldError, LoadError};
+pub use fields::{ColumnValue, flatten_user_columns};
 pub use resolve::{CUSTOM_BEARING, CaseLabels, ResolvedCase};
 pub use schema::{
     BearingSpec, CaseFile, DefectKind, DefectSpec, EnvelopeSpec, NoiseSpec, OperatingSpec,
@@ -54,17 +57,17 @@ use std::path::Path;
 use toml::de::DeTable;
 
 /// Parses, resolves and validates a TOML case file.
-pub fn parse_case_toml(text: &str) -> Result<ResolvedCase, CaseFileError> {
+pub fn parse_case_toml(text: &str) -> Result<ResolvedCase, FieldError> {
     let (table, errors) = DeTable::parse_recoverable(text);
     if let Some(syntax) = errors.first() {
         let offset = syntax.span().map(|s| s.start);
-        return Err(CaseFileError {
-            field: offset
-                .and_then(|o| spans::path_holding(table.get_ref(), &(o..o)))
-                .unwrap_or_default(),
-            line: offset.map(|o| spans::line_of_offset(text, o)),
-            message: format!("not valid TOML: {}", syntax.message()),
-        });
+        let field = offset
+            .and_then(|o| spans::path_holding(table.get_ref(), &(o..o)))
+            .unwrap_or_default();
+        return Err(
+            FieldError::new(field, format!("not valid TOML: {}", syntax.message()))
+                .at_line(offset.map(|o| spans::line_of_offset(text, o))),
+        );
     }
     let file = CaseFile::deserialize(toml::de::Deserializer::from(table.clone()))
         .map_err(|e| serde_error(text, table.get_ref(), &e))?;
@@ -77,15 +80,15 @@ pub fn parse_case_toml(text: &str) -> Result<ResolvedCase, CaseFileError> {
 
 /// Resolves and validates a case file already deserialized. Errors have no
 /// line.
-pub fn resolve_case_file(file: &CaseFile) -> Result<ResolvedCase, CaseFileError> {
+pub fn resolve_case_file(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
     resolve::resolve(file)
 }
 
 /// Resolves a case held as a parsed TOML table, as a sweep builds it by
 /// setting fields by their dotted paths. Errors have no line.
-pub fn resolve_case_value(value: &toml::Value) -> Result<ResolvedCase, CaseFileError> {
+pub fn resolve_case_value(value: &toml::Value) -> Result<ResolvedCase, FieldError> {
     if !value.is_table() {
-        return Err(CaseFileError::new(
+        return Err(FieldError::new(
             "",
             format!("a case must be a table, got a {}", value.type_str()),
         ));
@@ -93,12 +96,12 @@ pub fn resolve_case_value(value: &toml::Value) -> Result<ResolvedCase, CaseFileE
     // Going through text reuses the span machinery, so an unknown or
     // mistyped field is named by its path here too.
     match toml::to_string(value) {
-        Ok(text) => parse_case_toml(&text).map_err(|e| CaseFileError { line: None, ..e }),
+        Ok(text) => parse_case_toml(&text).map_err(|e| e.at_line(None)),
         Err(_) => {
             let file: CaseFile = value
                 .clone()
                 .try_into()
-                .map_err(|e: toml::de::Error| CaseFileError::new("", e.message()))?;
+                .map_err(|e: toml::de::Error| FieldError::new("", e.message()))?;
             resolve::resolve(&file)
         }
     }
@@ -108,11 +111,10 @@ pub fn resolve_case_value(value: &toml::Value) -> Result<ResolvedCase, CaseFileE
 /// JSON). A `null` member counts as absent. The line of an error is known
 /// for JSON syntax errors, and for a field whose key occurs once in the
 /// text.
-pub fn parse_case_json(text: &str) -> Result<ResolvedCase, CaseFileError> {
-    let json: serde_json::Value = serde_json::from_str(text).map_err(|e| CaseFileError {
-        field: String::new(),
-        line: Some(e.line()),
-        message: format!("not valid JSON: {}", strip_json_position(&e)),
+pub fn parse_case_json(text: &str) -> Result<ResolvedCase, FieldError> {
+    let json: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+        FieldError::new("", format!("not valid JSON: {}", strip_json_position(&e)))
+            .at_line(Some(e.line()))
     })?;
     let value = json_to_toml(&json, "")?;
     resolve_case_value(&value).map_err(|mut e| {
@@ -135,15 +137,12 @@ pub fn load_case(path: &Path) -> Result<ResolvedCase, LoadError> {
     } else {
         parse_case_toml(&text)
     };
-    parsed.map_err(|error| LoadError::Case {
-        path: path.to_path_buf(),
-        error,
-    })
+    parsed.map_err(|error| LoadError::Case(error.in_file(path)))
 }
 
 /// A serde error from the TOML deserializer, with the field found from its
 /// span (the error's own key list is not public in toml 1.x).
-fn serde_error(text: &str, table: &DeTable<'_>, e: &toml::de::Error) -> CaseFileError {
+fn serde_error(text: &str, table: &DeTable<'_>, e: &toml::de::Error) -> FieldError {
     let offset = e.span().map(|s| s.start);
     let mut field = offset
         .and_then(|o| spans::path_holding(table, &(o..o)))
@@ -160,11 +159,8 @@ fn serde_error(text: &str, table: &DeTable<'_>, e: &toml::de::Error) -> CaseFile
             format!("{field}.{name}")
         };
     }
-    CaseFileError {
-        field,
-        line: offset.map(|o| spans::line_of_offset(text, o)),
-        message: plain_types(e.message()),
-    }
+    FieldError::new(field, plain_types(e.message()))
+        .at_line(offset.map(|o| spans::line_of_offset(text, o)))
 }
 
 /// serde's Rust type names in a message, in words a user knows.
@@ -198,7 +194,7 @@ fn strip_json_position(e: &serde_json::Error) -> String {
 /// A JSON document as a TOML value; `null` object members are dropped.
 /// `path` names the document's place in error messages (`""` for a whole
 /// file). The sweep crate reads JSON specs through it too.
-pub fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value, CaseFileError> {
+pub fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value, FieldError> {
     use serde_json::Value as J;
     let join = |key: &str| {
         if path.is_empty() {
@@ -209,7 +205,7 @@ pub fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value,
     };
     Ok(match json {
         J::Null => {
-            return Err(CaseFileError::new(
+            return Err(FieldError::new(
                 path,
                 "null is only allowed as an object member (meaning absent)",
             ));
@@ -218,10 +214,10 @@ pub fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value,
         J::Number(n) => match (n.as_i64(), n.as_f64()) {
             (Some(i), _) => toml::Value::Integer(i),
             (None, Some(_)) if n.is_u64() => {
-                return Err(CaseFileError::new(path, format!("{n} is too large")));
+                return Err(FieldError::new(path, format!("{n} is too large")));
             }
             (None, Some(f)) => toml::Value::Float(f),
-            (None, None) => return Err(CaseFileError::new(path, format!("{n} is not a number"))),
+            (None, None) => return Err(FieldError::new(path, format!("{n} is not a number"))),
         },
         J::String(s) => toml::Value::String(s.clone()),
         J::Array(items) => toml::Value::Array(

@@ -1,7 +1,7 @@
 //! Bad cases: each is rejected with the user's field name and its line.
 
 use crate::util::shipped_case;
-use bearing_case::{CaseFileError, parse_case_toml, resolve_case_value};
+use bearing_case::{FieldError, parse_case_toml, resolve_case_value};
 
 fn cwru() -> String {
     std::fs::read_to_string(shipped_case("cwru-6205-outer.toml")).unwrap()
@@ -25,7 +25,7 @@ fn line_starting(text: &str, start: &str) -> usize {
 
 /// `text` with the line starting `key` replaced by `line`; the error must
 /// name `field` at that line.
-fn rejected(text: &str, key: &str, line: &str, field: &str) -> CaseFileError {
+fn rejected(text: &str, key: &str, line: &str, field: &str) -> FieldError {
     let at = line_starting(text, key);
     let bad: String = text
         .lines()

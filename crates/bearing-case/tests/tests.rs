@@ -3,6 +3,7 @@
 mod catalogue;
 mod columns;
 mod errors;
+mod fields;
 mod json;
 mod shipped;
 mod util;

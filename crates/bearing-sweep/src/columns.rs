@@ -1,7 +1,9 @@
 //! The parameter columns of a plan: the union of its cases' columns, in the
-//! documented order of `bearing_case::flatten_user_columns`.
+//! declared order of `bearing_case::fields`, each with its field's unit.
 
-use bearing_case::{CaseFile, ColumnValue, flatten_user_columns};
+use bearing_case::ColumnValue;
+use bearing_case::fields;
+use bearing_case::units::{self, Unit};
 use std::collections::{HashMap, HashSet};
 use std::hash::{DefaultHasher, Hash, Hasher};
 
@@ -14,15 +16,16 @@ pub enum ParamKind {
 }
 
 /// A parameter column of the table: a case-file field in user units.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ParamColumn {
     pub name: String,
     pub kind: ParamKind,
+    /// The field's unit, for the column's `unit` metadata.
+    pub unit: Unit,
 }
 
-/// The union of the cases' columns, in the documented order of
-/// `flatten_user_columns` (a template case with every field set gives it);
-/// a column the template lacks goes last, in the order first met.
+/// The union of the cases' columns, in the declared order; a column the
+/// declaration lacks goes last, in the order first met.
 #[derive(Default)]
 pub(crate) struct ColumnUnion {
     order: Vec<ParamColumn>,
@@ -64,6 +67,7 @@ impl ColumnUnion {
                     self.order.push(ParamColumn {
                         name: name.clone(),
                         kind,
+                        unit: units::NONE,
                     });
                 }
             }
@@ -81,91 +85,43 @@ impl ColumnUnion {
             })
             .max()
             .map_or(0, |i| i + 1);
-        let template: HashMap<String, usize> = template_columns(defects)
+        let declared: HashMap<String, (usize, Unit)> = fields::columns(defects)
             .into_iter()
             .enumerate()
-            .map(|(i, name)| (name, i))
+            .map(|(i, c)| (c.name, (i, c.unit)))
             .collect();
         let mut order = self.order;
-        order.sort_by_key(|c| template.get(&c.name).copied().unwrap_or(usize::MAX));
+        for column in &mut order {
+            if let Some(&(_, unit)) = declared.get(&column.name) {
+                column.unit = unit;
+            }
+        }
+        order.sort_by_key(|c| declared.get(&c.name).map_or(usize::MAX, |&(i, _)| i));
         order
     }
 }
-
-/// Every column of a case with `defects` defects, in the documented order:
-/// the columns of a template case file with every field set.
-pub(crate) fn template_columns(defects: usize) -> Vec<String> {
-    let defect = "[[defects]]\nkind = \"outer\"\nwidth_mm = 1.0\nradius_mm = 1.0\ndepth_mm = 1.0\nprofile = \"pivot\"\nangle_deg = 1.0\nball = 0\nspin_phase_deg = 1.0\n";
-    let text = format!("{TEMPLATE}{}{TEMPLATE_TAIL}", defect.repeat(defects));
-    toml::from_str::<CaseFile>(&text)
-        .map(|file| {
-            flatten_user_columns(&file)
-                .into_iter()
-                .map(|(name, _)| name)
-                .collect()
-        })
-        .unwrap_or_default()
-}
-
-const TEMPLATE: &str = "model = \"m\"
-[bearing]
-name = \"n\"
-ball_count = 1
-ball_diameter_mm = 1.0
-pitch_diameter_mm = 1.0
-inner_groove_ratio = 1.0
-outer_groove_ratio = 1.0
-contact_angle_deg = 1.0
-clearance_um = 1.0
-elastic_modulus_gpa = 1.0
-poisson_ratio = 1.0
-[operating]
-speed_rpm = 1.0
-radial_load_n = 1.0
-axial_load_n = 1.0
-[support]
-shaft_mass_kg = 1.0
-shaft_stiffness_n_per_m = 1.0
-shaft_damping_ns_per_m = 1.0
-pedestal_mass_kg = 1.0
-pedestal_stiffness_n_per_m = 1.0
-pedestal_damping_ns_per_m = 1.0
-resonator_mass_kg = 1.0
-resonator_stiffness_n_per_m = 1.0
-resonator_damping_ns_per_m = 1.0
-";
-
-const TEMPLATE_TAIL: &str = "[simulation]
-settle_s = 1.0
-record_s = 1.0
-sample_rate_hz = 1.0
-cage_angle_deg = 1.0
-[solver]
-relative_tolerance = 1.0
-displacement_tolerance_m = 1.0
-velocity_tolerance_m_per_s = 1.0
-max_step_s = 1.0
-max_steps = 1
-[envelope]
-band_low_hz = 1.0
-band_high_hz = 1.0
-";
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn the_template_knows_every_column_of_a_real_case() {
-        let template = template_columns(1);
-        assert!(template.len() > 40, "{template:?}");
+    fn columns_come_in_declared_order_with_their_units() {
         let resolved = bearing_case::parse_case_toml(
-            "bearing.name = \"6205\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = 500\n[[defects]]\nkind = \"ball\"\nwidth_mm = 0.5\ndepth_mm = 0.1\n[solver]\nmax_step_s = 1e-5\n[envelope]\nband_low_hz = 100\n",
+            "bearing.name = \"6205\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = 500\n[[defects]]\nkind = \"ball\"\nwidth_mm = 0.5\ndepth_mm = 0.1\n[noise]\nacceleration_rms_m_per_s2 = 0.5\n",
         )
         .unwrap();
-        for (name, _) in flatten_user_columns(&resolved.user) {
-            assert!(template.contains(&name), "{name}");
-        }
-        assert_eq!(template_columns(2).len(), template.len() + 8);
+        let mut cells = bearing_case::flatten_user_columns(&resolved.user);
+        let expected: Vec<String> = cells.iter().map(|(n, _)| n.clone()).collect();
+        cells.reverse();
+        let mut union = ColumnUnion::default();
+        union.add(&cells);
+        let columns = union.finish();
+        let names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
+        assert_eq!(names, expected);
+        let unit = |name: &str| columns.iter().find(|c| c.name == name).unwrap().unit.symbol;
+        assert_eq!(unit("acceleration_rms_m_per_s2"), "m/s^2");
+        assert_eq!(unit("defect0_spin_phase_deg"), "deg");
+        assert_eq!(unit("bearing_name"), "");
     }
 }

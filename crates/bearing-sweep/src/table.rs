@@ -142,29 +142,6 @@ pub fn si_unit(quantity: Quantity) -> &'static str {
     crate::series::quantity_unit(quantity)
 }
 
-/// The unit of a user-unit parameter column, read off its suffix.
-fn param_unit(name: &str) -> Option<&'static str> {
-    const SUFFIXES: [(&str, &str); 13] = [
-        ("_ns_per_m", "N s/m"),
-        ("_n_per_m", "N/m"),
-        ("_m_per_s", "m/s"),
-        ("_mm", "mm"),
-        ("_um", "um"),
-        ("_rpm", "rpm"),
-        ("_n", "N"),
-        ("_deg", "deg"),
-        ("_gpa", "GPa"),
-        ("_kg", "kg"),
-        ("_hz", "Hz"),
-        ("_s", "s"),
-        ("_m", "m"),
-    ];
-    SUFFIXES
-        .iter()
-        .find(|(suffix, _)| name.ends_with(suffix))
-        .map(|(_, unit)| *unit)
-}
-
 fn with_unit(field: Field, unit: Option<&str>) -> Field {
     match unit {
         Some(unit) => field.with_metadata(HashMap::from([("unit".to_string(), unit.to_string())])),
@@ -217,9 +194,7 @@ impl TableLayout {
                 ParamKind::Int => DataType::Int64,
                 ParamKind::Text => DataType::Utf8,
             };
-            let unit = (p.kind == ParamKind::Float)
-                .then(|| param_unit(&p.name))
-                .flatten();
+            let unit = p.unit.is_some().then_some(p.unit.symbol);
             fields.push(with_unit(Field::new(&p.name, data_type, true), unit));
         }
         for r in &results {
@@ -368,26 +343,14 @@ mod tests {
 
     #[test]
     fn case_parameters_do_not_collide_with_fixed_columns() {
-        let resolved = bearing_case::parse_case_toml(
-            "bearing.name = \"6205\"\n[operating]\nspeed_rpm = 1797\nradial_load_n = 500\n[[defects]]\nkind = \"ball\"\nwidth_mm = 0.5\ndepth_mm = 0.1\n",
-        )
-        .unwrap();
         let results = result_column_names();
-        for (name, _) in bearing_case::flatten_user_columns(&resolved.user) {
+        for column in bearing_case::fields::columns(2) {
+            let name = column.name;
             assert!(
                 !LEADING.contains(&name.as_str()) && name != "wall_s",
                 "{name}"
             );
             assert!(!results.contains(&name), "{name}");
         }
-    }
-
-    #[test]
-    fn units_from_suffixes() {
-        assert_eq!(param_unit("speed_rpm"), Some("rpm"));
-        assert_eq!(param_unit("shaft_damping_ns_per_m"), Some("N s/m"));
-        assert_eq!(param_unit("velocity_tolerance_m_per_s"), Some("m/s"));
-        assert_eq!(param_unit("radial_load_n"), Some("N"));
-        assert_eq!(param_unit("poisson_ratio"), None);
     }
 }

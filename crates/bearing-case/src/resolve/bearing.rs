@@ -1,17 +1,19 @@
 //! `[bearing]`: catalogue lookup, overrides, and the geometry rules of
-//! `BearingGeometry::validate` in mm, um, degrees and GPa.
+//! `BearingGeometry::validate` in mm, um, degrees and GPa: each field's
+//! own (declared in `fields`), then those between fields.
 
-use super::checks::{check, err, finite, positive, short};
-use super::units::{gpa_to_pa, m_to_mm, m_to_um, mm_to_m, pa_to_gpa, um_to_m};
-use crate::error::CaseFileError;
+use super::checks::{check, err, short};
+use crate::error::FieldError;
+use crate::fields::{BEARING, check_fields};
 use crate::schema::BearingSpec;
+use crate::units::{DEG, GPA, MM, UM};
 use bearing_dynamics::BearingGeometry;
 use bearing_dynamics::catalogue::{self, CatalogueEntry};
 use std::f64::consts::PI;
 
 pub(super) fn resolve_bearing(
     spec: &BearingSpec,
-) -> Result<(BearingSpec, BearingGeometry), CaseFileError> {
+) -> Result<(BearingSpec, BearingGeometry), FieldError> {
     let entry: Option<&CatalogueEntry> = match &spec.name {
         Some(name) => Some(catalogue::lookup(name).ok_or_else(|| {
             err(
@@ -41,12 +43,12 @@ pub(super) fn resolve_bearing(
     };
     let ball_diameter_mm = match (spec.ball_diameter_mm, &base) {
         (Some(d), _) => d,
-        (None, Some(g)) => m_to_mm(g.ball_diameter),
+        (None, Some(g)) => MM.from_si(g.ball_diameter),
         (None, None) => return Err(missing("ball_diameter_mm")),
     };
     let pitch_diameter_mm = match (spec.pitch_diameter_mm, &base) {
         (Some(d), _) => d,
-        (None, Some(g)) => m_to_mm(g.pitch_diameter),
+        (None, Some(g)) => MM.from_si(g.pitch_diameter),
         (None, None) => return Err(missing("pitch_diameter_mm")),
     };
     // Properties no data set publishes default to the catalogue's
@@ -66,15 +68,15 @@ pub(super) fn resolve_bearing(
         ),
         contact_angle_deg: Some(
             spec.contact_angle_deg
-                .unwrap_or_else(|| entry.map_or(0.0, |e| e.contact_angle.to_degrees())),
+                .unwrap_or_else(|| entry.map_or(0.0, |e| DEG.from_si(e.contact_angle))),
         ),
         clearance_um: Some(
             spec.clearance_um
-                .unwrap_or(m_to_um(catalogue::ASSUMED_DIAMETRAL_CLEARANCE)),
+                .unwrap_or(UM.from_si(catalogue::ASSUMED_DIAMETRAL_CLEARANCE)),
         ),
         elastic_modulus_gpa: Some(
             spec.elastic_modulus_gpa
-                .unwrap_or(pa_to_gpa(catalogue::ASSUMED_ELASTIC_MODULUS)),
+                .unwrap_or(GPA.from_si(catalogue::ASSUMED_ELASTIC_MODULUS)),
         ),
         poisson_ratio: Some(
             spec.poisson_ratio
@@ -84,37 +86,33 @@ pub(super) fn resolve_bearing(
     check_bearing(&filled)?;
     let geometry = BearingGeometry {
         ball_count,
-        ball_diameter: mm_to_m(ball_diameter_mm),
-        pitch_diameter: mm_to_m(pitch_diameter_mm),
+        ball_diameter: MM.to_si(ball_diameter_mm),
+        pitch_diameter: MM.to_si(pitch_diameter_mm),
         inner_groove_ratio: filled.inner_groove_ratio.unwrap_or_default(),
         outer_groove_ratio: filled.outer_groove_ratio.unwrap_or_default(),
-        diametral_clearance: um_to_m(filled.clearance_um.unwrap_or_default()),
-        contact_angle: filled.contact_angle_deg.unwrap_or_default().to_radians(),
-        elastic_modulus: gpa_to_pa(filled.elastic_modulus_gpa.unwrap_or_default()),
+        diametral_clearance: UM.to_si(filled.clearance_um.unwrap_or_default()),
+        contact_angle: DEG.to_si(filled.contact_angle_deg.unwrap_or_default()),
+        elastic_modulus: GPA.to_si(filled.elastic_modulus_gpa.unwrap_or_default()),
         poisson_ratio: filled.poisson_ratio.unwrap_or_default(),
     };
     Ok((filled, geometry))
 }
 
 /// `BearingGeometry::validate`'s rules, in mm, um, degrees and GPa.
-fn check_bearing(b: &BearingSpec) -> Result<(), CaseFileError> {
+fn check_bearing(b: &BearingSpec) -> Result<(), FieldError> {
     let z = b.ball_count.unwrap_or_default();
     let d = b.ball_diameter_mm.unwrap_or_default();
     let dm = b.pitch_diameter_mm.unwrap_or_default();
     let fi = b.inner_groove_ratio.unwrap_or_default();
     let fo = b.outer_groove_ratio.unwrap_or_default();
-    let alpha = b.contact_angle_deg.unwrap_or_default();
     let pd = b.clearance_um.unwrap_or_default();
-    let e = b.elastic_modulus_gpa.unwrap_or_default();
-    let nu = b.poisson_ratio.unwrap_or_default();
     if z < 3 {
         return Err(err(
             "bearing.ball_count",
             format!("a bearing needs at least 3 balls, got {z}"),
         ));
     }
-    positive("bearing.ball_diameter_mm", d, "mm")?;
-    positive("bearing.pitch_diameter_mm", dm, "mm")?;
+    check_fields("bearing.", BEARING, b)?;
     check(
         "bearing.pitch_diameter_mm",
         dm,
@@ -130,26 +128,6 @@ fn check_bearing(b: &BearingSpec) -> Result<(), CaseFileError> {
             format!("{z} balls of {d} mm do not fit on a {dm} mm pitch circle"),
         ));
     }
-    for (field, ratio) in [
-        ("bearing.inner_groove_ratio", fi),
-        ("bearing.outer_groove_ratio", fo),
-    ] {
-        check(
-            field,
-            ratio,
-            ratio > 0.5,
-            "a groove radius ratio must exceed 0.5 (the ball's own)",
-            "",
-        )?;
-    }
-    check(
-        "bearing.contact_angle_deg",
-        alpha,
-        (0.0..90.0).contains(&alpha),
-        "must be in [0, 90) degrees",
-        "deg",
-    )?;
-    finite("bearing.clearance_um", pd, "um")?;
     // A_r = A0 - P_d/2 must stay positive, or no ball can press on both
     // raceways at once.
     let a0_um = (fi + fo - 1.0) * d * 1e3;
@@ -172,12 +150,5 @@ fn check_bearing(b: &BearingSpec) -> Result<(), CaseFileError> {
             ),
         ));
     }
-    positive("bearing.elastic_modulus_gpa", e, "GPa")?;
-    check(
-        "bearing.poisson_ratio",
-        nu,
-        (0.0..0.5).contains(&nu),
-        "must be in [0, 0.5)",
-        "",
-    )
+    Ok(())
 }

@@ -1,9 +1,10 @@
-//! Checks of one value in the user's units, with messages that show it.
+//! Checks between fields, in the user's units, with messages that show
+//! the values (a field's own rule is `fields::check_fields`).
 
-use crate::error::CaseFileError;
+use crate::error::FieldError;
 
-pub(crate) fn err(field: impl Into<String>, message: impl Into<String>) -> CaseFileError {
-    CaseFileError::new(field, message)
+pub(crate) fn err(field: impl Into<String>, message: impl Into<String>) -> FieldError {
+    FieldError::new(field, message)
 }
 
 /// A derived number to 6 significant digits, so a message says 317.6, not
@@ -37,24 +38,12 @@ pub(crate) fn check(
     ok: bool,
     rule: &str,
     unit: &str,
-) -> Result<(), CaseFileError> {
+) -> Result<(), FieldError> {
     if value.is_finite() && ok {
         Ok(())
     } else {
         Err(err(field, format!("{rule}, got {}", got(value, unit))))
     }
-}
-
-pub(crate) fn positive(field: &str, value: f64, unit: &str) -> Result<(), CaseFileError> {
-    check(field, value, value > 0.0, "must be positive", unit)
-}
-
-pub(crate) fn non_negative(field: &str, value: f64, unit: &str) -> Result<(), CaseFileError> {
-    check(field, value, value >= 0.0, "must be zero or positive", unit)
-}
-
-pub(crate) fn finite(field: &str, value: f64, unit: &str) -> Result<(), CaseFileError> {
-    check(field, value, true, "must be a finite number", unit)
 }
 
 #[cfg(test)]

@@ -1,10 +1,12 @@
 //! `[[defects]]`: width or radius, kind-specific fields and their defaults,
-//! and the rules of `Defect::validate` in mm and degrees.
+//! and the rules of `Defect::validate` in mm and degrees: each field's own
+//! (declared in `fields`), then those against the bearing.
 
-use super::checks::{err, finite, positive, short};
-use super::units::{m_to_mm, mm_to_m};
-use crate::error::CaseFileError;
+use super::checks::{err, short};
+use crate::error::FieldError;
+use crate::fields::{DEFECT, check_fields};
 use crate::schema::{DefectKind, DefectSpec, ProfileName};
+use crate::units::{DEG, MM};
 use bearing_dynamics::{BearingGeometry, Defect, DefectLocation, DefectProfile};
 use std::f64::consts::PI;
 
@@ -25,7 +27,7 @@ pub(super) type ResolvedDefects = (Vec<DefectSpec>, Vec<Defect>, Vec<DefectOrigi
 pub(super) fn resolve_defects(
     specs: &[DefectSpec],
     geometry: &BearingGeometry,
-) -> Result<ResolvedDefects, CaseFileError> {
+) -> Result<ResolvedDefects, FieldError> {
     let mut filled = Vec::with_capacity(specs.len());
     let mut defects = Vec::new();
     let mut origins = Vec::new();
@@ -57,18 +59,12 @@ fn resolve_defect(
     index: usize,
     spec: &DefectSpec,
     geometry: &BearingGeometry,
-) -> Result<(DefectSpec, Defect, bool), CaseFileError> {
+) -> Result<(DefectSpec, Defect, bool), FieldError> {
     let field = |name: &str| format!("defects[{index}].{name}");
     let kind = spec.kind.name();
     let (width_mm, width_field) = match (spec.width_mm, spec.radius_mm) {
-        (Some(w), None) => {
-            positive(&field("width_mm"), w, "mm")?;
-            (w, "width_mm")
-        }
-        (None, Some(r)) => {
-            positive(&field("radius_mm"), r, "mm")?;
-            (2.0 * r, "radius_mm")
-        }
+        (Some(w), None) => (w, "width_mm"),
+        (None, Some(r)) => (2.0 * r, "radius_mm"),
         (Some(w), Some(r)) => {
             return Err(err(
                 field("radius_mm"),
@@ -84,44 +80,48 @@ fn resolve_defect(
             ));
         }
     };
-    let depth_mm = spec
-        .depth_mm
-        .ok_or_else(|| err(field("depth_mm"), "missing: give the defect's depth in mm"))?;
-    positive(&field("depth_mm"), depth_mm, "mm")?;
-    let profile = spec.profile.unwrap_or(ProfileName::Pivot);
+    if spec.depth_mm.is_none() {
+        return Err(err(
+            field("depth_mm"),
+            "missing: give the defect's depth in mm",
+        ));
+    }
     let not_for = |name: &str, user: &str| {
         err(
             field(name),
             format!("not used by an {kind} defect (only by {user})"),
         )
     };
-    let d_mm = m_to_mm(geometry.ball_diameter);
-    let z = geometry.ball_count;
-    let mut filled = DefectSpec {
-        kind: spec.kind,
-        width_mm: Some(width_mm),
-        radius_mm: None,
-        depth_mm: Some(depth_mm),
-        profile: Some(profile),
-        angle_deg: None,
-        ball: None,
-        spin_phase_deg: None,
+    let raceway = matches!(spec.kind, DefectKind::Outer | DefectKind::Inner);
+    if raceway && spec.ball.is_some() {
+        return Err(not_for("ball", "a ball defect"));
+    }
+    if raceway && spec.spin_phase_deg.is_some() {
+        return Err(not_for("spin_phase_deg", "a ball defect"));
+    }
+    if !raceway && spec.angle_deg.is_some() {
+        return Err(not_for("angle_deg", "outer and inner defects"));
+    }
+    // The entry as given, with the defaults of its kind.
+    let given = DefectSpec {
+        profile: Some(spec.profile.unwrap_or(ProfileName::Pivot)),
+        angle_deg: raceway.then(|| spec.angle_deg.unwrap_or(DEFAULT_DEFECT_ANGLE_DEG)),
+        ball: (!raceway).then(|| spec.ball.unwrap_or(DEFAULT_BALL)),
+        spin_phase_deg: (!raceway).then(|| spec.spin_phase_deg.unwrap_or(DEFAULT_SPIN_PHASE_DEG)),
+        ..spec.clone()
     };
+    check_fields(&format!("defects[{index}]."), DEFECT, &given)?;
+    let depth_mm = given.depth_mm.unwrap_or_default();
+    let profile = given.profile.unwrap_or(ProfileName::Pivot);
+    let d_mm = MM.from_si(geometry.ball_diameter);
+    let z = geometry.ball_count;
     let location = match spec.kind {
         DefectKind::Outer | DefectKind::Inner => {
-            if spec.ball.is_some() {
-                return Err(not_for("ball", "a ball defect"));
-            }
-            if spec.spin_phase_deg.is_some() {
-                return Err(not_for("spin_phase_deg", "a ball defect"));
-            }
-            let angle_deg = spec.angle_deg.unwrap_or(DEFAULT_DEFECT_ANGLE_DEG);
-            finite(&field("angle_deg"), angle_deg, "deg")?;
-            filled.angle_deg = Some(angle_deg);
+            let angle_deg = given.angle_deg.unwrap_or_default();
             let (raceway, radius_mm) = if spec.kind == DefectKind::Outer {
-                ("outer", m_to_mm(geometry.outer_race_radius()))
+                ("outer", MM.from_si(geometry.outer_race_radius()))
             } else {
-                ("inner", m_to_mm(geometry.inner_race_radius()))
+                ("inner", MM.from_si(geometry.inner_race_radius()))
             };
             let gap_mm = 2.0 * PI * radius_mm / z as f64;
             if width_mm >= gap_mm {
@@ -133,7 +133,7 @@ fn resolve_defect(
                     ),
                 ));
             }
-            let angle = angle_deg.to_radians();
+            let angle = DEG.to_si(angle_deg);
             if spec.kind == DefectKind::Outer {
                 DefectLocation::Outer { angle }
             } else {
@@ -141,10 +141,7 @@ fn resolve_defect(
             }
         }
         DefectKind::Ball => {
-            if spec.angle_deg.is_some() {
-                return Err(not_for("angle_deg", "outer and inner defects"));
-            }
-            let ball = spec.ball.unwrap_or(DEFAULT_BALL);
+            let ball = given.ball.unwrap_or_default();
             if ball >= z {
                 return Err(err(
                     field("ball"),
@@ -154,8 +151,6 @@ fn resolve_defect(
                     ),
                 ));
             }
-            let phase_deg = spec.spin_phase_deg.unwrap_or(DEFAULT_SPIN_PHASE_DEG);
-            finite(&field("spin_phase_deg"), phase_deg, "deg")?;
             // The outer and inner contacts sit half a turn apart on the
             // ball; a wider defect would touch both at once.
             let limit_mm = PI * d_mm / 2.0;
@@ -168,19 +163,23 @@ fn resolve_defect(
                     ),
                 ));
             }
-            filled.ball = Some(ball);
-            filled.spin_phase_deg = Some(phase_deg);
             DefectLocation::Ball {
                 ball,
-                spin_phase: phase_deg.to_radians(),
+                spin_phase: DEG.to_si(given.spin_phase_deg.unwrap_or_default()),
             }
         }
         DefectKind::None => unreachable!("kind = none is dropped by the caller"),
     };
+    // The canonical entry: a width, never a radius.
+    let filled = DefectSpec {
+        width_mm: Some(width_mm),
+        radius_mm: None,
+        ..given
+    };
     let defect = Defect {
         location,
-        width: mm_to_m(width_mm),
-        depth: mm_to_m(depth_mm),
+        width: MM.to_si(width_mm),
+        depth: MM.to_si(depth_mm),
         profile: match profile {
             ProfileName::Rectangular => DefectProfile::Rectangular,
             ProfileName::HalfSine => DefectProfile::HalfSine,

@@ -13,9 +13,8 @@ mod bearing;
 mod checks;
 mod defects;
 mod sections;
-mod units;
 
-use crate::error::CaseFileError;
+use crate::error::FieldError;
 use crate::schema::{CaseFile, DefectKind, DefectSpec, EnvelopeSpec};
 use bearing_dynamics::{Case, EnvelopeOptions, ModelKind};
 use checks::err;
@@ -53,7 +52,7 @@ pub const CUSTOM_BEARING: &str = "custom";
 
 /// Resolves and validates a case file. Errors carry no line: the caller
 /// that has the text finds it from `field`.
-pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, CaseFileError> {
+pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
     let model_name = file.model.as_deref().unwrap_or(ModelKind::default().name());
     let model = ModelKind::from_name(model_name).ok_or_else(|| {
         err(

@@ -1,24 +1,19 @@
 //! The sections that are plain numbers: `[operating]`, `[support]`,
 //! `[simulation]`, `[solver]` and `[noise]`, each filled from the core's
-//! defaults.
+//! defaults and checked by its fields' declared rules.
 
-use super::checks::{check, err, finite, non_negative, positive};
-use crate::error::CaseFileError;
+use super::checks::err;
+use crate::error::FieldError;
+use crate::fields::{NOISE, OPERATING, SIMULATION, SOLVER, SUPPORT, check_fields};
 use crate::schema::{NoiseSpec, OperatingSpec, SimulationSpec, SolverSpec, SupportSpec};
+use crate::units::{DEG, RPM};
 use bearing_dynamics::{
     MeasurementNoise, NoiseLevel, Operating, Recording, SolverOptions, Support,
 };
-use std::f64::consts::PI;
-
-fn rpm_to_rad_per_s(rpm: f64) -> f64 {
-    // The same expression as the core's benchmark constructors, so the
-    // shipped cases reproduce them bit for bit.
-    rpm * 2.0 * PI / 60.0
-}
 
 pub(super) fn resolve_operating(
     spec: &OperatingSpec,
-) -> Result<(OperatingSpec, Operating), CaseFileError> {
+) -> Result<(OperatingSpec, Operating), FieldError> {
     let speed = spec.speed_rpm.ok_or_else(|| {
         err(
             "operating.speed_rpm",
@@ -32,36 +27,21 @@ pub(super) fn resolve_operating(
         )
     })?;
     let axial = spec.axial_load_n.unwrap_or(0.0);
-    non_negative("operating.speed_rpm", speed, "rpm")?;
-    let load_rule = "a load must be zero or positive";
-    check(
-        "operating.radial_load_n",
-        radial,
-        radial >= 0.0,
-        load_rule,
-        "N",
-    )?;
-    check(
-        "operating.axial_load_n",
-        axial,
-        axial >= 0.0,
-        load_rule,
-        "N",
-    )?;
     let filled = OperatingSpec {
         speed_rpm: Some(speed),
         radial_load_n: Some(radial),
         axial_load_n: Some(axial),
     };
+    check_fields("operating.", OPERATING, &filled)?;
     let operating = Operating {
-        shaft_speed: rpm_to_rad_per_s(speed),
+        shaft_speed: RPM.to_si(speed),
         radial_load: radial,
         axial_load: axial,
     };
     Ok((filled, operating))
 }
 
-pub(super) fn resolve_support(spec: &SupportSpec) -> Result<(SupportSpec, Support), CaseFileError> {
+pub(super) fn resolve_support(spec: &SupportSpec) -> Result<(SupportSpec, Support), FieldError> {
     // The support is in SI units already (kg, N/m, N s/m).
     let d = Support::default();
     let s = Support {
@@ -81,39 +61,6 @@ pub(super) fn resolve_support(spec: &SupportSpec) -> Result<(SupportSpec, Suppor
             .resonator_damping_ns_per_m
             .unwrap_or(d.resonator_damping),
     };
-    for (field, value, unit) in [
-        ("support.shaft_mass_kg", s.shaft_mass, "kg"),
-        ("support.pedestal_mass_kg", s.pedestal_mass, "kg"),
-        ("support.resonator_mass_kg", s.resonator_mass, "kg"),
-        (
-            "support.pedestal_stiffness_n_per_m",
-            s.pedestal_stiffness,
-            "N/m",
-        ),
-        (
-            "support.resonator_stiffness_n_per_m",
-            s.resonator_stiffness,
-            "N/m",
-        ),
-    ] {
-        positive(field, value, unit)?;
-    }
-    for (field, value, unit) in [
-        ("support.shaft_stiffness_n_per_m", s.shaft_stiffness, "N/m"),
-        ("support.shaft_damping_ns_per_m", s.shaft_damping, "N s/m"),
-        (
-            "support.pedestal_damping_ns_per_m",
-            s.pedestal_damping,
-            "N s/m",
-        ),
-        (
-            "support.resonator_damping_ns_per_m",
-            s.resonator_damping,
-            "N s/m",
-        ),
-    ] {
-        non_negative(field, value, unit)?;
-    }
     let filled = SupportSpec {
         shaft_mass_kg: Some(s.shaft_mass),
         shaft_stiffness_n_per_m: Some(s.shaft_stiffness),
@@ -125,12 +72,13 @@ pub(super) fn resolve_support(spec: &SupportSpec) -> Result<(SupportSpec, Suppor
         resonator_stiffness_n_per_m: Some(s.resonator_stiffness),
         resonator_damping_ns_per_m: Some(s.resonator_damping),
     };
+    check_fields("support.", SUPPORT, &filled)?;
     Ok((filled, s))
 }
 
 pub(super) fn resolve_simulation(
     spec: &SimulationSpec,
-) -> Result<(SimulationSpec, Recording, f64), CaseFileError> {
+) -> Result<(SimulationSpec, Recording, f64), FieldError> {
     let d = Recording::default();
     let recording = Recording {
         settle_time: spec.settle_s.unwrap_or(d.settle_time),
@@ -138,22 +86,17 @@ pub(super) fn resolve_simulation(
         sample_rate: spec.sample_rate_hz.unwrap_or(d.sample_rate),
     };
     let cage_angle_deg = spec.cage_angle_deg.unwrap_or(0.0);
-    non_negative("simulation.settle_s", recording.settle_time, "s")?;
-    positive("simulation.record_s", recording.record_time, "s")?;
-    positive("simulation.sample_rate_hz", recording.sample_rate, "Hz")?;
-    finite("simulation.cage_angle_deg", cage_angle_deg, "deg")?;
     let filled = SimulationSpec {
         settle_s: Some(recording.settle_time),
         record_s: Some(recording.record_time),
         sample_rate_hz: Some(recording.sample_rate),
         cage_angle_deg: Some(cage_angle_deg),
     };
-    Ok((filled, recording, cage_angle_deg.to_radians()))
+    check_fields("simulation.", SIMULATION, &filled)?;
+    Ok((filled, recording, DEG.to_si(cage_angle_deg)))
 }
 
-pub(super) fn resolve_solver(
-    spec: &SolverSpec,
-) -> Result<(SolverSpec, SolverOptions), CaseFileError> {
+pub(super) fn resolve_solver(spec: &SolverSpec) -> Result<(SolverSpec, SolverOptions), FieldError> {
     // SI units already; the core's checks have the user's units.
     let d = SolverOptions::default();
     let max_steps = match spec.max_steps {
@@ -183,6 +126,7 @@ pub(super) fn resolve_solver(
         max_step_s: solver.max_step,
         max_steps: Some(solver.max_steps as u64),
     };
+    check_fields("solver.", SOLVER, &filled)?;
     Ok((filled, solver))
 }
 
@@ -190,7 +134,7 @@ pub(super) fn resolve_solver(
 /// is no noise.
 pub(super) fn resolve_noise(
     spec: &NoiseSpec,
-) -> Result<(NoiseSpec, Option<MeasurementNoise>), CaseFileError> {
+) -> Result<(NoiseSpec, Option<MeasurementNoise>), FieldError> {
     if spec.is_empty() {
         return Ok((NoiseSpec::default(), None));
     }
@@ -214,7 +158,6 @@ pub(super) fn resolve_noise(
             ));
         }
         (Some(snr_db), false) => {
-            finite("noise.snr_db", snr_db, "dB")?;
             let filled = NoiseSpec {
                 snr_db: Some(snr_db),
                 seed: Some(seed),
@@ -224,9 +167,6 @@ pub(super) fn resolve_noise(
         }
         (None, true) => {
             let [displacement, velocity, acceleration] = floors.map(|f| f.unwrap_or(0.0));
-            non_negative("noise.displacement_rms_m", displacement, "m")?;
-            non_negative("noise.velocity_rms_m_per_s", velocity, "m/s")?;
-            non_negative("noise.acceleration_rms_m_per_s2", acceleration, "m/s^2")?;
             let filled = NoiseSpec {
                 snr_db: None,
                 displacement_rms_m: Some(displacement),
@@ -242,5 +182,6 @@ pub(super) fn resolve_noise(
             (level, filled)
         }
     };
+    check_fields("noise.", NOISE, &filled)?;
     Ok((filled, Some(MeasurementNoise { level, seed })))
 }

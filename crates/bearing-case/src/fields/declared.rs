@@ -1,0 +1,309 @@
+//! The case fields, section by section, in file order: the one list of
+//! what each key is.
+//!
+//! A field's column is its key (keys are unique across sections), except
+//! `bearing.name` (`bearing_name`) and `noise.seed` (`noise_seed`); a
+//! defect field's column is `defect{i}_{key}`, `i` its `[[defects]]` index.
+//! The core paths are those of `Case::validate`'s messages.
+
+use super::{Field, Rule};
+use crate::resolve::CUSTOM_BEARING;
+use crate::schema::{
+    BearingSpec, CaseFile, DefectSpec, EnvelopeSpec, NoiseSpec, OperatingSpec, ProfileName,
+    SimulationSpec, SolverSpec, SupportSpec,
+};
+use crate::units::{
+    DB, DEG, GPA, HZ, KG, M, M_PER_S, M_PER_S2, MM, N, N_PER_M, NONE, NS_PER_M, ONE, RPM, S, UM,
+};
+
+type Top = Field<CaseFile>;
+pub const TOP: &[Top] = &[Top::text("model", |c| Some(c.model.as_deref().unwrap_or("")))
+    .rule(Rule::Other("a known model"))
+    .default("`\"rigid-ring-6dof\"`")
+    .meaning(
+        "equations of motion: `rigid-ring-6dof` (massless balls) or `ball-resolved` (every ball a body with its own inner and outer contact, [ball-resolved-model.md](ball-resolved-model.md))",
+    )];
+
+type Bearing = Field<BearingSpec>;
+const REQUIRED_WITHOUT_A_NAME: &str = "catalogue; required without a name";
+pub const BEARING: &[Bearing] = &[
+    Bearing::text("name", |b| {
+        Some(b.name.as_deref().unwrap_or(CUSTOM_BEARING))
+    })
+    .column("bearing_name")
+    .rule(Rule::Other("a catalogue name"))
+    .default("none")
+    .meaning("catalogue name; also the bearing's label in result tables (`custom` when absent)"),
+    Bearing::int("ball_count", ONE, |b| b.ball_count.map(|z| z as u64))
+        .rule(Rule::Other("at least 3; the balls fit on the pitch circle"))
+        .default(REQUIRED_WITHOUT_A_NAME)
+        .meaning("number of balls `Z`")
+        .core("geometry.ball_count"),
+    Bearing::float("ball_diameter_mm", MM, |b| b.ball_diameter_mm)
+        .rule(Rule::Positive)
+        .default(REQUIRED_WITHOUT_A_NAME)
+        .meaning("ball diameter `D`")
+        .core("geometry.ball_diameter"),
+    Bearing::float("pitch_diameter_mm", MM, |b| b.pitch_diameter_mm)
+        .rule(Rule::Positive)
+        .default(REQUIRED_WITHOUT_A_NAME)
+        .meaning("pitch diameter `d_m`; above the ball diameter")
+        .core("geometry.pitch_diameter"),
+    Bearing::float("inner_groove_ratio", ONE, |b| b.inner_groove_ratio)
+        .rule(Rule::Above(0.5))
+        .says("a groove radius ratio must exceed 0.5 (the ball's own)")
+        .default("0.52")
+        .meaning("inner groove radius over `D`, `f_i`")
+        .core("geometry.inner_groove_ratio"),
+    Bearing::float("outer_groove_ratio", ONE, |b| b.outer_groove_ratio)
+        .rule(Rule::Above(0.5))
+        .says("a groove radius ratio must exceed 0.5 (the ball's own)")
+        .default("0.52")
+        .meaning("outer groove radius over `D`, `f_o`")
+        .core("geometry.outer_groove_ratio"),
+    Bearing::float("contact_angle_deg", DEG, |b| b.contact_angle_deg)
+        .rule(Rule::HalfOpen(0.0, 90.0))
+        .default("catalogue, else 0")
+        .meaning("nominal contact angle `alpha_0`; the kinematics use it")
+        .core("geometry.contact_angle"),
+    Bearing::float("clearance_um", UM, |b| b.clearance_um)
+        .rule(Rule::Finite)
+        .default("10")
+        .meaning("diametral clearance `P_d`; negative is a preload")
+        .core("geometry.diametral_clearance"),
+    Bearing::float("elastic_modulus_gpa", GPA, |b| b.elastic_modulus_gpa)
+        .rule(Rule::Positive)
+        .default("200")
+        .meaning("elastic modulus `E` of balls and rings")
+        .core("geometry.elastic_modulus"),
+    Bearing::float("poisson_ratio", ONE, |b| b.poisson_ratio)
+        .rule(Rule::HalfOpen(0.0, 0.5))
+        .default("0.3")
+        .meaning("Poisson ratio `nu`")
+        .core("geometry.poisson_ratio"),
+];
+
+type Operating = Field<OperatingSpec>;
+const LOAD_RULE: &str = "a load must be zero or positive";
+pub const OPERATING: &[Operating] = &[
+    Operating::float("speed_rpm", RPM, |o| o.speed_rpm)
+        .rule(Rule::NonNegative)
+        .default("required")
+        .meaning("inner-ring speed `omega_s`; the outer ring is fixed")
+        .core("operating.shaft_speed"),
+    Operating::float("radial_load_n", N, |o| o.radial_load_n)
+        .rule(Rule::NonNegative)
+        .says(LOAD_RULE)
+        .default("required")
+        .meaning("radial load `F_r`, pointing -y; includes the shaft's weight")
+        .core("operating.radial_load"),
+    Operating::float("axial_load_n", N, |o| o.axial_load_n)
+        .rule(Rule::NonNegative)
+        .says(LOAD_RULE)
+        .default("0")
+        .meaning("axial load `F_a`, pointing +z")
+        .core("operating.axial_load"),
+];
+
+type Support = Field<SupportSpec>;
+pub const SUPPORT: &[Support] = &[
+    Support::float("shaft_mass_kg", KG, |s| s.shaft_mass_kg)
+        .rule(Rule::Positive)
+        .default("1.0")
+        .meaning("shaft mass `m_s`")
+        .core("support.shaft_mass"),
+    Support::float("shaft_stiffness_n_per_m", N_PER_M, |s| {
+        s.shaft_stiffness_n_per_m
+    })
+    .rule(Rule::NonNegative)
+    .default("0")
+    .meaning("shaft support stiffness `k_s` (0: the bearing alone holds the shaft)")
+    .core("support.shaft_stiffness"),
+    Support::float("shaft_damping_ns_per_m", NS_PER_M, |s| {
+        s.shaft_damping_ns_per_m
+    })
+    .rule(Rule::NonNegative)
+    .default("1400")
+    .meaning("shaft damping `c_s`")
+    .core("support.shaft_damping"),
+    Support::float("pedestal_mass_kg", KG, |s| s.pedestal_mass_kg)
+        .rule(Rule::Positive)
+        .default("6.0")
+        .meaning("pedestal mass `m_p` (outer ring and housing)")
+        .core("support.pedestal_mass"),
+    Support::float("pedestal_stiffness_n_per_m", N_PER_M, |s| {
+        s.pedestal_stiffness_n_per_m
+    })
+    .rule(Rule::Positive)
+    .default("1.5e7")
+    .meaning("pedestal stiffness `k_p`")
+    .core("support.pedestal_stiffness"),
+    Support::float("pedestal_damping_ns_per_m", NS_PER_M, |s| {
+        s.pedestal_damping_ns_per_m
+    })
+    .rule(Rule::NonNegative)
+    .default("2200")
+    .meaning("pedestal damping `c_p`")
+    .core("support.pedestal_damping"),
+    Support::float("resonator_mass_kg", KG, |s| s.resonator_mass_kg)
+        .rule(Rule::Positive)
+        .default("1.0")
+        .meaning("resonator mass `m_r`")
+        .core("support.resonator_mass"),
+    Support::float("resonator_stiffness_n_per_m", N_PER_M, |s| {
+        s.resonator_stiffness_n_per_m
+    })
+    .rule(Rule::Positive)
+    .default("8.9e8")
+    .meaning("resonator stiffness `k_r` (about 4.7 kHz with `m_r`)")
+    .core("support.resonator_stiffness"),
+    Support::float("resonator_damping_ns_per_m", NS_PER_M, |s| {
+        s.resonator_damping_ns_per_m
+    })
+    .rule(Rule::NonNegative)
+    .default("9400")
+    .meaning("resonator damping `c_r`")
+    .core("support.resonator_damping"),
+];
+
+type Defect = Field<DefectSpec>;
+pub const DEFECT: &[Defect] = &[
+    Defect::text("kind", |d| Some(d.kind.name()))
+        .rule(Rule::Other("`outer`, `inner`, `ball` or `none`"))
+        .default("required")
+        .meaning("where the defect is; `none` switches the entry off"),
+    Defect::float("width_mm", MM, |d| d.width_mm)
+        .rule(Rule::Positive)
+        .default("give this or `radius_mm`")
+        .meaning("width `w` along the rolling direction")
+        .core("width"),
+    Defect::float("radius_mm", MM, |d| d.radius_mm)
+        .rule(Rule::Positive)
+        .default("give this or `width_mm`")
+        .meaning("radius `a` of a round pit, `w = 2 a` (a resolved case gives `width_mm`)")
+        .core("width"),
+    Defect::float("depth_mm", MM, |d| d.depth_mm)
+        .rule(Rule::Positive)
+        .default("required")
+        .meaning("depth `H`")
+        .core("depth"),
+    Defect::text("profile", |d| d.profile.map(ProfileName::name))
+        .rule(Rule::Other("`rectangular`, `half_sine` or `pivot`"))
+        .default("`\"pivot\"`")
+        .meaning("the clearance profile across the defect"),
+    Defect::float("angle_deg", DEG, |d| d.angle_deg)
+        .rule(Rule::Finite)
+        .default("-90 (centre of the load zone)")
+        .meaning("outer and inner defects: centre angle `phi_d` (an inner defect's at `t = 0`; it turns with the shaft)")
+        .core("angle"),
+    Defect::int("ball", NONE, |d| d.ball.map(|j| j as u64))
+        .rule(Rule::Other("below `ball_count`"))
+        .default("0")
+        .meaning("ball defects: index `j_d` of the ball with the defect")
+        .core("ball"),
+    Defect::float("spin_phase_deg", DEG, |d| d.spin_phase_deg)
+        .rule(Rule::Finite)
+        .default("90")
+        .meaning("ball defects: spin phase `phi_b0` at `t = 0`; 0 faces the outer raceway, 180 the inner one")
+        .core("spin_phase"),
+];
+
+type Simulation = Field<SimulationSpec>;
+pub const SIMULATION: &[Simulation] = &[
+    Simulation::float("settle_s", S, |m| m.settle_s)
+        .rule(Rule::NonNegative)
+        .default("0.05")
+        .meaning("`t_settle`, integrated before recording starts")
+        .core("recording.settle_time"),
+    Simulation::float("record_s", S, |m| m.record_s)
+        .rule(Rule::Positive)
+        .default("0.5")
+        .meaning("`t_record`, the recorded duration")
+        .core("recording.record_time"),
+    Simulation::float("sample_rate_hz", HZ, |m| m.sample_rate_hz)
+        .rule(Rule::Positive)
+        .default("50000")
+        .meaning("`f_sample`, the sample rate")
+        .core("recording.sample_rate"),
+    Simulation::float("cage_angle_deg", DEG, |m| m.cage_angle_deg)
+        .rule(Rule::Finite)
+        .default("0")
+        .meaning("`theta_0`, the angle of ball 0 at `t = 0`")
+        .core("cage_angle"),
+];
+
+type Solver = Field<SolverSpec>;
+pub const SOLVER: &[Solver] = &[
+    Solver::float("relative_tolerance", ONE, |v| v.relative_tolerance)
+        .rule(Rule::Open(0.0, 1.0))
+        .default("5e-4")
+        .meaning("relative tolerance on each state component")
+        .core("solver.relative_tolerance"),
+    Solver::float("displacement_tolerance_m", M, |v| {
+        v.displacement_tolerance_m
+    })
+    .rule(Rule::Positive)
+    .default("5e-11")
+    .meaning("absolute tolerance on displacements")
+    .core("solver.displacement_tolerance"),
+    Solver::float("velocity_tolerance_m_per_s", M_PER_S, |v| {
+        v.velocity_tolerance_m_per_s
+    })
+    .rule(Rule::Positive)
+    .default("5e-8")
+    .meaning("absolute tolerance on velocities")
+    .core("solver.velocity_tolerance"),
+    Solver::float("max_step_s", S, |v| v.max_step_s)
+        .rule(Rule::Positive)
+        .default("absent: chosen from the defects' passage times")
+        .meaning("largest step")
+        .core("solver.max_step"),
+    Solver::int("max_steps", ONE, |v| v.max_steps)
+        .rule(Rule::Positive)
+        .default("5000000")
+        .meaning("steps after which the run is abandoned")
+        .core("solver.max_steps"),
+];
+
+type Envelope = Field<EnvelopeSpec>;
+pub const ENVELOPE: &[Envelope] = &[
+    Envelope::float("band_low_hz", HZ, |e| e.band_low_hz)
+        .rule(Rule::Other("in [0, sample_rate / 2)"))
+        .default("absent (automatic)")
+        .meaning("low end of the envelope band-pass")
+        .core("envelope.band_low"),
+    Envelope::float("band_high_hz", HZ, |e| e.band_high_hz)
+        .rule(Rule::Other("in (0, sample_rate / 2], above `band_low_hz`"))
+        .default("absent (automatic)")
+        .meaning("high end of the envelope band-pass")
+        .core("envelope.band_high"),
+];
+
+type Noise = Field<NoiseSpec>;
+pub const NOISE: &[Noise] = &[
+    Noise::float("snr_db", DB, |n| n.snr_db)
+        .rule(Rule::Finite)
+        .default("none")
+        .meaning("signal-to-noise ratio of every series: noise of standard deviation `std(s) 10^(-snr_db / 20)`, `std(s)` the clean series' own about its mean; negative is more noise than signal")
+        .core("noise.snr_db"),
+    Noise::float("displacement_rms_m", M, |n| n.displacement_rms_m)
+        .rule(Rule::NonNegative)
+        .default("0")
+        .meaning("or fixed floors: the noise's standard deviation on every displacement series")
+        .core("noise.displacement"),
+    Noise::float("velocity_rms_m_per_s", M_PER_S, |n| n.velocity_rms_m_per_s)
+        .rule(Rule::NonNegative)
+        .default("0")
+        .meaning("the same on every velocity series")
+        .core("noise.velocity"),
+    Noise::float("acceleration_rms_m_per_s2", M_PER_S2, |n| n.acceleration_rms_m_per_s2)
+        .rule(Rule::NonNegative)
+        .default("0")
+        .meaning("the same on every acceleration series")
+        .core("noise.acceleration"),
+    Noise::int("seed", NONE, |n| n.seed)
+        .column("noise_seed")
+        .rule(Rule::Other("a whole number, 0 to 2^64 - 1"))
+        .default("0")
+        .meaning("selects the noise, with the rest of the case"),
+];
