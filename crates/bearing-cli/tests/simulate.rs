@@ -128,7 +128,7 @@ fn series_parquet_has_time_and_every_channel() {
         .unwrap_or_default();
     let labels = metadata
         .iter()
-        .find(|kv| kv.key == "bearing_sweep.labels")
+        .find(|kv| kv.key == bearing_table::keys::LABELS)
         .unwrap();
     assert!(
         labels

@@ -2,7 +2,8 @@
 //! messages, a real `kill -9` in the middle of a sweep and its resume.
 
 use arrow_array::RecordBatch;
-use bearing_sweep::store::{parts_dir, read_batch, read_table, without_column};
+use bearing_sweep::store::{parts_dir, read_batch, without_column};
+use bearing_table::read_table;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
@@ -427,7 +428,7 @@ channels = ["pedestal_y_acceleration"]
         .join(format!("{}.parquet", ids[3]));
     let case_json = read_table(&series)
         .unwrap()
-        .get("bearing_sweep.case")
+        .get(bearing_table::keys::CASE)
         .unwrap()
         .to_string();
     assert!(case_json.contains("\"snr_db\":0.0") && case_json.contains("\"seed\":1"));

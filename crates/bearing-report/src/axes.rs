@@ -8,7 +8,7 @@
 //! labels `defect_kind` and `size_mm` come first, so a defect study is
 //! grouped by those rather than by their `defect0_*` twins.
 
-use crate::columns::{self, KIND, Role, SIZE};
+use crate::columns::{self, KIND, SIZE};
 use crate::table::{Table, Value};
 use std::collections::HashMap;
 
@@ -21,7 +21,7 @@ pub fn varying_parameters(table: &Table) -> Vec<String> {
     let mut names: Vec<String> = table
         .names()
         .iter()
-        .filter(|n| columns::role(n) == Role::Parameter)
+        .filter(|n| columns::role(n).describes_case())
         .filter(|n| {
             let first = table.value(n, 0).key();
             (1..table.rows()).any(|r| table.value(n, r).key() != first)

@@ -15,13 +15,15 @@
 //! 3000 rpm one group by group would put different cases side by side.
 
 use crate::axes;
-use crate::columns::{self, Role, StatColumn};
+use crate::columns::{self, StatColumn};
 use crate::effects::value_cell;
 use crate::error::ReportError;
 use crate::format::{Cell, Header, TextTable, significant};
 use crate::plot::slug;
 use crate::summary::{Ratio, mean};
 use crate::table::{Table, Value};
+use bearing_dynamics::{Channel, Quantity};
+use bearing_table::{Stat, keys};
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 
@@ -65,7 +67,7 @@ pub fn model_name(table: &Table) -> String {
     if models.is_empty() {
         return table
             .metadata
-            .get("bearing_sweep.model")
+            .get(keys::MODEL)
             .or(table.metadata.get("model"))
             .cloned()
             .unwrap_or_else(|| "unknown model".to_string());
@@ -154,7 +156,7 @@ pub fn labelled<'a>(
 }
 
 /// The columns a sweep's results table always has.
-const REQUIRED: [&str; 2] = ["case_id", "status"];
+const REQUIRED: [&str; 2] = [bearing_table::CASE_ID, bearing_table::STATUS];
 
 /// Checks a table beside `main` (named `main_source`): a sweep's results
 /// table, with the grouping columns `by` and the statistics `stats`, of the
@@ -279,7 +281,7 @@ fn study_differences(
     names.extend(other.names().iter().filter(|n| main.index(n).is_none()));
     let mut out = Vec::new();
     for name in names {
-        if columns::role(name) != Role::Parameter
+        if !columns::role(name).describes_case()
             || columns::is_defect_column(name)
             || name == "model"
             || by.contains(name)
@@ -334,22 +336,22 @@ fn group_mean(table: &Table, rows: &[usize], stat: &str) -> Option<f64> {
 /// A ratio is "at round-off" when either mean is under the floor.
 pub fn side_by_side(a: &Labelled, b: &Labelled, by: &[String], stats: &[StatColumn]) -> SideBySide {
     // Channels become rows, (quantity, statistic) pairs columns.
-    let mut channels: Vec<&str> = Vec::new();
-    let mut measures: Vec<(&str, &str)> = Vec::new();
+    let mut channels: Vec<Channel> = Vec::new();
+    let mut measures: Vec<(Quantity, Stat)> = Vec::new();
     for s in stats {
-        if !channels.contains(&s.channel.as_str()) {
-            channels.push(&s.channel);
+        if !channels.contains(&s.channel) {
+            channels.push(s.channel);
         }
-        if !measures.contains(&(s.quantity.as_str(), s.stat.as_str())) {
-            measures.push((&s.quantity, &s.stat));
+        if !measures.contains(&(s.quantity, s.stat)) {
+            measures.push((s.quantity, s.stat));
         }
     }
     let mut headers: Vec<Header> = by.iter().map(|c| Header::same(c.clone())).collect();
     headers.push(Header::new("axis", "channel"));
-    for (quantity, stat) in &measures {
+    for &(quantity, stat) in &measures {
         let (_, unit) = columns::display_unit(quantity);
-        let what = format!("{stat} {quantity}");
-        let csv = format!("{quantity}_{stat}");
+        let what = format!("{} {}", stat.name(), quantity.name());
+        let csv = format!("{}_{}", quantity.name(), stat.name());
         headers.push(Header::new(
             format!("{what}: {} ({unit})", a.label),
             format!("{csv}_{}", a.column()),
@@ -391,12 +393,12 @@ pub fn side_by_side(a: &Labelled, b: &Labelled, by: &[String], stats: &[StatColu
     for (values, rows_a, rows_b) in &pairs {
         for channel in &channels {
             let mut row: Vec<Cell> = values.iter().map(value_cell).collect();
-            row.push(Cell::text(match channel.strip_prefix("pedestal_") {
+            row.push(Cell::text(match channel.name().strip_prefix("pedestal_") {
                 Some(axis) => axis.to_string(),
-                None => channel.to_string(),
+                None => channel.name().to_string(),
             }));
-            for (quantity, stat) in &measures {
-                let column = StatColumn::new(channel, quantity, stat);
+            for &(quantity, stat) in &measures {
+                let column = StatColumn::new(*channel, quantity, stat);
                 let (scale, _) = column.display();
                 let va = group_mean(a.table, rows_a, &column.name);
                 let vb = group_mean(b.table, rows_b, &column.name);

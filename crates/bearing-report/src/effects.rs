@@ -7,6 +7,8 @@ use crate::format::{Cell, Header, TextTable};
 use crate::plot::{HeatCell, HeatMap, Line, Panel, PanelFigure, XAxis};
 use crate::summary::mean;
 use crate::table::{Table, Value};
+use bearing_dynamics::{Channel, Quantity};
+use bearing_table::Stat;
 
 /// The mean of each statistic at each level of one axis.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,13 +62,14 @@ impl MainEffect {
     pub fn figure(&self) -> PanelFigure {
         let (x_axis, xs) = self.x_positions();
         let mut panels = Vec::new();
-        for quantity in ["velocity", "acceleration"] {
+        for quantity in [Quantity::Velocity, Quantity::Acceleration] {
             let (scale, unit) = columns::display_unit(quantity);
             let floor = columns::floor(quantity);
+            let name = quantity.name();
             let mut panel = Panel::new(
-                format!("pedestal {quantity}"),
+                format!("pedestal {name}"),
                 self.axis.clone(),
-                format!("{quantity} ({unit})"),
+                format!("{name} ({unit})"),
             );
             panel.x = x_axis.clone();
             let mut values = Vec::new();
@@ -80,12 +83,16 @@ impl MainEffect {
                     .filter_map(|(&x, m)| m.map(|m| (x, m * scale)))
                     .collect();
                 values.extend(points.iter().map(|p| p.1));
-                let color = if stat.channel.ends_with('y') { 1 } else { 0 };
+                let color = if stat.channel == Channel::PedestalY {
+                    1
+                } else {
+                    0
+                };
                 panel.lines.push(Line {
                     label: stat.title(),
                     points,
                     color,
-                    secondary: stat.stat != "peak",
+                    secondary: stat.stat != Stat::Peak,
                     width: 2,
                 });
             }

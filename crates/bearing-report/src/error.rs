@@ -11,7 +11,11 @@ pub enum ReportError {
         path: PathBuf,
         cause: std::io::Error,
     },
-    #[error("{path}: not a readable Parquet table: {cause}")]
+    /// A table that could not be read.
+    #[error(transparent)]
+    Read(#[from] bearing_table::TableError),
+    /// A Parquet file that could not be written.
+    #[error("{path}: {cause}")]
     Parquet {
         path: PathBuf,
         cause: parquet::errors::ParquetError,

@@ -11,11 +11,18 @@ use crate::seed::SeedStudy;
 use crate::series::{CaseSeries, SERIES};
 use crate::summary::{Summary, summarize};
 use crate::table::Table;
+use bearing_dynamics::{Channel, Quantity};
+use bearing_table::{CASE_ID, CASE_INDEX, ERROR, Stat, Statistic, keys};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// The statistic of the default heat map.
-pub const DEFAULT_HEATMAP_STAT: &str = "pedestal_y_acceleration_peak";
+/// The statistic of the default heat map: the peak vertical pedestal
+/// acceleration.
+pub const DEFAULT_HEATMAP_STAT: Statistic = Statistic {
+    channel: Channel::PedestalY,
+    quantity: Quantity::Acceleration,
+    stat: Stat::Peak,
+};
 
 /// What to put in a report besides what every report has.
 #[derive(Debug, Clone, Default)]
@@ -86,7 +93,7 @@ pub fn check_options(table: &Table, options: &ReportOptions) -> Result<(), Repor
     let parameters: Vec<&String> = table
         .names()
         .iter()
-        .filter(|n| columns::role(n) == columns::Role::Parameter)
+        .filter(|n| columns::role(n).describes_case())
         .collect();
     let known = || {
         parameters
@@ -184,7 +191,7 @@ pub fn write_report(
     );
     if let Some(model) = table
         .metadata
-        .get("bearing_sweep.model")
+        .get(keys::MODEL)
         .or(table.metadata.get("model"))
     {
         let _ = writeln!(w.md, "Model: `{model}`.");
@@ -193,7 +200,7 @@ pub fn write_report(
     tables[0].healthy_series = options.series.iter().any(|s| {
         (0..table.rows()).any(|r| {
             table.text(columns::KIND, r).as_deref() == Some("none")
-                && table.text("case_id", r).as_deref() == Some(s.label.as_str())
+                && table.text(CASE_ID, r).as_deref() == Some(s.label.as_str())
         })
     });
     for t in &tables[1..] {
@@ -251,7 +258,7 @@ pub fn write_report(
 
 /// The spec's `name`, if the sweep stored its spec in the metadata.
 fn spec_name(table: &Table) -> Option<String> {
-    let spec = table.metadata.get("bearing_sweep.spec")?;
+    let spec = table.metadata.get(keys::SPEC)?;
     let value: toml::Table = spec.parse().ok()?;
     value.get("name")?.as_str().map(str::to_string)
 }
@@ -287,7 +294,7 @@ fn stat_header(stat: &StatColumn, suffix: &str) -> Header {
         "" => Header::new(format!("{} ({unit})", stat.title()), stat.name.clone()),
         _ => Header::new(
             format!("{} {suffix}", stat.title()),
-            format!("{}_{suffix}", stat.name),
+            format!("{}_{suffix}", stat.stem()),
         ),
     }
 }
@@ -428,7 +435,7 @@ fn heatmap_section(
     let stat_name = options
         .heatmap_stat
         .clone()
-        .unwrap_or_else(|| DEFAULT_HEATMAP_STAT.to_string());
+        .unwrap_or_else(|| DEFAULT_HEATMAP_STAT.column());
     let Some(stat) = StatColumn::parse(&stat_name).filter(|s| table.index(&s.name).is_some())
     else {
         return Ok(());
@@ -459,17 +466,17 @@ fn failed_section(w: &mut Writer, table: &Table, by: &[String]) -> Result<(), Re
         w.md += "None: every case ran.\n\n";
         return Ok(());
     }
-    let mut headers = vec![Header::same("case_index"), Header::same("case_id")];
+    let mut headers = vec![Header::same(CASE_INDEX), Header::same(CASE_ID)];
     headers.extend(by.iter().map(|b| Header::same(b.clone())));
-    headers.push(Header::same("error"));
+    headers.push(Header::same(ERROR));
     let mut t = TextTable::new(headers);
     for row in failed {
         let mut cells = vec![
-            value_cell(&table.value("case_index", row)),
-            value_cell(&table.value("case_id", row)),
+            value_cell(&table.value(CASE_INDEX, row)),
+            value_cell(&table.value(CASE_ID, row)),
         ];
         cells.extend(by.iter().map(|b| value_cell(&table.value(b, row))));
-        cells.push(value_cell(&table.value("error", row)));
+        cells.push(value_cell(&table.value(ERROR, row)));
         t.push(cells);
     }
     w.table("failed", &t)
@@ -518,17 +525,17 @@ fn series_section(w: &mut Writer, table: &Table, series: &[CaseSeries]) -> Resul
 
 /// Whether the re-simulation reproduced the table's row of the same case.
 fn consistency_note(table: &Table, s: &CaseSeries) -> Option<String> {
-    let row = (0..table.rows())
-        .find(|&r| table.text("case_id", r).as_deref() == Some(s.label.as_str()))?;
+    let row =
+        (0..table.rows()).find(|&r| table.text(CASE_ID, r).as_deref() == Some(s.label.as_str()))?;
     let mut worst: f64 = 0.0;
     for (channel, quantity) in SERIES {
-        let stats = s.report.channels.get(channel, quantity);
-        for (stat, value) in [("peak", stats.peak), ("rms", stats.rms)] {
-            let column = format!("{}_{}_{stat}", channel.name(), quantity.name());
-            let Some(in_table) = table.num(&column, row) else {
+        for stat in [Stat::Peak, Stat::Rms] {
+            let statistic = Statistic::new(channel, quantity, stat);
+            let value = statistic.value(&s.report);
+            let Some(in_table) = table.num(&statistic.column(), row) else {
                 continue;
             };
-            let floor = columns::floor(quantity.name());
+            let floor = columns::floor(quantity);
             if in_table.abs().max(value.abs()) < floor {
                 continue;
             }

@@ -94,7 +94,7 @@ impl CaseSeries {
             .zip(&self.values)
             .enumerate()
             .map(|(i, (&(channel, quantity), values))| {
-                let (scale, unit) = crate::columns::display_unit(quantity.name());
+                let (scale, unit) = crate::columns::display_unit(quantity);
                 let scaled: Vec<f64> = values.iter().map(|v| v * scale).collect();
                 let axis = channel.name().trim_start_matches("pedestal_");
                 let mut panel = Panel::new(

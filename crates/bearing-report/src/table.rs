@@ -13,11 +13,10 @@ use arrow_array::types::{
 };
 use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, StringArray};
 use arrow_schema::{DataType, Field, Schema};
+use bearing_table::Metadata;
 use parquet::arrow::ArrowWriter;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
-use std::collections::BTreeMap;
 use std::fmt;
 use std::path::Path;
 use std::sync::Arc;
@@ -101,9 +100,9 @@ pub struct Table {
     names: Vec<String>,
     columns: Vec<Column>,
     rows: usize,
-    /// The Parquet file's key-value metadata (the sweep writes its spec
-    /// text and model name there).
-    pub metadata: BTreeMap<String, String>,
+    /// The file's key-value metadata (`bearing_table::keys`: the sweep
+    /// writes its spec text and model name there).
+    pub metadata: Metadata,
 }
 
 impl Table {
@@ -160,26 +159,11 @@ impl Table {
         }
     }
 
-    /// Reads every column of a Parquet file.
+    /// Reads every column of a table file (`bearing_table::read_table`).
     pub fn read_parquet(path: &Path) -> Result<Table, ReportError> {
-        let parquet_error = |cause| ReportError::Parquet {
-            path: path.to_path_buf(),
-            cause,
-        };
-        let file = std::fs::File::open(path).map_err(|e| ReportError::io(path, e))?;
-        let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(parquet_error)?;
-        let mut metadata = BTreeMap::new();
-        if let Some(kv) = builder.metadata().file_metadata().key_value_metadata() {
-            for KeyValue { key, value } in kv {
-                // The Arrow schema is stored there too; it is not ours to show.
-                if key != "ARROW:schema" {
-                    metadata.insert(key.clone(), value.clone().unwrap_or_default());
-                }
-            }
-        }
-        let schema = builder.schema().clone();
-        let reader = builder.build().map_err(parquet_error)?;
-        let mut columns: Vec<Column> = schema
+        let file = bearing_table::read_table(path)?;
+        let mut columns: Vec<Column> = file
+            .schema
             .fields()
             .iter()
             .map(|f| match is_numeric(f.data_type()) {
@@ -187,8 +171,7 @@ impl Table {
                 false => Column::Text(Vec::new()),
             })
             .collect();
-        for batch in reader {
-            let batch = batch?;
+        for batch in &file.batches {
             for (column, array) in columns.iter_mut().zip(batch.columns()) {
                 append(column, array).map_err(|message| ReportError::Table {
                     path: path.to_path_buf(),
@@ -197,10 +180,10 @@ impl Table {
             }
         }
         let mut table = Table::new();
-        for (field, column) in schema.fields().iter().zip(columns) {
+        for (field, column) in file.schema.fields().iter().zip(columns) {
             table.push(field.name().clone(), column);
         }
-        table.metadata = metadata;
+        table.metadata = file.metadata;
         Ok(table)
     }
 

@@ -13,7 +13,7 @@ fn in_model(table: &Table, model: &str, factor: f64) -> Table {
         let column = match (name.as_str(), table.column(name).unwrap()) {
             ("model", Column::Text(v)) => Column::Text(vec![Some(model.into()); v.len()]),
             (n, Column::Num(v))
-                if bearing_report::columns::role(n) == bearing_report::columns::Role::Stat =>
+                if bearing_report::columns::role(n) == bearing_report::columns::Role::Statistic =>
             {
                 Column::Num(v.iter().map(|x| x.map(|x| x * factor)).collect())
             }
@@ -23,7 +23,7 @@ fn in_model(table: &Table, model: &str, factor: f64) -> Table {
     }
     out.metadata = table.metadata.clone();
     out.metadata
-        .insert("bearing_sweep.model".into(), model.into());
+        .insert(bearing_table::keys::MODEL.into(), model.into());
     out
 }
 

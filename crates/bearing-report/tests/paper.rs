@@ -52,13 +52,18 @@ fn peak(table: &Table, kind: &str, radius: f64, stat: &str) -> f64 {
 
 const RADII: [f64; 3] = [0.2, 0.4, 0.6];
 
+/// The column names of the seed's four statistics.
+fn seed_stats() -> [String; 4] {
+    SEED_STATS.map(|s| s.column())
+}
+
 #[test]
 fn the_committed_study_is_the_seed_s_design() {
     let t = committed();
     assert_eq!(t.rows(), 7, "healthy + 2 kinds x 3 radii");
     assert_eq!(
         t.metadata
-            .get("bearing_sweep.spec_name")
+            .get(bearing_table::keys::SPEC_NAME)
             .map(String::as_str),
         Some("sweeps/paper-6307.toml")
     );
@@ -74,7 +79,7 @@ fn the_committed_study_is_the_seed_s_design() {
 fn seed_finding_1_every_statistic_grows_with_defect_size() {
     let t = committed();
     for kind in ["outer", "ball"] {
-        for stat in SEED_STATS {
+        for stat in &seed_stats() {
             let mut previous = peak(&t, "none", 0.0, stat);
             for r in RADII {
                 let value = peak(&t, kind, r, stat);
@@ -140,7 +145,7 @@ fn seed_finding_2_our_model_disagrees_acceleration_does_not_rise_more_than_veloc
 fn seed_finding_3_a_rolling_element_defect_exceeds_an_outer_ring_defect() {
     let t = committed();
     for r in RADII {
-        for stat in SEED_STATS {
+        for stat in &seed_stats() {
             let (ball, outer) = (peak(&t, "ball", r, stat), peak(&t, "outer", r, stat));
             assert!(
                 ball > outer,
@@ -164,18 +169,15 @@ fn the_committed_report_shows_the_committed_table() {
         "### Maximum pedestal (outer ring) velocity and acceleration",
     );
     assert_eq!(rows.len(), 1 + 7);
-    let columns = [
-        (3, SEED_STATS[0]),
-        (5, SEED_STATS[1]),
-        (7, SEED_STATS[2]),
-        (9, SEED_STATS[3]),
-    ];
+    let [s0, s1, s2, s3] = seed_stats();
+    let columns = [(3, s0), (5, s1), (7, s2), (9, s3)];
     for row in &rows[1..] {
         let (kind, radius) = match row[1].as_str() {
             "—" => (row[0].as_str(), 0.0),
             r => (row[0].as_str(), r.parse().unwrap()),
         };
-        for (i, stat) in columns {
+        for (i, stat) in &columns {
+            let (i, stat) = (*i, stat.as_str());
             let expected = peak(&t, kind, radius, stat) * 1e3;
             let shown: f64 = row[i].parse().unwrap();
             assert!(
@@ -197,7 +199,7 @@ fn the_committed_report_has_the_ball_resolved_study_beside_the_rigid_ring_one() 
     assert_eq!(
         beside
             .metadata
-            .get("bearing_sweep.spec_name")
+            .get(bearing_table::keys::SPEC_NAME)
             .map(String::as_str),
         Some("sweeps/paper-6307-ball-resolved.toml")
     );
@@ -216,8 +218,8 @@ fn the_committed_report_has_the_ball_resolved_study_beside_the_rigid_ring_one() 
     assert_eq!(rows.len(), 1 + 7);
     for row in &rows[1..] {
         let radius = row[1].parse().unwrap_or(0.0);
-        for (i, stat) in [3, 5, 7, 9].into_iter().zip(SEED_STATS) {
-            let expected = peak(&beside, &row[0], radius, stat) * 1e3;
+        for (i, stat) in [3, 5, 7, 9].into_iter().zip(seed_stats()) {
+            let expected = peak(&beside, &row[0], radius, &stat) * 1e3;
             let shown: f64 = row[i].parse().unwrap();
             assert!(
                 (shown - expected).abs() <= 1e-3 * expected,

@@ -140,9 +140,9 @@ pub fn table(cases: &[Case], healthy_scale: f64) -> Table {
     t.push("wall_s", num(&|i, _| Some(0.5 + 0.01 * i as f64)));
     assert_eq!(t.rows(), n);
     t.metadata
-        .insert("bearing_sweep.model".into(), "rigid-ring-6dof".into());
+        .insert(bearing_table::keys::MODEL.into(), "rigid-ring-6dof".into());
     t.metadata.insert(
-        "bearing_sweep.spec".into(),
+        bearing_table::keys::SPEC.into(),
         "name = \"synthetic\"\n[base]\nmodel = \"rigid-ring-6dof\"\n".into(),
     );
     t

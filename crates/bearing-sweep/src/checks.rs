@@ -6,11 +6,11 @@
 
 use crate::axis::AxisValues;
 use crate::compose::build_case;
-use crate::error::SpecError;
 use crate::path::FieldPath;
 use crate::spans::path_holding;
 use crate::spec::{SweepSpec, plain_types};
 use bearing_case::CaseFile;
+use bearing_case::FieldError;
 use bearing_dynamics::ModelKind;
 use serde::Deserialize;
 
@@ -53,7 +53,7 @@ fn probes(spec: &SweepSpec, i: usize) -> Vec<(toml::Value, String)> {
 /// Checks that every axis value lands on a case field of the right type,
 /// and that bearing and model names exist: one case with every axis at its
 /// first value, then each other value of each axis in that case.
-pub(crate) fn check_fields(spec: &SweepSpec) -> Result<(), SpecError> {
+pub(crate) fn check_fields(spec: &SweepSpec) -> Result<(), FieldError> {
     let all: Vec<Vec<(toml::Value, String)>> =
         (0..spec.axes.len()).map(|i| probes(spec, i)).collect();
     let first: Vec<toml::Value> = all.iter().map(|p| p[0].0.clone()).collect();
@@ -67,7 +67,7 @@ pub(crate) fn check_fields(spec: &SweepSpec) -> Result<(), SpecError> {
     }
     for (values, probe) in trials {
         let case = build_case(spec, &values).map_err(|(i, message)| {
-            spec.locate(SpecError::new(format!("axes[{i}].path"), message))
+            spec.locate(FieldError::new(format!("axes[{i}].path"), message))
         })?;
         let Err((field, message)) = check_case(&case) else {
             continue;
@@ -78,7 +78,7 @@ pub(crate) fn check_fields(spec: &SweepSpec) -> Result<(), SpecError> {
             .iter()
             .position(|a| FieldPath::parse(&field).is_ok_and(|f| f.starts_with(&a.path)));
         let error = match owner {
-            Some(a) if message.starts_with("unknown field") => SpecError::new(
+            Some(a) if message.starts_with("unknown field") => FieldError::new(
                 format!("axes[{a}].path"),
                 format!("`{}` is not a case field: {message}", spec.axes[a].path),
             ),
@@ -87,7 +87,7 @@ pub(crate) fn check_fields(spec: &SweepSpec) -> Result<(), SpecError> {
                     Some((i, f)) if *i == a => f.clone(),
                     _ => all[a][0].1.clone(),
                 };
-                SpecError::new(at, format!("{field}: {message}"))
+                FieldError::new(at, format!("{field}: {message}"))
             }
             None => return Err(spec.base_error(&field, &message)),
         };

@@ -14,10 +14,10 @@
 //! use.
 
 use crate::error::SweepError;
-use crate::store::{Encoding, TableWriter, check_columns, string_column};
-use crate::table::STATUS_OK;
+use crate::store::{Encoding, TableWriter, check_columns};
 use arrow_array::{Array, RecordBatch, StringArray, UInt64Array};
 use arrow_schema::SchemaRef;
+use bearing_table::{CASE_ID, CASE_INDEX, STATUS, STATUS_OK, string_column};
 use parquet::arrow::ProjectionMask;
 use parquet::arrow::arrow_reader::{ParquetRecordBatchReader, ParquetRecordBatchReaderBuilder};
 use std::collections::{HashSet, VecDeque};
@@ -229,8 +229,8 @@ impl CombinePlan {
 fn tally(batch: &RecordBatch, combined: &mut Combined, listed_failures: usize) {
     combined.rows += batch.num_rows() as u64;
     let (Some(status), Some(ids), Some(errors)) = (
-        string_column(batch, "status"),
-        string_column(batch, "case_id"),
+        string_column(batch, STATUS),
+        string_column(batch, CASE_ID),
         string_column(batch, "error"),
     ) else {
         return;
@@ -263,7 +263,7 @@ fn read_order_columns(
     let builder =
         ParquetRecordBatchReaderBuilder::try_new(file).map_err(SweepError::parquet(path))?;
     check_columns(schema, path, builder.schema())?;
-    let mask = ProjectionMask::columns(builder.parquet_schema(), ["case_index", "case_id"]);
+    let mask = ProjectionMask::columns(builder.parquet_schema(), [CASE_INDEX, CASE_ID]);
     let reader = builder
         .with_projection(mask)
         .build()
@@ -277,8 +277,8 @@ fn read_order_columns(
                 .cloned()
                 .ok_or_else(|| SweepError::Refused(format!("{}: no {name} column", path.display())))
         };
-        index.push(column("case_index")?);
-        ids.push(column("case_id")?);
+        index.push(column(CASE_INDEX)?);
+        ids.push(column(CASE_ID)?);
     }
     let concat = |arrays: &[arrow_array::ArrayRef]| {
         let refs: Vec<&dyn Array> = arrays.iter().map(|a| a.as_ref()).collect();

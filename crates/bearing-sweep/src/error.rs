@@ -1,50 +1,23 @@
-//! Errors of a sweep. A spec error names the field as the user wrote it and
-//! its line; everything else names the file it is about. Each of them stops
-//! the sweep before or between cases (exit code 2); a case that fails is not
-//! an error here but a `failed` row of the table.
+//! Errors of a sweep. A spec error is a `bearing_case::FieldError`, as a
+//! case file's is: the spec file, the line, the field as the user wrote it
+//! (`axes[1].range.step`, `base.operating.speed_rpm`); everything else
+//! names the file it is about. Each of them stops the sweep before or
+//! between cases (exit code 2); a case that fails is not an error here but
+//! a `failed` row of the table.
 
-use std::fmt;
+use bearing_case::FieldError;
+use bearing_table::TableError;
 use std::path::PathBuf;
-
-/// What is wrong with a sweep spec.
-///
-/// `field` is a path into the spec as written, such as `axes[1].range.step`
-/// or `base.operating.speed_rpm`; `line` is 1-based.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub struct SpecError {
-    pub field: String,
-    pub line: Option<usize>,
-    pub message: String,
-}
-
-impl SpecError {
-    pub(crate) fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
-        Self {
-            field: field.into(),
-            line: None,
-            message: message.into(),
-        }
-    }
-}
-
-impl fmt::Display for SpecError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if let Some(line) = self.line {
-            write!(f, "line {line}: ")?;
-        }
-        if self.field.is_empty() {
-            write!(f, "{}", self.message)
-        } else {
-            write!(f, "{}: {}", self.field, self.message)
-        }
-    }
-}
 
 /// Why a sweep, a resume or a merge stopped.
 #[derive(Debug, thiserror::Error)]
 pub enum SweepError {
-    #[error("{}: {error}", path.display())]
-    Spec { path: PathBuf, error: SpecError },
+    /// The error names the spec file.
+    #[error(transparent)]
+    Spec(FieldError),
+    /// A table that could not be read back.
+    #[error(transparent)]
+    Table(#[from] TableError),
     #[error("{}: {source}", path.display())]
     Io {
         path: PathBuf,

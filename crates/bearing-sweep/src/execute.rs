@@ -21,10 +21,11 @@ use crate::resume::existing_tables;
 use crate::series::SeriesRecorder;
 use crate::shard::Shard;
 use crate::store::{list_parts, part_path, parts_dir, table_metadata, write_part};
-use crate::table::{CaseRow, STATUS_OK, TableLayout};
+use crate::table::{CaseRow, TableLayout};
 pub use crate::worker::{CoreSimulator, Simulator};
 use crate::worker::{Message, Workers};
 use bearing_dynamics::Workspace;
+use bearing_table::STATUS_OK;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -100,7 +101,7 @@ pub fn run_sweep_with(
     let mut done: HashSet<CaseId> = HashSet::new();
     let mut done_failed = 0;
     for table in &existing {
-        let statuses = table.strings("status");
+        let statuses = table.strings(bearing_table::STATUS);
         for (id, status) in table.case_ids()?.iter().zip(statuses) {
             if let Ok(id) = id.parse::<CaseId>()
                 && done.insert(id)
@@ -118,7 +119,7 @@ pub fn run_sweep_with(
     if let Some(foreign) = done.iter().find(|id| !planned.contains(id)) {
         let version = existing
             .iter()
-            .find_map(|t| t.get(crate::store::keys::VERSION))
+            .find_map(|t| t.get(bearing_table::keys::VERSION))
             .unwrap_or("an unknown version");
         return Err(SweepError::Refused(format!(
             "cannot resume {}: it holds case {foreign}, which this plan does not have; it was written by bearing {version} (this is {}), whose cases differ. Write to another --out, or start over with --force",

@@ -70,9 +70,9 @@ pub use axis::{AxisValues, Number, round12};
 pub use case_id::CaseId;
 pub use columns::{ParamColumn, ParamKind};
 pub use design::{latin_hypercube, random_points};
-pub use error::{SpecError, SweepError};
+pub use error::SweepError;
 pub use execute::{CoreSimulator, RunOptions, Simulator, SweepSummary, run_sweep, run_sweep_with};
-pub use merge::{MergeReport, merge, source_of};
+pub use merge::{MergeReport, merge};
 pub use path::{FieldPath, Step};
 pub use plan::{Plan, PlannedCase, PreparedCase};
 pub use shard::Shard;
@@ -81,6 +81,4 @@ pub use spec::{
     Axis, DEFAULT_BATCH_CASES, DEFAULT_BATCH_SECONDS, DEFAULT_MAX_CASES, Design, DesignKind,
     OutputOptions, SeriesOptions, SweepSpec,
 };
-pub use table::{
-    CaseRow, Outcome, STATS, STATUS_FAILED, STATUS_OK, TableLayout, result_column_names,
-};
+pub use table::{CaseRow, Outcome, TableLayout};

@@ -10,9 +10,9 @@ use crate::combine::CombinePlan;
 use crate::error::SweepError;
 use crate::plan::Plan;
 use crate::shard::Shard;
-use crate::source::{BaseSource, Format, SpecSource};
-use crate::store::{TableFile, keys, list_parts, read_table_columns, table_metadata};
+use crate::store::{list_parts, table_metadata};
 use crate::table::TableLayout;
+use bearing_table::{TableFile, keys, read_table_columns};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
@@ -49,40 +49,11 @@ fn read_input(path: &Path) -> Result<Vec<TableFile>, SweepError> {
     if path.is_dir() {
         list_parts(path)?
             .iter()
-            .map(|(_, p)| read_table_columns(p, &[]))
+            .map(|(_, p)| Ok(read_table_columns(p, &[])?))
             .collect()
     } else {
         Ok(vec![read_table_columns(path, &[])?])
     }
-}
-
-/// The source of the sweep that wrote a table, from its metadata.
-pub fn source_of(table: &TableFile) -> Result<SpecSource, SweepError> {
-    let missing = |key: &str| {
-        SweepError::Refused(format!(
-            "{}: not a bearing sweep table (no `{key}` metadata)",
-            table.path.display()
-        ))
-    };
-    let text = table.get(keys::SPEC).ok_or_else(|| missing(keys::SPEC))?;
-    let format = table
-        .get(keys::SPEC_FORMAT)
-        .and_then(Format::from_name)
-        .unwrap_or(Format::Toml);
-    let base = match (table.get(keys::BASE_PATH), table.get(keys::BASE)) {
-        (Some(path), Some(text)) => Some(BaseSource {
-            path: path.to_string(),
-            text: text.to_string(),
-            format: Format::of_path(Path::new(path)),
-        }),
-        _ => None,
-    };
-    Ok(SpecSource {
-        name: table.get(keys::SPEC_NAME).unwrap_or("<table>").to_string(),
-        text: text.to_string(),
-        format,
-        base,
-    })
 }
 
 /// Merges the tables (or parts folders) `inputs` into `out`.
@@ -116,19 +87,7 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> 
             )));
         }
     }
-    let source = source_of(first)?;
-    let plan = Plan::build(&source).map_err(|error| {
-        SweepError::Refused(format!(
-            "{}: cannot rebuild the sweep's plan from the spec in its metadata: {error}",
-            first.path.display()
-        ))
-    })?;
-    if plan.spec_sha256() != hash {
-        return Err(SweepError::Refused(format!(
-            "{}: its metadata does not match its spec hash",
-            first.path.display()
-        )));
-    }
+    let plan = Plan::of_table(&first.path, &first.metadata)?;
     let layout = TableLayout::new(&plan);
     let schema = layout.schema();
     let planned: HashSet<String> = plan.cases().iter().map(|c| c.id.to_string()).collect();

@@ -19,14 +19,17 @@ use crate::checks::check_fields;
 use crate::columns::{ColumnUnion, ParamColumn};
 use crate::compose::build_case;
 use crate::design::{latin_hypercube, random_points};
-use crate::error::{SpecError, SweepError};
+use crate::error::SweepError;
 use crate::shard::Shard;
 use crate::source::SpecSource;
 use crate::spec::{DesignKind, SweepSpec};
+use bearing_case::FieldError;
 use bearing_case::{CaseFile, ColumnValue, ResolvedCase, flatten_user_columns, resolve_case_value};
+use bearing_table::{Metadata, keys};
 use rayon::prelude::*;
 use serde::Deserialize;
 use std::collections::HashSet;
+use std::path::Path;
 
 /// One case of the plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -80,7 +83,7 @@ struct Inspected {
 impl Plan {
     /// Parses the spec, checks it, and lays out every case. Resolving the
     /// cases (to name them) runs on the current rayon pool.
-    pub fn build(source: &SpecSource) -> Result<Plan, SpecError> {
+    pub fn build(source: &SpecSource) -> Result<Plan, FieldError> {
         let spec = SweepSpec::parse(source)?;
         let combinations = combination_count(&spec)?;
         check_fields(&spec)?;
@@ -110,6 +113,27 @@ impl Plan {
         Ok(plan)
     }
 
+    /// The plan of the sweep that wrote a table, rebuilt from the spec and
+    /// base case texts in its metadata (`path` names the table in errors),
+    /// and checked against the table's spec hash. A merge and a report's
+    /// re-simulated cases both start here.
+    pub fn of_table(path: &Path, metadata: &Metadata) -> Result<Plan, SweepError> {
+        let source = SpecSource::of_table(path, metadata)?;
+        let plan = Plan::build(&source).map_err(|error| {
+            SweepError::Refused(format!(
+                "{}: cannot rebuild the sweep's plan from the spec in its metadata: {error}",
+                path.display()
+            ))
+        })?;
+        if metadata.get(keys::SPEC_SHA256).map(String::as_str) != Some(plan.spec_sha256()) {
+            return Err(SweepError::Refused(format!(
+                "{}: its metadata does not match its spec hash",
+                path.display()
+            )));
+        }
+        Ok(plan)
+    }
+
     /// [`Plan::build`] on a pool of `threads` threads.
     pub fn build_with_threads(source: &SpecSource, threads: usize) -> Result<Plan, SweepError> {
         let pool = rayon::ThreadPoolBuilder::new()
@@ -117,10 +141,7 @@ impl Plan {
             .build()
             .map_err(|e| SweepError::Usage(format!("cannot start {threads} threads: {e}")))?;
         pool.install(|| Plan::build(source))
-            .map_err(|error| SweepError::Spec {
-                path: source.name.clone().into(),
-                error,
-            })
+            .map_err(|error| SweepError::Spec(error.in_file(&source.name)))
     }
 
     fn lay_out(&mut self) {
@@ -176,7 +197,7 @@ impl Plan {
         self.models = models;
     }
 
-    fn check_series_ids(&self) -> Result<Option<HashSet<CaseId>>, SpecError> {
+    fn check_series_ids(&self) -> Result<Option<HashSet<CaseId>>, FieldError> {
         let Some(ids) = self.spec.series.as_ref().and_then(|s| s.case_ids.as_ref()) else {
             return Ok(None);
         };
@@ -186,9 +207,9 @@ impl Plan {
             let field = format!("series.case_ids[{i}]");
             let id = text
                 .parse::<CaseId>()
-                .map_err(|m| self.spec.locate(SpecError::new(&field, m)))?;
+                .map_err(|m| self.spec.locate(FieldError::new(&field, m)))?;
             if !known.contains(&id) {
-                return Err(self.spec.locate(SpecError::new(
+                return Err(self.spec.locate(FieldError::new(
                     field,
                     format!("`{text}` is not a case of this plan (see --dry-run)"),
                 )));
@@ -348,7 +369,7 @@ impl Plan {
 }
 
 /// The number of combinations, refused over the cap before any work.
-fn combination_count(spec: &SweepSpec) -> Result<u64, SpecError> {
+fn combination_count(spec: &SweepSpec) -> Result<u64, FieldError> {
     let lengths: Vec<u64> = spec
         .axes
         .iter()
@@ -382,7 +403,7 @@ fn combination_count(spec: &SweepSpec) -> Result<u64, SpecError> {
     } else {
         ("axes", "set max_cases to allow it")
     };
-    Err(spec.locate(SpecError::new(
+    Err(spec.locate(FieldError::new(
         field,
         format!(
             "{over}, more than the cap of {} cases; {hint}",

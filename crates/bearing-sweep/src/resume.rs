@@ -5,7 +5,8 @@ use crate::error::SweepError;
 use crate::execute::RunOptions;
 use crate::plan::Plan;
 use crate::shard::Shard;
-use crate::store::{TableFile, keys, list_parts, read_table_columns, with_suffix};
+use crate::store::{list_parts, with_suffix};
+use bearing_table::{CASE_ID, STATUS, TableFile, keys, read_table_columns};
 use std::path::Path;
 
 /// The tables a run continues from, checked against this run; or, when not
@@ -41,7 +42,7 @@ pub(crate) fn existing_tables(
         return Ok(Vec::new());
     }
     // The ids and statuses only: the rows stay on disk until the combine.
-    let columns = ["case_id", "status"];
+    let columns = [CASE_ID, STATUS];
     let mut tables = Vec::new();
     if out.exists() {
         tables.push(read_table_columns(out, &columns)?);

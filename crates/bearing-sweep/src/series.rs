@@ -70,12 +70,12 @@ impl SeriesRecorder {
         path: &Path,
         metadata: &[(String, String)],
     ) -> Result<(), SeriesError> {
-        let mut fields = vec![unit_field("t_s", "s")];
+        let mut fields = vec![unit_field("t_s", bearing_case::units::S.symbol)];
         let mut arrays: Vec<ArrayRef> = vec![Arc::new(Float64Array::from(self.time.clone()))];
         for (&(channel, quantity), values) in self.selected.iter().zip(&self.columns) {
             fields.push(unit_field(
                 &series_column(channel, quantity),
-                quantity_unit(quantity),
+                bearing_table::quantity_unit(quantity).symbol,
             ));
             arrays.push(Arc::new(Float64Array::from(values.clone())));
         }
@@ -136,15 +136,6 @@ pub fn parse_series(name: &str) -> Option<Vec<(Channel, Quantity)>> {
         Channel::from_name(channel)?,
         Quantity::from_name(quantity)?,
     )])
-}
-
-/// The SI unit of a quantity as written in column metadata.
-pub fn quantity_unit(quantity: Quantity) -> &'static str {
-    match quantity {
-        Quantity::Displacement => "m",
-        Quantity::Velocity => "m/s",
-        Quantity::Acceleration => "m/s^2",
-    }
 }
 
 fn unit_field(name: &str, unit: &str) -> Field {

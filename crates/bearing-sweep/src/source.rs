@@ -3,8 +3,10 @@
 //! sweep (a resume or a merge against another spec is refused), and both go
 //! into the table's metadata, so a table can be re-planned from itself.
 
-use crate::error::{SpecError, SweepError};
+use crate::error::SweepError;
 use crate::spans::{Located, line_of_offset};
+use bearing_case::FieldError;
+use bearing_table::{Metadata, TableError, keys};
 use sha2::{Digest, Sha256};
 use std::path::Path;
 
@@ -75,13 +77,10 @@ impl SpecSource {
     pub fn load(path: &Path) -> Result<Self, SweepError> {
         let text = std::fs::read_to_string(path).map_err(SweepError::io(path))?;
         let format = Format::of_path(path);
-        let spec_error = |error: SpecError| SweepError::Spec {
-            path: path.to_path_buf(),
-            error,
-        };
+        let spec_error = |error: FieldError| SweepError::Spec(error.in_file(path));
         let located = document(&text, format).map_err(spec_error)?;
         let root: toml::Table = toml::from_str(&located.toml).map_err(|e| {
-            spec_error(SpecError::new(
+            spec_error(FieldError::new(
                 "",
                 format!("not a valid spec: {}", e.message()),
             ))
@@ -90,7 +89,7 @@ impl SpecSource {
             Some(toml::Value::String(base_path)) => {
                 let file = path.parent().unwrap_or(Path::new("")).join(base_path);
                 let base_text = std::fs::read_to_string(&file).map_err(|e| {
-                    spec_error(located.locate(SpecError::new(
+                    spec_error(located.locate(FieldError::new(
                         "base",
                         format!(
                             "cannot read the base case `{base_path}` ({}): {e}",
@@ -109,6 +108,33 @@ impl SpecSource {
         Ok(Self {
             name: path.display().to_string(),
             text,
+            format,
+            base,
+        })
+    }
+
+    /// The source of the sweep that wrote a table, from the table's
+    /// metadata (`path` names the table in errors).
+    pub fn of_table(path: &Path, metadata: &Metadata) -> Result<Self, TableError> {
+        let get = |key: &str| metadata.get(key).map(String::as_str);
+        let text = get(keys::SPEC).ok_or_else(|| TableError::NotATable {
+            path: path.to_path_buf(),
+            message: format!("no `{}` metadata", keys::SPEC),
+        })?;
+        let format = get(keys::SPEC_FORMAT)
+            .and_then(Format::from_name)
+            .unwrap_or(Format::Toml);
+        let base = match (get(keys::BASE_PATH), get(keys::BASE)) {
+            (Some(base_path), Some(text)) => Some(BaseSource {
+                path: base_path.to_string(),
+                text: text.to_string(),
+                format: Format::of_path(Path::new(base_path)),
+            }),
+            _ => None,
+        };
+        Ok(Self {
+            name: get(keys::SPEC_NAME).unwrap_or("<table>").to_string(),
+            text: text.to_string(),
             format,
             base,
         })
@@ -138,16 +164,15 @@ pub(crate) fn hex(bytes: &[u8]) -> String {
 
 /// A text as TOML that fields can be located in: TOML is checked for syntax;
 /// JSON is converted (members that are `null` are dropped).
-pub(crate) fn document(text: &str, format: Format) -> Result<Located, SpecError> {
+pub(crate) fn document(text: &str, format: Format) -> Result<Located, FieldError> {
     match format {
         Format::Toml => {
             let (_, errors) = toml::de::DeTable::parse_recoverable(text);
             if let Some(syntax) = errors.first() {
-                return Err(SpecError {
-                    field: String::new(),
-                    line: syntax.span().map(|s| line_of_offset(text, s.start)),
-                    message: format!("not valid TOML: {}", syntax.message()),
-                });
+                return Err(
+                    FieldError::new("", format!("not valid TOML: {}", syntax.message()))
+                        .at_line(syntax.span().map(|s| line_of_offset(text, s.start))),
+                );
             }
             Ok(Located {
                 toml: text.to_string(),
@@ -155,20 +180,14 @@ pub(crate) fn document(text: &str, format: Format) -> Result<Located, SpecError>
             })
         }
         Format::Json => {
-            let json: serde_json::Value = serde_json::from_str(text).map_err(|e| SpecError {
-                field: String::new(),
-                line: Some(e.line()),
-                message: format!("not valid JSON: {e}"),
+            let json: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+                FieldError::new("", format!("not valid JSON: {e}")).at_line(Some(e.line()))
             })?;
-            let value = bearing_case::json_to_toml(&json, "").map_err(|e| SpecError {
-                field: e.field,
-                line: e.line,
-                message: e.message,
-            })?;
+            let value = bearing_case::json_to_toml(&json, "")?;
             let toml = match &value {
                 toml::Value::Table(table) => toml::to_string(table)
-                    .map_err(|e| SpecError::new("", format!("cannot be read as a table: {e}")))?,
-                _ => return Err(SpecError::new("", "a JSON spec must be an object")),
+                    .map_err(|e| FieldError::new("", format!("cannot be read as a table: {e}")))?,
+                _ => return Err(FieldError::new("", "a JSON spec must be an object")),
             };
             Ok(Located {
                 toml,

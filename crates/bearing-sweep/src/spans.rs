@@ -2,6 +2,7 @@
 //! spec given as TOML or as JSON, located by `bearing_case::spans` (the case
 //! files' own, one implementation for both).
 
+use bearing_case::FieldError;
 use bearing_case::spans::{json_line_of, span_of_path};
 pub(crate) use bearing_case::spans::{line_of_offset, path_holding};
 use std::ops::Range;
@@ -42,7 +43,7 @@ impl Located {
     }
 
     /// `error` with its line filled in from its field, if it has none.
-    pub fn locate(&self, mut error: crate::SpecError) -> crate::SpecError {
+    pub fn locate(&self, mut error: FieldError) -> FieldError {
         if error.line.is_none() {
             error.line = self.line_of(&error.field);
         }

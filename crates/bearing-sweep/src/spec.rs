@@ -4,11 +4,11 @@
 //! `docs/sweep-spec.md` documents the format.
 
 use crate::axis::{AxisError, AxisValues, Number};
-use crate::error::SpecError;
 use crate::path::FieldPath;
 use crate::series::parse_series;
 use crate::source::{SpecSource, document};
 use crate::spans::Located;
+use bearing_case::FieldError;
 use bearing_dynamics::{Channel, Quantity};
 use serde::Deserialize;
 
@@ -206,14 +206,14 @@ pub struct SweepSpec {
 
 impl SweepSpec {
     /// Parses and validates a spec (and its base case file).
-    pub fn parse(source: &SpecSource) -> Result<SweepSpec, SpecError> {
+    pub fn parse(source: &SpecSource) -> Result<SweepSpec, FieldError> {
         let located = document(&source.text, source.format)?;
         let deserializer =
             toml::de::Deserializer::parse(&located.toml).map_err(|e| serde_error(&located, &e))?;
         let file = SpecFile::deserialize(deserializer).map_err(|e| serde_error(&located, &e))?;
-        let at = |error: SpecError| located.locate(error);
+        let at = |error: FieldError| located.locate(error);
         let max_cases = match file.max_cases {
-            Some(0) => return Err(at(SpecError::new("max_cases", "must be at least 1"))),
+            Some(0) => return Err(at(FieldError::new("max_cases", "must be at least 1"))),
             Some(n) => n,
             None => DEFAULT_MAX_CASES,
         };
@@ -221,10 +221,10 @@ impl SweepSpec {
         let mut axes: Vec<Axis> = Vec::with_capacity(file.axes.len());
         for (i, axis) in file.axes.iter().enumerate() {
             let axis = parse_axis(axis, max_cases).map_err(|(field, message)| {
-                at(SpecError::new(format!("axes[{i}].{field}"), message))
+                at(FieldError::new(format!("axes[{i}].{field}"), message))
             })?;
             if let Some(j) = axes.iter().position(|a| a.path == axis.path) {
-                return Err(at(SpecError::new(
+                return Err(at(FieldError::new(
                     format!("axes[{i}].path"),
                     format!("`{}` is already swept by axes[{j}]", axis.path),
                 )));
@@ -253,13 +253,13 @@ impl SweepSpec {
     }
 
     /// The line of a spec field, for errors found after parsing.
-    pub(crate) fn locate(&self, error: SpecError) -> SpecError {
+    pub(crate) fn locate(&self, error: FieldError) -> FieldError {
         self.located.locate(error)
     }
 
     /// An error found at `field` of the base case, placed in the spec (an
     /// inline base) or in the base case file.
-    pub(crate) fn base_error(&self, field: &str, message: &str) -> SpecError {
+    pub(crate) fn base_error(&self, field: &str, message: &str) -> FieldError {
         match &self.base_origin {
             BaseOrigin::Inline => {
                 let full = if field.is_empty() {
@@ -267,14 +267,14 @@ impl SweepSpec {
                 } else {
                     format!("base.{field}")
                 };
-                self.locate(SpecError::new(full, message))
+                self.locate(FieldError::new(full, message))
             }
             BaseOrigin::File { path, located } => {
                 let line = located
                     .line_of(field)
                     .map(|l| format!(" line {l}:"))
                     .unwrap_or_default();
-                self.locate(SpecError::new(
+                self.locate(FieldError::new(
                     "base",
                     format!("{path}:{line} {field}: {message}"),
                 ))
@@ -284,7 +284,7 @@ impl SweepSpec {
 }
 
 /// A serde error with the field found from its span.
-fn serde_error(located: &Located, e: &toml::de::Error) -> SpecError {
+fn serde_error(located: &Located, e: &toml::de::Error) -> FieldError {
     let missing = e
         .message()
         .strip_prefix("missing field `")
@@ -308,11 +308,7 @@ fn serde_error(located: &Located, e: &toml::de::Error) -> SpecError {
             line = located.line_of(&field);
         }
     }
-    SpecError {
-        field,
-        line,
-        message: plain_types(e.message()),
-    }
+    FieldError::new(field, plain_types(e.message())).at_line(line)
 }
 
 /// serde's Rust type names, in words a user knows.
@@ -350,7 +346,7 @@ fn base_case(
     source: &SpecSource,
     base: &toml::Value,
     located: &Located,
-) -> Result<(toml::Value, BaseOrigin), SpecError> {
+) -> Result<(toml::Value, BaseOrigin), FieldError> {
     match base {
         toml::Value::Table(_) => Ok((base.clone(), BaseOrigin::Inline)),
         toml::Value::String(path) => {
@@ -359,7 +355,7 @@ fn base_case(
                 .as_ref()
                 .filter(|b| &b.path == path)
                 .ok_or_else(|| {
-                    located.locate(SpecError::new(
+                    located.locate(FieldError::new(
                         "base",
                         format!(
                             "the base case `{path}` was not read; load the spec from its file (SpecSource::load)"
@@ -367,9 +363,9 @@ fn base_case(
                     ))
                 })?;
             let base_located = document(&file.text, file.format)
-                .map_err(|e| located.locate(SpecError::new("base", format!("{path}: {e}"))))?;
+                .map_err(|e| located.locate(FieldError::new("base", format!("{path}: {e}"))))?;
             let table: toml::Table = toml::from_str(&base_located.toml).map_err(|e| {
-                located.locate(SpecError::new("base", format!("{path}: {}", e.message())))
+                located.locate(FieldError::new("base", format!("{path}: {}", e.message())))
             })?;
             Ok((
                 toml::Value::Table(table),
@@ -379,7 +375,7 @@ fn base_case(
                 },
             ))
         }
-        other => Err(located.locate(SpecError::new(
+        other => Err(located.locate(FieldError::new(
             "base",
             format!(
                 "expected the path of a case file (a string) or a case table, got a {}",
@@ -439,27 +435,27 @@ fn parse_axis(axis: &AxisFile, max: u64) -> Result<Axis, (String, String)> {
     })
 }
 
-fn design(file: &DesignFile, axes: &[Axis], max: u64) -> Result<Design, SpecError> {
+fn design(file: &DesignFile, axes: &[Axis], max: u64) -> Result<Design, FieldError> {
     let sampling = matches!(file.kind, DesignKind::Lhs | DesignKind::Random);
     let kind = file.kind.name();
     if sampling {
         let samples = file.samples.ok_or_else(|| {
-            SpecError::new(
+            FieldError::new(
                 "design.samples",
                 format!("the {kind} design needs the number of samples"),
             )
         })?;
         if samples == 0 {
-            return Err(SpecError::new("design.samples", "must be at least 1"));
+            return Err(FieldError::new("design.samples", "must be at least 1"));
         }
         if samples > max {
-            return Err(SpecError::new(
+            return Err(FieldError::new(
                 "design.samples",
                 format!("{samples} is more than the plan's cap of {max} cases"),
             ));
         }
         if !axes.iter().any(|a| a.values.count().is_none()) {
-            return Err(SpecError::new(
+            return Err(FieldError::new(
                 "design.kind",
                 format!("the {kind} design samples uniform or log_uniform axes, and there is none"),
             ));
@@ -475,7 +471,7 @@ fn design(file: &DesignFile, axes: &[Axis], max: u64) -> Result<Design, SpecErro
         ("design.seed", file.seed.is_some()),
     ] {
         if given {
-            return Err(SpecError::new(
+            return Err(FieldError::new(
                 field,
                 format!(
                     "the {kind} design takes no {}; only lhs and random do",
@@ -485,7 +481,7 @@ fn design(file: &DesignFile, axes: &[Axis], max: u64) -> Result<Design, SpecErro
         }
     }
     if let Some(i) = axes.iter().position(|a| a.values.count().is_none()) {
-        return Err(SpecError::new(
+        return Err(FieldError::new(
             format!("axes[{i}]"),
             format!(
                 "a uniform or log_uniform axis needs design.kind = \"lhs\" or \"random\", not \"{kind}\""
@@ -496,7 +492,7 @@ fn design(file: &DesignFile, axes: &[Axis], max: u64) -> Result<Design, SpecErro
         let first = axes.first().and_then(|a| a.values.count());
         for (i, axis) in axes.iter().enumerate() {
             if axis.values.count() != first {
-                return Err(SpecError::new(
+                return Err(FieldError::new(
                     format!("axes[{i}]"),
                     format!(
                         "the zip design needs axes of one length: axes[0] has {} values, axes[{i}] has {}",
@@ -514,9 +510,9 @@ fn design(file: &DesignFile, axes: &[Axis], max: u64) -> Result<Design, SpecErro
     })
 }
 
-fn series_options(file: &SeriesFile) -> Result<SeriesOptions, SpecError> {
+fn series_options(file: &SeriesFile) -> Result<SeriesOptions, FieldError> {
     if file.channels.is_empty() {
-        return Err(SpecError::new(
+        return Err(FieldError::new(
             "series.channels",
             "name at least one series, such as \"pedestal_y_acceleration\"",
         ));
@@ -524,7 +520,7 @@ fn series_options(file: &SeriesFile) -> Result<SeriesOptions, SpecError> {
     let mut selected = Vec::new();
     for (i, name) in file.channels.iter().enumerate() {
         let series = parse_series(name).ok_or_else(|| {
-            SpecError::new(
+            FieldError::new(
                 format!("series.channels[{i}]"),
                 format!(
                     "unknown series `{name}`; use a channel ({}) optionally followed by _displacement, _velocity or _acceleration",
@@ -540,17 +536,17 @@ fn series_options(file: &SeriesFile) -> Result<SeriesOptions, SpecError> {
     }
     let every = file.every.unwrap_or(1);
     if every == 0 {
-        return Err(SpecError::new("series.every", "must be at least 1"));
+        return Err(FieldError::new("series.every", "must be at least 1"));
     }
     if file.every.is_some() && file.case_ids.is_some() {
-        return Err(SpecError::new(
+        return Err(FieldError::new(
             "series.case_ids",
             "give either every or case_ids, not both",
         ));
     }
     let dir = file.dir.clone().unwrap_or_else(|| "series".to_string());
     if dir.is_empty() {
-        return Err(SpecError::new("series.dir", "must not be empty"));
+        return Err(FieldError::new("series.dir", "must not be empty"));
     }
     Ok(SeriesOptions {
         selected,
@@ -560,14 +556,14 @@ fn series_options(file: &SeriesFile) -> Result<SeriesOptions, SpecError> {
     })
 }
 
-fn output_options(file: &OutputFile) -> Result<OutputOptions, SpecError> {
+fn output_options(file: &OutputFile) -> Result<OutputOptions, FieldError> {
     let batch_cases = file.batch_cases.unwrap_or(DEFAULT_BATCH_CASES);
     if batch_cases == 0 {
-        return Err(SpecError::new("output.batch_cases", "must be at least 1"));
+        return Err(FieldError::new("output.batch_cases", "must be at least 1"));
     }
     let batch_seconds = file.batch_seconds.unwrap_or(DEFAULT_BATCH_SECONDS);
     if !(batch_seconds.is_finite() && batch_seconds > 0.0) {
-        return Err(SpecError::new(
+        return Err(FieldError::new(
             "output.batch_seconds",
             format!("must be positive, got {batch_seconds}"),
         ));

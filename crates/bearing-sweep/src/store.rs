@@ -1,4 +1,5 @@
-//! Tables on disk: crash-safe writes, part files, reading back.
+//! Tables on disk: crash-safe writes and part files (reading a table back
+//! is `bearing_table::read_table`).
 //!
 //! Every file is written beside its target as `NAME.tmp`, flushed to disk
 //! and renamed over the target, so a reader (or a resume after `kill -9`)
@@ -10,50 +11,23 @@
 use crate::error::SweepError;
 use crate::plan::Plan;
 use crate::shard::Shard;
-use arrow_array::{RecordBatch, StringArray};
+use arrow_array::RecordBatch;
 use arrow_schema::SchemaRef;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-use parquet::arrow::{ArrowWriter, ProjectionMask};
+use bearing_table::{STATUS, STATUS_OK, keys, read_table, string_column};
+use parquet::arrow::ArrowWriter;
 use parquet::basic::{Compression, ZstdLevel};
-use parquet::file::metadata::{KeyValue, ParquetMetaData};
+use parquet::file::metadata::KeyValue;
 use parquet::file::properties::{EnabledStatistics, WriterProperties};
 use std::collections::HashMap;
 use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-/// Key-value metadata keys of a results table.
-pub mod keys {
-    /// Format version of the table, `1`.
-    pub const FORMAT: &str = "bearing_sweep.format";
-    /// The `bearing` tool version that wrote it.
-    pub const VERSION: &str = "bearing_sweep.version";
-    /// The spec text, verbatim.
-    pub const SPEC: &str = "bearing_sweep.spec";
-    pub const SPEC_NAME: &str = "bearing_sweep.spec_name";
-    /// `toml` or `json`.
-    pub const SPEC_FORMAT: &str = "bearing_sweep.spec_format";
-    /// sha256 of the spec and base case texts.
-    pub const SPEC_SHA256: &str = "bearing_sweep.spec_sha256";
-    /// The base case file's path as the spec writes it, and its text.
-    pub const BASE_PATH: &str = "bearing_sweep.base_path";
-    pub const BASE: &str = "bearing_sweep.base";
-    /// The models of the plan's cases, comma-separated.
-    pub const MODEL: &str = "bearing_sweep.model";
-    /// Number of cases in the whole plan.
-    pub const PLAN_CASES: &str = "bearing_sweep.plan_cases";
-    /// `all`, or `K/N` for one shard.
-    pub const SHARD: &str = "bearing_sweep.shard";
-}
-
-/// The current table format.
-pub const FORMAT_VERSION: &str = "1";
-
 /// The metadata of a table of `plan`, or of one shard of it.
 pub fn table_metadata(plan: &Plan, shard: Shard) -> Vec<(String, String)> {
     let source = plan.source();
     let mut pairs = vec![
-        (keys::FORMAT, FORMAT_VERSION.to_string()),
+        (keys::FORMAT, keys::FORMAT_VERSION.to_string()),
         (keys::VERSION, env!("CARGO_PKG_VERSION").to_string()),
         (keys::SPEC, source.text.clone()),
         (keys::SPEC_NAME, source.name.clone()),
@@ -229,122 +203,6 @@ fn sync_dir(path: &Path) {
     }
 }
 
-/// A table read back from a Parquet file.
-#[derive(Debug, Clone)]
-pub struct TableFile {
-    pub path: PathBuf,
-    pub metadata: HashMap<String, String>,
-    pub schema: SchemaRef,
-    pub batches: Vec<RecordBatch>,
-}
-
-impl TableFile {
-    pub fn get(&self, key: &str) -> Option<&str> {
-        self.metadata.get(key).map(String::as_str)
-    }
-
-    pub fn num_rows(&self) -> usize {
-        self.batches.iter().map(|b| b.num_rows()).sum()
-    }
-
-    /// Every `case_id` of the table, in file order.
-    pub fn case_ids(&self) -> Result<Vec<String>, SweepError> {
-        let mut ids = Vec::with_capacity(self.num_rows());
-        for batch in &self.batches {
-            let column = string_column(batch, "case_id").ok_or_else(|| {
-                SweepError::Refused(format!(
-                    "{}: not a bearing sweep table (no case_id column)",
-                    self.path.display()
-                ))
-            })?;
-            ids.extend(column.iter().map(|v| v.unwrap_or_default().to_string()));
-        }
-        Ok(ids)
-    }
-
-    /// The values of a text column, null as empty, in file order.
-    pub fn strings(&self, name: &str) -> Vec<String> {
-        self.batches
-            .iter()
-            .filter_map(|b| string_column(b, name))
-            .flat_map(|c| c.iter().map(|v| v.unwrap_or_default().to_string()))
-            .collect()
-    }
-}
-
-pub(crate) fn string_column<'a>(batch: &'a RecordBatch, name: &str) -> Option<&'a StringArray> {
-    batch
-        .column_by_name(name)
-        .and_then(|c| c.as_any().downcast_ref::<StringArray>())
-}
-
-/// Reads a whole Parquet table and its key-value metadata.
-///
-/// The file is read into memory in one call and decoded from there: read
-/// from a `File`, the Parquet reader duplicates the descriptor, seeks and
-/// reads twice for every column chunk, some 6,000 system calls for the
-/// ten part files of a 640-case sweep, which were most of the serial
-/// combine that keeps a sweep from scaling. The decoded table is in memory
-/// anyway.
-pub fn read_table(path: &Path) -> Result<TableFile, SweepError> {
-    let bytes = bytes::Bytes::from(std::fs::read(path).map_err(SweepError::io(path))?);
-    let builder =
-        ParquetRecordBatchReaderBuilder::try_new(bytes).map_err(SweepError::parquet(path))?;
-    let metadata = key_value_metadata(builder.metadata());
-    let schema = builder.schema().clone();
-    let reader = builder.build().map_err(SweepError::parquet(path))?;
-    let batches = reader
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(SweepError::arrow(path))?;
-    Ok(TableFile {
-        path: path.to_path_buf(),
-        metadata,
-        schema,
-        batches,
-    })
-}
-
-/// A table's metadata, its full schema and only the columns `columns`
-/// (none: the metadata alone), read from the file without loading the
-/// rest: what a resume needs to know of an earlier run's rows.
-pub fn read_table_columns(path: &Path, columns: &[&str]) -> Result<TableFile, SweepError> {
-    let file = File::open(path).map_err(SweepError::io(path))?;
-    let builder =
-        ParquetRecordBatchReaderBuilder::try_new(file).map_err(SweepError::parquet(path))?;
-    let metadata = key_value_metadata(builder.metadata());
-    let schema = builder.schema().clone();
-    let batches = if columns.is_empty() {
-        Vec::new()
-    } else {
-        let mask = ProjectionMask::columns(builder.parquet_schema(), columns.iter().copied());
-        builder
-            .with_projection(mask)
-            .build()
-            .map_err(SweepError::parquet(path))?
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(SweepError::arrow(path))?
-    };
-    Ok(TableFile {
-        path: path.to_path_buf(),
-        metadata,
-        schema,
-        batches,
-    })
-}
-
-fn key_value_metadata(metadata: &ParquetMetaData) -> HashMap<String, String> {
-    metadata
-        .file_metadata()
-        .key_value_metadata()
-        .map(|pairs| {
-            pairs
-                .iter()
-                .filter_map(|kv| Some((kv.key.clone(), kv.value.clone()?)))
-                .collect()
-        })
-        .unwrap_or_default()
-}
-
 /// A whole table as one record batch.
 pub fn read_batch(path: &Path) -> Result<RecordBatch, SweepError> {
     let table = read_table(path)?;
@@ -438,11 +296,7 @@ pub fn without_column(batch: &RecordBatch, name: &str) -> RecordBatch {
 
 /// Counts the rows whose `status` is not `ok`.
 pub fn failed_count(batch: &RecordBatch) -> usize {
-    string_column(batch, "status")
-        .map(|c| {
-            c.iter()
-                .filter(|v| *v != Some(crate::table::STATUS_OK))
-                .count()
-        })
+    string_column(batch, STATUS)
+        .map(|c| c.iter().filter(|v| *v != Some(STATUS_OK)).count())
         .unwrap_or(0)
 }

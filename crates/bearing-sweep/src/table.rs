@@ -1,30 +1,26 @@
-//! The results table: one row per case, its Arrow schema, and rows to
-//! record batches.
+//! The results table of a plan: its Arrow schema, and rows to record
+//! batches.
 //!
-//! Columns, in order (`docs/sweep-spec.md` documents each):
-//! `case_index`, `case_id`, `status`, `error`, the labels `defect_kind` and
-//! `size_mm`, the parameter columns of the plan (user units, named by
-//! `bearing_case::flatten_user_columns`), the result columns (SI units:
-//! statistics `{channel}_{quantity}_{peak,rms,p2p,crest,kurtosis}`, the
-//! envelope, the characteristic frequencies, the static solution, solver
-//! statistics) and `wall_s`. Every column that has a unit carries it in its
-//! field metadata under `unit`. Result columns are null in a failed row.
+//! The columns and their order, names, units and roles are those of
+//! `bearing_table` (`docs/sweep-spec.md` documents each): the leading
+//! columns, the parameter columns of the plan (user units, declared in
+//! `bearing_case::fields`), the result columns (SI units) and `wall_s`.
+//! Every column that has a unit carries it in its field metadata under
+//! `unit`. Result columns are null in a failed row.
 
 use crate::case_id::CaseId;
 use crate::columns::{ParamColumn, ParamKind};
 use crate::plan::Plan;
-use crate::series::all_series;
 use arrow_array::{ArrayRef, Float64Array, Int64Array, RecordBatch, StringArray, UInt64Array};
 use arrow_schema::{ArrowError, DataType, Field, Schema, SchemaRef};
 use bearing_case::ColumnValue;
-use bearing_dynamics::{ChannelStats, Quantity, SimulationReport};
+use bearing_dynamics::SimulationReport;
+use bearing_table::{
+    CASE_ID, CASE_INDEX, DEFECT_KIND, ERROR, LEADING, ResultColumn, ResultValue, SIZE_MM, STATUS,
+    STATUS_FAILED, STATUS_OK, WALL_S, result_columns,
+};
 use std::collections::HashMap;
 use std::sync::Arc;
-
-/// `status` of a case that ran to the end.
-pub const STATUS_OK: &str = "ok";
-/// `status` of a case that did not resolve, failed, diverged or panicked.
-pub const STATUS_FAILED: &str = "failed";
 
 /// How one case ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,97 +47,6 @@ impl CaseRow {
     }
 }
 
-/// The five statistics of a series, as named in column names.
-pub const STATS: [&str; 5] = ["peak", "rms", "p2p", "crest", "kurtosis"];
-
-fn stat(stats: &ChannelStats, name: &str) -> f64 {
-    match name {
-        "peak" => stats.peak,
-        "rms" => stats.rms,
-        "p2p" => stats.p2p,
-        "crest" => stats.crest,
-        _ => stats.kurtosis,
-    }
-}
-
-enum Getter {
-    Stat(usize, &'static str),
-    Float(fn(&SimulationReport) -> f64),
-    Count(fn(&SimulationReport) -> u64),
-}
-
-/// A result column: its name, unit and where its value comes from.
-struct ResultColumn {
-    name: String,
-    unit: &'static str,
-    getter: Getter,
-}
-
-/// Squared envelope spectrum of an acceleration in m/s^2.
-const ENVELOPE_UNIT: &str = "m^2/s^4";
-
-fn result_columns() -> Vec<ResultColumn> {
-    let mut columns = Vec::new();
-    for (series, (channel, quantity)) in all_series().enumerate() {
-        for name in STATS {
-            let unit = match name {
-                "crest" | "kurtosis" => "1",
-                _ => si_unit(quantity),
-            };
-            columns.push(ResultColumn {
-                name: format!("{}_{}_{name}", channel.name(), quantity.name()),
-                unit,
-                getter: Getter::Stat(series, name),
-            });
-        }
-    }
-    let float = |name: &str, unit: &'static str, get: fn(&SimulationReport) -> f64| ResultColumn {
-        name: name.to_string(),
-        unit,
-        getter: Getter::Float(get),
-    };
-    let count = |name: &str, get: fn(&SimulationReport) -> u64| ResultColumn {
-        name: name.to_string(),
-        unit: "1",
-        getter: Getter::Count(get),
-    };
-    columns.extend([
-        float("envelope_peak_frequency_hz", "Hz", |r| {
-            r.envelope.peak_frequency_hz
-        }),
-        float("envelope_median", ENVELOPE_UNIT, |r| r.envelope.median),
-        float("envelope_ftf", ENVELOPE_UNIT, |r| r.envelope.ftf),
-        float("envelope_bpfo", ENVELOPE_UNIT, |r| r.envelope.bpfo),
-        float("envelope_bpfi", ENVELOPE_UNIT, |r| r.envelope.bpfi),
-        float("envelope_bsf", ENVELOPE_UNIT, |r| r.envelope.bsf),
-        float("envelope_bsf2", ENVELOPE_UNIT, |r| r.envelope.bsf2),
-        float("envelope_band_low_hz", "Hz", |r| r.envelope_band.0),
-        float("envelope_band_high_hz", "Hz", |r| r.envelope_band.1),
-        float("shaft_hz", "Hz", |r| r.frequencies.shaft),
-        float("ftf_hz", "Hz", |r| r.frequencies.ftf),
-        float("bpfo_hz", "Hz", |r| r.frequencies.bpfo),
-        float("bpfi_hz", "Hz", |r| r.frequencies.bpfi),
-        float("bsf_hz", "Hz", |r| r.frequencies.bsf),
-        float("contact_stiffness_n_per_m1_5", "N/m^1.5", |r| {
-            r.stiffness.combined
-        }),
-        float("static_max_ball_load_n", "N", |r| r.statics.max_ball_load),
-        float("static_dx_m", "m", |r| r.statics.relative[0]),
-        float("static_dy_m", "m", |r| r.statics.relative[1]),
-        float("static_dz_m", "m", |r| r.statics.relative[2]),
-        count("sample_count", |r| r.sample_count as u64),
-        count("solver_steps", |r| r.solver.steps as u64),
-        count("solver_rejected_steps", |r| r.solver.rejected_steps as u64),
-        count("solver_rhs_evals", |r| r.solver.rhs_evals as u64),
-    ]);
-    columns
-}
-
-/// SI unit of a quantity as written in field metadata.
-pub fn si_unit(quantity: Quantity) -> &'static str {
-    crate::series::quantity_unit(quantity)
-}
-
 fn with_unit(field: Field, unit: Option<&str>) -> Field {
     match unit {
         Some(unit) => field.with_metadata(HashMap::from([("unit".to_string(), unit.to_string())])),
@@ -156,16 +61,6 @@ pub struct TableLayout {
     results: Vec<ResultColumn>,
 }
 
-/// Columns before the parameters.
-const LEADING: [&str; 6] = [
-    "case_index",
-    "case_id",
-    "status",
-    "error",
-    "defect_kind",
-    "size_mm",
-];
-
 impl TableLayout {
     pub fn new(plan: &Plan) -> Self {
         Self::with_params(plan.columns().to_vec())
@@ -177,16 +72,19 @@ impl TableLayout {
         let results = result_columns();
         params.retain(|p| {
             !LEADING.contains(&p.name.as_str())
-                && p.name != "wall_s"
+                && p.name != WALL_S
                 && !results.iter().any(|r| r.name == p.name)
         });
         let mut fields = vec![
-            Field::new("case_index", DataType::UInt64, false),
-            Field::new("case_id", DataType::Utf8, false),
-            Field::new("status", DataType::Utf8, false),
-            Field::new("error", DataType::Utf8, true),
-            Field::new("defect_kind", DataType::Utf8, true),
-            with_unit(Field::new("size_mm", DataType::Float64, true), Some("mm")),
+            Field::new(CASE_INDEX, DataType::UInt64, false),
+            Field::new(CASE_ID, DataType::Utf8, false),
+            Field::new(STATUS, DataType::Utf8, false),
+            Field::new(ERROR, DataType::Utf8, true),
+            Field::new(DEFECT_KIND, DataType::Utf8, true),
+            with_unit(
+                Field::new(SIZE_MM, DataType::Float64, true),
+                Some(bearing_case::units::MM.symbol),
+            ),
         ];
         for p in &params {
             let data_type = match p.kind {
@@ -198,18 +96,18 @@ impl TableLayout {
             fields.push(with_unit(Field::new(&p.name, data_type, true), unit));
         }
         for r in &results {
-            let data_type = match r.getter {
-                Getter::Count(_) => DataType::UInt64,
+            let data_type = match r.value {
+                ResultValue::Count(_) => DataType::UInt64,
                 _ => DataType::Float64,
             };
             fields.push(with_unit(
                 Field::new(&r.name, data_type, true),
-                Some(r.unit),
+                Some(r.unit.symbol),
             ));
         }
         fields.push(with_unit(
-            Field::new("wall_s", DataType::Float64, false),
-            Some("s"),
+            Field::new(WALL_S, DataType::Float64, false),
+            Some(bearing_case::units::S.symbol),
         ));
         Self {
             schema: Arc::new(Schema::new(fields)),
@@ -288,16 +186,16 @@ impl TableLayout {
             })
             .collect();
         for r in &self.results {
-            let array: ArrayRef = match r.getter {
-                Getter::Stat(series, name) => {
-                    Arc::new(Float64Array::from_iter(reports.iter().map(|rep| {
-                        rep.map(|rep| stat(&rep.channels.stats[series], name))
-                    })))
-                }
-                Getter::Float(get) => Arc::new(Float64Array::from_iter(
+            let array: ArrayRef = match r.value {
+                ResultValue::Statistic(statistic) => Arc::new(Float64Array::from_iter(
+                    reports
+                        .iter()
+                        .map(|rep| rep.map(|rep| statistic.value(rep))),
+                )),
+                ResultValue::Float(get) => Arc::new(Float64Array::from_iter(
                     reports.iter().map(|rep| rep.map(get)),
                 )),
-                Getter::Count(get) => Arc::new(UInt64Array::from_iter(
+                ResultValue::Count(get) => Arc::new(UInt64Array::from_iter(
                     reports.iter().map(|rep| rep.map(get)),
                 )),
             };
@@ -313,19 +211,13 @@ impl TableLayout {
     /// case is recorded as failed.
     pub fn first_non_finite(&self, report: &SimulationReport) -> Option<String> {
         self.results.iter().find_map(|r| {
-            let value = match r.getter {
-                Getter::Stat(series, name) => stat(&report.channels.stats[series], name),
-                Getter::Float(get) => get(report),
-                Getter::Count(_) => return None,
-            };
+            if matches!(r.value, ResultValue::Count(_)) {
+                return None;
+            }
+            let value = r.float(report);
             (!value.is_finite()).then(|| format!("{} is {value}", r.name))
         })
     }
-}
-
-/// The names of the result columns, in table order.
-pub fn result_column_names() -> Vec<String> {
-    result_columns().into_iter().map(|c| c.name).collect()
 }
 
 #[cfg(test)]
@@ -333,21 +225,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_series_statistics_come_channel_major() {
-        let names = result_column_names();
-        assert_eq!(names[0], "shaft_x_displacement_peak");
-        assert_eq!(names[4], "shaft_x_displacement_kurtosis");
-        assert!(names.contains(&"pedestal_y_acceleration_rms".to_string()));
-        assert_eq!(names.len(), 6 * 3 * 5 + 23);
-    }
-
-    #[test]
     fn case_parameters_do_not_collide_with_fixed_columns() {
-        let results = result_column_names();
+        let results = bearing_table::result_column_names();
         for column in bearing_case::fields::columns(2) {
             let name = column.name;
             assert!(
-                !LEADING.contains(&name.as_str()) && name != "wall_s",
+                !LEADING.contains(&name.as_str()) && name != WALL_S,
                 "{name}"
             );
             assert!(!results.contains(&name), "{name}");

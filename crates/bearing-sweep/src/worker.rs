@@ -5,9 +5,9 @@
 use crate::error::SweepError;
 use crate::plan::{Plan, PlannedCase};
 use crate::series::SeriesRecorder;
-use crate::store::keys;
 use crate::table::{CaseRow, Outcome, TableLayout};
 use bearing_dynamics::{Case, NoSink, SampleSink, SimulationReport, Workspace, simulate};
+use bearing_table::keys;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 use std::time::Instant;
@@ -155,23 +155,17 @@ impl Workers<'_> {
         let path = dir.join(format!("{}.parquet", case.id));
         let json = |v: Result<String, serde_json::Error>| v.unwrap_or_default();
         let metadata = vec![
-            ("bearing_sweep.case_id".to_string(), case.id.to_string()),
+            (keys::CASE_ID.to_string(), case.id.to_string()),
+            (keys::CASE_INDEX.to_string(), case.index.to_string()),
             (
-                "bearing_sweep.case_index".to_string(),
-                case.index.to_string(),
-            ),
-            (
-                "bearing_sweep.labels".to_string(),
+                keys::LABELS.to_string(),
                 json(serde_json::to_string(&resolved.labels)),
             ),
             (
-                "bearing_sweep.case".to_string(),
+                keys::CASE.to_string(),
                 json(serde_json::to_string(&resolved.user)),
             ),
-            (
-                "bearing_sweep.model".to_string(),
-                report.model.name().to_string(),
-            ),
+            (keys::MODEL.to_string(), report.model.name().to_string()),
             (
                 keys::SPEC_SHA256.to_string(),
                 self.plan.spec_sha256().to_string(),

@@ -5,10 +5,11 @@ use crate::support::{comparable, plan, spec, table};
 use arrow_array::{Array, Float64Array, StringArray, UInt64Array};
 use bearing_dynamics::{Case, SampleSink, SimulationReport, Workspace};
 use bearing_sweep::progress::Quiet;
-use bearing_sweep::store::{keys, parts_dir, write_table};
+use bearing_sweep::store::{parts_dir, write_table};
 use bearing_sweep::{
     CoreSimulator, Plan, RunOptions, Shard, Simulator, SweepError, merge, run_sweep, run_sweep_with,
 };
+use bearing_table::keys;
 use std::collections::HashSet;
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -399,17 +400,13 @@ fn series_files_carry_their_labels() {
         ]
     );
     assert_eq!(s.num_rows(), 2500);
-    let labels: serde_json::Value =
-        serde_json::from_str(s.get("bearing_sweep.labels").unwrap()).unwrap();
+    let labels: serde_json::Value = serde_json::from_str(s.get(keys::LABELS).unwrap()).unwrap();
     let resolved = plan.prepare(case).resolved.unwrap();
     assert_eq!(labels["defect_kind"], resolved.labels.defect_kind.as_str());
     assert_eq!(labels["size_mm"], resolved.labels.size_mm);
     assert_eq!(labels["speed_rpm"], resolved.labels.speed_rpm);
     assert_eq!(labels["radial_load_n"], 500.0);
-    assert_eq!(
-        s.get("bearing_sweep.case_id"),
-        Some(case.id.to_string().as_str())
-    );
+    assert_eq!(s.get(keys::CASE_ID), Some(case.id.to_string().as_str()));
 }
 
 /// Without `[series]` a sweep writes only its table.

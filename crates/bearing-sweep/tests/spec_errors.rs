@@ -2,11 +2,12 @@
 //! and its line.
 
 use crate::support::{BASE, line_of, spec_text};
-use bearing_sweep::{BaseSource, Format, Plan, SpecError, SpecSource};
+use bearing_case::FieldError;
+use bearing_sweep::{BaseSource, Format, Plan, SpecSource};
 
 /// The error of a spec that must be refused; its field and line are
 /// checked against `field` and the line holding `at`.
-fn refused(text: &str, field: &str, at: &str) -> SpecError {
+fn refused(text: &str, field: &str, at: &str) -> FieldError {
     let e = Plan::build(&SpecSource::toml(text)).expect_err("the spec was accepted");
     assert_eq!(e.field, field, "{e}");
     assert_eq!(e.line, Some(line_of(text, at)), "{e}");

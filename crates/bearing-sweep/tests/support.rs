@@ -1,8 +1,9 @@
 //! Specs and helpers shared by the tests.
 
 use arrow_array::RecordBatch;
-use bearing_sweep::store::{TableFile, read_batch, read_table, without_column};
+use bearing_sweep::store::{read_batch, without_column};
 use bearing_sweep::{Plan, SpecSource};
+use bearing_table::{TableFile, read_table};
 use std::path::Path;
 
 /// The CWRU 6205 benchmark case with every field written out, solver and

@@ -11,8 +11,8 @@ use anyhow::{Context, bail};
 use bearing_case::{ResolvedCase, load_case};
 use bearing_report::series::simulate_series;
 use bearing_report::{BesideTable, ReportOptions, SeedStudy, Table, check_options, write_report};
-use bearing_sweep::store::keys;
-use bearing_sweep::{BaseSource, Format, Plan, SpecSource};
+use bearing_sweep::Plan;
+use bearing_table::CASE_ID;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -101,7 +101,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     check_options(&table, &options)?;
     let ids = series_ids(&table, &args.series)?;
     if !ids.is_empty() {
-        let plan = replan(&table).context("--series: the cases are planned again from the spec in the table; use --series-case FILE.toml to draw a case file instead")?;
+        let plan = Plan::of_table(&args.results, &table.metadata).context("--series: the cases are planned again from the spec in the table; use --series-case FILE.toml to draw a case file instead")?;
         for id in ids {
             let case = planned_case(&plan, &id)?;
             eprintln!("simulating {id} for its figures");
@@ -195,7 +195,7 @@ fn series_ids(table: &Table, selectors: &[String]) -> anyhow::Result<Vec<String>
                 .collect()
         } else {
             (0..table.rows())
-                .filter(|&r| table.text("case_id", r).as_deref() == Some(selector.as_str()))
+                .filter(|&r| table.text(CASE_ID, r).as_deref() == Some(selector.as_str()))
                 .collect()
         };
         if rows.is_empty() {
@@ -203,8 +203,8 @@ fn series_ids(table: &Table, selectors: &[String]) -> anyhow::Result<Vec<String>
         }
         for row in rows {
             let id = table
-                .text("case_id", row)
-                .context("--series: the table has no case_id column")?;
+                .text(CASE_ID, row)
+                .with_context(|| format!("--series: the table has no {CASE_ID} column"))?;
             if !ids.contains(&id) {
                 ids.push(id);
             }
@@ -221,36 +221,6 @@ fn cell_is(table: &Table, column: &str, row: usize, wanted: &str) -> bool {
             .is_ok_and(|w| (w - x).abs() <= 1e-9 * w.abs().max(1.0)),
         bearing_report::Value::Null => wanted.is_empty(),
     }
-}
-
-/// The sweep's plan, from the spec (and base case) the table stores.
-fn replan(table: &Table) -> anyhow::Result<Plan> {
-    let meta = &table.metadata;
-    let text = meta
-        .get(keys::SPEC)
-        .context("the table's metadata holds no spec")?;
-    let format = meta
-        .get(keys::SPEC_FORMAT)
-        .and_then(|f| Format::from_name(f))
-        .unwrap_or(Format::Toml);
-    let base = match (meta.get(keys::BASE_PATH), meta.get(keys::BASE)) {
-        (Some(path), Some(text)) => Some(BaseSource {
-            path: path.clone(),
-            text: text.clone(),
-            format: Format::of_path(Path::new(path)),
-        }),
-        _ => None,
-    };
-    let source = SpecSource {
-        name: meta
-            .get(keys::SPEC_NAME)
-            .cloned()
-            .unwrap_or_else(|| "<table metadata>".into()),
-        text: text.clone(),
-        format,
-        base,
-    };
-    Ok(Plan::build(&source)?)
 }
 
 fn planned_case(plan: &Plan, id: &str) -> anyhow::Result<ResolvedCase> {

@@ -7,6 +7,7 @@ use bearing_dynamics::{
     AppliedNoise, Channel, NoSink, Quantity, SampleSink, SimulationReport, Workspace, simulate,
 };
 use bearing_sweep::series::{SeriesRecorder, parse_series};
+use bearing_table::keys;
 use serde_json::{Value, json};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -55,13 +56,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .write_parquet(
                 path,
                 &[
-                    ("bearing_sweep.labels".into(), labels),
-                    ("bearing_sweep.case".into(), case_json),
-                    ("bearing_sweep.model".into(), report.model.name().into()),
-                    (
-                        "bearing_sweep.version".into(),
-                        env!("CARGO_PKG_VERSION").into(),
-                    ),
+                    (keys::LABELS.into(), labels),
+                    (keys::CASE.into(), case_json),
+                    (keys::MODEL.into(), report.model.name().into()),
+                    (keys::VERSION.into(), env!("CARGO_PKG_VERSION").into()),
                 ],
             )
             .with_context(|| format!("writing {}", path.display()))?;

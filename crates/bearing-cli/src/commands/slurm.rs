@@ -6,8 +6,8 @@
 
 use anyhow::{Context, bail};
 use bearing_slurm::{ArrayJob, Programs, Resources, ScriptPaths, quote, submit, write_scripts};
-use bearing_sweep::store::{keys, read_table};
 use bearing_sweep::{Plan, Shard, SpecSource};
+use bearing_table::{keys, read_table};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 

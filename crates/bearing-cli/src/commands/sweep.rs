@@ -130,7 +130,7 @@ fn plan_text(plan: &Plan, out: &Path, shard: Shard) -> String {
         "table     {} ({} parameter columns, {} result columns)",
         out.display(),
         plan.columns().len(),
-        bearing_sweep::result_column_names().len()
+        bearing_table::result_column_names().len()
     );
     if let Some(series) = &spec.series {
         let wanted = cases.iter().filter(|c| plan.wants_series(c)).count();

@@ -14,6 +14,8 @@ use crate::columns::{self, KIND, SIZE, StatColumn};
 use crate::format::number;
 use crate::summary::{HealthyIndex, Ratio, mean};
 use crate::table::Table;
+use bearing_dynamics::{Channel, Quantity};
+use bearing_table::{Stat, Statistic};
 
 mod section;
 mod text;
@@ -22,12 +24,20 @@ pub use section::SeedSection;
 
 /// The four statistics the seed reports: maximum pedestal (outer ring)
 /// velocity x, y and acceleration x, y.
-pub const SEED_STATS: [&str; 4] = [
-    "pedestal_x_velocity_peak",
-    "pedestal_y_velocity_peak",
-    "pedestal_x_acceleration_peak",
-    "pedestal_y_acceleration_peak",
+pub const SEED_STATS: [Statistic; 4] = [
+    peak(Channel::PedestalX, Quantity::Velocity),
+    peak(Channel::PedestalY, Quantity::Velocity),
+    peak(Channel::PedestalX, Quantity::Acceleration),
+    peak(Channel::PedestalY, Quantity::Acceleration),
 ];
+
+const fn peak(channel: Channel, quantity: Quantity) -> Statistic {
+    Statistic {
+        channel,
+        quantity,
+        stat: Stat::Peak,
+    }
+}
 pub(crate) const SHORT: [&str; 4] = [
     "velocity x",
     "velocity y",
@@ -141,9 +151,9 @@ impl SeedComparison {
 /// Lays the table out as the seed's study: kinds none, outer and ball at
 /// the radii of the table.
 pub fn compare(table: &Table) -> Result<SeedComparison, String> {
-    let missing: Vec<&str> = [KIND, SIZE]
+    let missing: Vec<String> = [KIND.to_string(), SIZE.to_string()]
         .into_iter()
-        .chain(SEED_STATS)
+        .chain(SEED_STATS.map(Statistic::column))
         .filter(|c| table.index(c).is_none())
         .collect();
     if !missing.is_empty() {
@@ -152,10 +162,7 @@ pub fn compare(table: &Table) -> Result<SeedComparison, String> {
             missing.join(", ")
         ));
     }
-    let stats: Vec<StatColumn> = SEED_STATS
-        .iter()
-        .map(|s| StatColumn::parse(s).expect("a stat name"))
-        .collect();
+    let stats: Vec<StatColumn> = SEED_STATS.into_iter().map(StatColumn::of).collect();
     let healthy = HealthyIndex::new(table);
     let groups = crate::axes::group_rows(table, &[KIND.to_string(), SIZE.to_string()]);
     let mut rows = Vec::new();
@@ -171,7 +178,7 @@ pub fn compare(table: &Table) -> Result<SeedComparison, String> {
             .copied()
             .filter(|&r| columns::row_ok(table, r))
             .collect();
-        let values = std::array::from_fn(|i| mean(table, SEED_STATS[i], ok.iter().copied()));
+        let values = std::array::from_fn(|i| mean(table, &stats[i].name, ok.iter().copied()));
         let ratios = std::array::from_fn(|i| healthy.ratio(table, &ok, &stats[i]));
         let radius_mm = size / 2.0;
         rows.push(ComparisonRow {
@@ -232,9 +239,7 @@ fn evidence_finding(claim: &'static str, checks: Vec<(bool, String)>) -> Finding
 }
 
 fn shown(i: usize, v: f64) -> String {
-    let (scale, unit) = StatColumn::parse(SEED_STATS[i])
-        .expect("a stat name")
-        .display();
+    let (scale, unit) = StatColumn::of(SEED_STATS[i]).display();
     format!("{} {unit}", number(v * scale))
 }
 

@@ -9,6 +9,7 @@ use crate::beside::Labelled;
 use crate::error::ReportError;
 use crate::format::{Cell, Header, TextTable};
 use crate::summary::Ratio;
+use bearing_dynamics::Quantity;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -139,10 +140,11 @@ fn comparison_figure(c: &SeedComparison, label: &str) -> crate::plot::PanelFigur
     use crate::plot::{Line, Panel, PanelFigure};
     let mut panels = Vec::new();
     for (quantity, stats, unit) in [
-        ("velocity", [0, 1], "mm/s"),
-        ("acceleration", [2, 3], "mm/s²"),
+        (Quantity::Velocity, [0, 1], "mm/s"),
+        (Quantity::Acceleration, [2, 3], "mm/s²"),
     ] {
         let floor = crate::columns::floor(quantity) * 1e3;
+        let quantity = quantity.name();
         let mut panel = Panel::new(
             format!("maximum pedestal {quantity}"),
             "defect radius (mm)",
@@ -245,11 +247,11 @@ fn values_table(c: &SeedComparison) -> TextTable {
         let unit = if i < 2 { "mm/s" } else { "mm/s²" };
         headers.push(Header::new(
             format!("ours: max {} ({unit})", SHORT[i]),
-            s.to_string(),
+            s.column(),
         ));
         headers.push(Header::new(
             format!("seed ({unit})"),
-            format!("seed_{s}_mm"),
+            format!("seed_{}_mm", s.stem()),
         ));
     }
     let mut t = TextTable::new(headers);
@@ -289,13 +291,13 @@ fn ratios_table(c: &SeedComparison) -> TextTable {
     for (i, s) in SEED_STATS.iter().enumerate() {
         headers.push(Header::new(
             format!("ours: {}", SHORT[i]),
-            format!("{s}_ratio"),
+            format!("{}_ratio", s.stem()),
         ));
     }
     for (i, s) in SEED_STATS.iter().enumerate() {
         headers.push(Header::new(
             format!("seed: {}", SHORT[i]),
-            format!("seed_{s}_ratio"),
+            format!("seed_{}_ratio", s.stem()),
         ));
     }
     let healthy = seed_values("none", 0.0);
@@ -314,7 +316,7 @@ fn ball_table(c: &SeedComparison) -> TextTable {
     for (i, s) in SEED_STATS.iter().enumerate() {
         headers.push(Header::new(
             format!("ours: {}", SHORT[i]),
-            format!("{s}_ball_over_outer"),
+            format!("{}_ball_over_outer", s.stem()),
         ));
     }
     headers.push(Header::new(

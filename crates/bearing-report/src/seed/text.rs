@@ -35,7 +35,7 @@ fn model_phrase(model: &str) -> String {
 fn spec_name(t: &Labelled) -> String {
     t.table
         .metadata
-        .get("bearing_sweep.spec_name")
+        .get(bearing_table::keys::SPEC_NAME)
         .cloned()
         .unwrap_or_else(|| t.source.clone())
 }
@@ -146,7 +146,7 @@ fn equivalent_hz(c: &SeedComparison, kind: &str, radius: f64, axis: usize) -> Op
 /// static contact deflection: why our pulses are large. From the base case
 /// stored in the table; `None` when it is not there.
 fn drop_sentence(c: &SeedComparison, table: &Table) -> Option<String> {
-    let base = table.metadata.get("bearing_sweep.base")?;
+    let base = table.metadata.get(bearing_table::keys::BASE)?;
     let case = bearing_case::parse_case_toml(base).ok()?.case;
     let g = &case.geometry;
     let (d, r_o) = (g.ball_diameter, (g.pitch_diameter + g.ball_diameter) / 2.0);
@@ -187,7 +187,7 @@ pub fn discussion(c: &SeedComparison, t: &Labelled) -> String {
 
     // What was simulated, from the table itself.
     let first_defect =
-        (0..table.rows()).find(|&r| table.text("defect_kind", r).as_deref() != Some("none"));
+        (0..table.rows()).find(|&r| table.text(crate::columns::KIND, r).as_deref() != Some("none"));
     if let Some(r) = first_defect {
         let depth = table
             .num("defect0_depth_mm", r)
@@ -196,7 +196,7 @@ pub fn discussion(c: &SeedComparison, t: &Labelled) -> String {
             .text("defect0_profile", r)
             .unwrap_or_else(|| "?".to_string());
         let angle = (0..table.rows())
-            .find(|&r| table.text("defect_kind", r).as_deref() == Some("outer"))
+            .find(|&r| table.text(crate::columns::KIND, r).as_deref() == Some("outer"))
             .and_then(|r| table.num("defect0_angle_deg", r));
         let _ = writeln!(
             md,

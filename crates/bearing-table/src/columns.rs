@@ -1,0 +1,205 @@
+//! The columns of a results table, in order, and what each is.
+//!
+//! A table is: the columns that identify a row ([`CASE_INDEX`],
+//! [`CASE_ID`], [`STATUS`], [`ERROR`]), the labels ([`DEFECT_KIND`],
+//! [`SIZE_MM`]), the parameter columns of the plan (the case fields of
+//! `bearing_case::fields`, in user units), the result columns of
+//! [`result_columns`] (SI units) and [`WALL_S`]. The writer
+//! (`bearing-sweep`) and every reader take names, units and roles from
+//! here.
+
+use crate::stat::Statistic;
+use bearing_case::units::{self, Unit};
+use bearing_dynamics::SimulationReport;
+
+/// Position in the plan, from 0.
+pub const CASE_INDEX: &str = "case_index";
+/// 16 hex digits of the resolved case's hash.
+pub const CASE_ID: &str = "case_id";
+/// [`STATUS_OK`] or [`STATUS_FAILED`].
+pub const STATUS: &str = "status";
+/// Why a case failed; null when it ran.
+pub const ERROR: &str = "error";
+/// `none`, `outer`, `inner`, `ball` or `multiple`.
+pub const DEFECT_KIND: &str = "defect_kind";
+/// The width of the first defect present, 0 for a healthy bearing.
+pub const SIZE_MM: &str = "size_mm";
+/// Wall time of the case; the only column that differs between runs.
+pub const WALL_S: &str = "wall_s";
+
+/// `status` of a case that ran to the end.
+pub const STATUS_OK: &str = "ok";
+/// `status` of a case that did not resolve, failed, diverged or panicked.
+pub const STATUS_FAILED: &str = "failed";
+
+/// The columns before the parameters, in order.
+pub const LEADING: [&str; 6] = [CASE_INDEX, CASE_ID, STATUS, ERROR, DEFECT_KIND, SIZE_MM];
+
+/// What a column is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// Identifies the row: index, id, status, error.
+    Id,
+    /// A label the table derives from the case: defect kind and size.
+    Label,
+    /// A case field, in user units.
+    Parameter,
+    /// A statistic of a recorded series.
+    Statistic,
+    /// Another output of a simulation: envelope, frequencies, statics.
+    Output,
+    /// How the case ran: solver statistics and wall time.
+    Run,
+}
+
+impl Role {
+    /// Whether the column describes the case (a label or a parameter): the
+    /// columns a study can be swept and grouped by.
+    pub fn describes_case(self) -> bool {
+        matches!(self, Role::Label | Role::Parameter)
+    }
+}
+
+/// Where a result column's value comes from.
+#[derive(Debug, Clone, Copy)]
+pub enum ResultValue {
+    Statistic(Statistic),
+    Float(fn(&SimulationReport) -> f64),
+    Count(fn(&SimulationReport) -> u64),
+}
+
+/// A result column: its name, unit, role and where its value comes from.
+#[derive(Debug, Clone)]
+pub struct ResultColumn {
+    pub name: String,
+    pub unit: Unit,
+    pub role: Role,
+    pub value: ResultValue,
+}
+
+impl ResultColumn {
+    /// The column's number in a report, as a float (a count too).
+    pub fn float(&self, report: &SimulationReport) -> f64 {
+        match self.value {
+            ResultValue::Statistic(s) => s.value(report),
+            ResultValue::Float(get) => get(report),
+            ResultValue::Count(get) => get(report) as f64,
+        }
+    }
+}
+
+/// Every result column, in table order: the statistics of every series
+/// (channel-major), the envelope, the characteristic frequencies, the
+/// contact stiffness, the static solution, then how the case ran.
+pub fn result_columns() -> Vec<ResultColumn> {
+    let mut columns: Vec<ResultColumn> = Statistic::all()
+        .map(|s| ResultColumn {
+            name: s.column(),
+            unit: s.unit(),
+            role: Role::Statistic,
+            value: ResultValue::Statistic(s),
+        })
+        .collect();
+    let output = |stem: &str, unit: Unit, get: fn(&SimulationReport) -> f64| ResultColumn {
+        name: stem.to_string(),
+        unit,
+        role: Role::Output,
+        value: ResultValue::Float(get),
+    };
+    let count = |name: &str, role: Role, get: fn(&SimulationReport) -> u64| ResultColumn {
+        name: name.to_string(),
+        unit: units::ONE,
+        role,
+        value: ResultValue::Count(get),
+    };
+    // The squared envelope spectrum of an acceleration in m/s^2.
+    let envelope = units::M2_PER_S4;
+    columns.extend([
+        output("envelope_peak_frequency_hz", units::HZ, |r| {
+            r.envelope.peak_frequency_hz
+        }),
+        output("envelope_median", envelope, |r| r.envelope.median),
+        output("envelope_ftf", envelope, |r| r.envelope.ftf),
+        output("envelope_bpfo", envelope, |r| r.envelope.bpfo),
+        output("envelope_bpfi", envelope, |r| r.envelope.bpfi),
+        output("envelope_bsf", envelope, |r| r.envelope.bsf),
+        output("envelope_bsf2", envelope, |r| r.envelope.bsf2),
+        output("envelope_band_low_hz", units::HZ, |r| r.envelope_band.0),
+        output("envelope_band_high_hz", units::HZ, |r| r.envelope_band.1),
+        output("shaft_hz", units::HZ, |r| r.frequencies.shaft),
+        output("ftf_hz", units::HZ, |r| r.frequencies.ftf),
+        output("bpfo_hz", units::HZ, |r| r.frequencies.bpfo),
+        output("bpfi_hz", units::HZ, |r| r.frequencies.bpfi),
+        output("bsf_hz", units::HZ, |r| r.frequencies.bsf),
+        output("contact_stiffness_n_per_m1_5", units::N_PER_M1_5, |r| {
+            r.stiffness.combined
+        }),
+        output("static_max_ball_load_n", units::N, |r| {
+            r.statics.max_ball_load
+        }),
+        output("static_dx_m", units::M, |r| r.statics.relative[0]),
+        output("static_dy_m", units::M, |r| r.statics.relative[1]),
+        output("static_dz_m", units::M, |r| r.statics.relative[2]),
+        count("sample_count", Role::Output, |r| r.sample_count as u64),
+        count("solver_steps", Role::Run, |r| r.solver.steps as u64),
+        count("solver_rejected_steps", Role::Run, |r| {
+            r.solver.rejected_steps as u64
+        }),
+        count("solver_rhs_evals", Role::Run, |r| r.solver.rhs_evals as u64),
+    ]);
+    columns
+}
+
+/// The names of the result columns, in table order.
+pub fn result_column_names() -> Vec<String> {
+    result_columns().into_iter().map(|c| c.name).collect()
+}
+
+/// What the column `name` of a results table is: a fixed column's role,
+/// else a parameter (a table of another plan may have case fields this
+/// version does not know).
+pub fn role(name: &str) -> Role {
+    match name {
+        CASE_INDEX | CASE_ID | STATUS | ERROR => Role::Id,
+        DEFECT_KIND | SIZE_MM => Role::Label,
+        WALL_S => Role::Run,
+        _ if Statistic::parse(name).is_some() => Role::Statistic,
+        _ => result_columns()
+            .into_iter()
+            .find(|c| c.name == name)
+            .map_or(Role::Parameter, |c| c.role),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn result_columns_are_unique_and_have_units() {
+        let columns = result_columns();
+        assert_eq!(columns.len(), 6 * 3 * 5 + 23);
+        let mut names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), columns.len());
+        for c in &columns {
+            assert!(c.unit.is_some(), "{} has no unit", c.name);
+            assert_eq!(role(&c.name), c.role, "{}", c.name);
+        }
+    }
+
+    #[test]
+    fn roles() {
+        assert_eq!(role("case_id"), Role::Id);
+        assert_eq!(role("size_mm"), Role::Label);
+        assert_eq!(role("solver_steps"), Role::Run);
+        assert_eq!(role("wall_s"), Role::Run);
+        assert_eq!(role("bpfo_hz"), Role::Output);
+        assert_eq!(role("static_dz_m"), Role::Output);
+        assert_eq!(role("sample_count"), Role::Output);
+        assert_eq!(role("pedestal_y_acceleration_crest"), Role::Statistic);
+        assert_eq!(role("speed_rpm"), Role::Parameter);
+        assert!(Role::Label.describes_case() && !Role::Output.describes_case());
+    }
+}
