@@ -194,14 +194,15 @@ fn a_report_of_a_real_sweep_matches_its_table() {
     let rows = markdown_table(&md, "## Summary by defect_kind, size_mm");
     assert_eq!(rows.len(), 1 + 5);
     for stat in [
-        "pedestal_x_velocity_peak",
-        "pedestal_y_acceleration_peak",
-        "pedestal_y_velocity_rms",
+        "pedestal_x_velocity_peak_m_per_s",
+        "pedestal_y_acceleration_peak_m_per_s2",
+        "pedestal_y_velocity_rms_m_per_s",
     ] {
         let values = read_column(&table, stat);
         let (_, rest) = stat.split_once('_').unwrap();
         let (axis, rest) = rest.split_once('_').unwrap();
-        let (quantity, s) = rest.split_once('_').unwrap();
+        let (quantity, rest) = rest.split_once('_').unwrap();
+        let (s, _si) = rest.split_once('_').unwrap();
         let unit = if quantity == "velocity" {
             "mm/s"
         } else {
@@ -236,7 +237,7 @@ fn a_report_of_a_real_sweep_matches_its_table() {
         ("main-effect-defect_kind", (900, 450)),
         ("main-effect-size_mm", (900, 450)),
         (
-            "heatmap-defect_kind-size_mm-pedestal_y_acceleration_peak",
+            "heatmap-defect_kind-size_mm-pedestal_y_acceleration_peak_m_per_s2",
             (900, 600),
         ),
     ] {
@@ -398,10 +399,10 @@ fn a_report_beside_another_model_shows_both_models_tables() {
     let ratios = md.find("### Ratios to the healthy bearing").unwrap();
     assert!(own < other && other < ratios, "{md}");
     let stats = [
-        (3, "pedestal_x_velocity_peak"),
-        (5, "pedestal_y_velocity_peak"),
-        (7, "pedestal_x_acceleration_peak"),
-        (9, "pedestal_y_acceleration_peak"),
+        (3, "pedestal_x_velocity_peak_m_per_s"),
+        (5, "pedestal_y_velocity_peak_m_per_s"),
+        (7, "pedestal_x_acceleration_peak_m_per_s2"),
+        (9, "pedestal_y_acceleration_peak_m_per_s2"),
     ];
     for (model, table) in [("rigid-ring-6dof", &rigid), ("ball-resolved", &ball)] {
         let rows = markdown_table(&md, &format!("{heading}`{model}`"));
@@ -477,7 +478,12 @@ fn a_report_beside_another_model_shows_both_models_tables() {
         .enumerate()
         {
             let (quantity, stat) = measure.split_once('_').unwrap();
-            let column = format!("pedestal_{}_{quantity}_{stat}", row[2]);
+            let unit = if quantity == "velocity" {
+                "m_per_s"
+            } else {
+                "m_per_s2"
+            };
+            let column = format!("pedestal_{}_{quantity}_{stat}_{unit}", row[2]);
             let a = read_column(&rigid, &column)[ra].unwrap();
             let b = read_column(&ball, &column)[rb].unwrap();
             let what = format!("{row:?} {column}");

@@ -407,7 +407,7 @@ channels = ["pedestal_y_acceleration"]
     let batch = read_batch(&table).unwrap();
     assert_eq!(batch.num_rows(), 4);
     let snr = float_column(&batch, "snr_db");
-    let rms = float_column(&batch, "pedestal_y_acceleration_rms");
+    let rms = float_column(&batch, "pedestal_y_acceleration_rms_m_per_s2");
     assert_eq!(snr, [20.0, 20.0, 0.0, 0.0]);
     // 0 dB doubles the power: rms times sqrt(2), against 1.005 at 20 dB.
     for (quiet, loud) in [(0, 2), (1, 3)] {

@@ -352,13 +352,18 @@ pub fn side_by_side(a: &Labelled, b: &Labelled, by: &[String], stats: &[StatColu
         let (_, unit) = columns::display_unit(quantity);
         let what = format!("{} {}", stat.name(), quantity.name());
         let csv = format!("{}_{}", quantity.name(), stat.name());
+        // The CSV keeps SI values, and says so: `velocity_peak_MODEL_m_per_s`.
+        let si = match stat.has_unit() {
+            true => bearing_table::quantity_unit(quantity),
+            false => bearing_case::units::ONE,
+        };
         headers.push(Header::new(
             format!("{what}: {} ({unit})", a.label),
-            format!("{csv}_{}", a.column()),
+            si.name(&format!("{csv}_{}", a.column())),
         ));
         headers.push(Header::new(
             format!("{} ({unit})", b.label),
-            format!("{csv}_{}", b.column()),
+            si.name(&format!("{csv}_{}", b.column())),
         ));
         headers.push(Header::new("ratio", format!("{csv}_ratio")));
     }
@@ -495,7 +500,7 @@ mod tests {
         .push("model", Column::Text(vec![Some(model.into()); 3]))
         .push("speed_rpm", Column::Num(vec![Some(speed); 3]))
         .push(
-            "pedestal_y_velocity_peak",
+            "pedestal_y_velocity_peak_m_per_s",
             Column::Num(vec![Some(1e-12), Some(1e-3 * scale), Some(2e-3 * scale)]),
         );
         t
@@ -506,7 +511,7 @@ mod tests {
     }
 
     fn stats() -> Vec<StatColumn> {
-        vec![StatColumn::parse("pedestal_y_velocity_peak").unwrap()]
+        vec![StatColumn::parse("pedestal_y_velocity_peak_m_per_s").unwrap()]
     }
 
     #[test]

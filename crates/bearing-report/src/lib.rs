@@ -22,7 +22,7 @@
 //!     .push("status", Column::Text(vec![Some("ok".into()); 3]))
 //!     .push("defect_kind", Column::Text(kinds.to_vec()))
 //!     .push("size_mm", Column::Num(vec![Some(0.0), Some(0.4), Some(0.8)]))
-//!     .push("pedestal_y_acceleration_peak", Column::Num(vec![Some(0.5), Some(2.0), Some(4.0)]));
+//!     .push("pedestal_y_acceleration_peak_m_per_s2", Column::Num(vec![Some(0.5), Some(2.0), Some(4.0)]));
 //! let axes = bearing_report::axes::swept_axes(&table);
 //! assert_eq!(axes, ["defect_kind", "size_mm"]);
 //! let summary = summarize(&table, &axes, &summary_stats(&table));

@@ -13,7 +13,7 @@ use arrow_array::types::{
 };
 use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, StringArray};
 use arrow_schema::{DataType, Field, Schema};
-use bearing_table::Metadata;
+use bearing_table::{Metadata, keys};
 use parquet::arrow::ArrowWriter;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
@@ -162,6 +162,17 @@ impl Table {
     /// Reads every column of a table file (`bearing_table::read_table`).
     pub fn read_parquet(path: &Path) -> Result<Table, ReportError> {
         let file = bearing_table::read_table(path)?;
+        if let Some(format) = file.get(keys::FORMAT)
+            && format != keys::FORMAT_VERSION
+        {
+            return Err(ReportError::Table {
+                path: path.to_path_buf(),
+                message: format!(
+                    "a results table of format {format}, written by another version of bearing; this one reads format {} (its column names differ): run its sweep again",
+                    keys::FORMAT_VERSION
+                ),
+            });
+        }
         let mut columns: Vec<Column> = file
             .schema
             .fields()
@@ -301,4 +312,25 @@ fn append(column: &mut Column, array: &ArrayRef) -> Result<(), String> {
         },
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_table_of_another_format_is_refused_with_its_format() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("old.parquet");
+        let mut t = Table::new();
+        t.push("status", Column::Text(vec![Some("ok".into())]));
+        t.metadata.insert(keys::FORMAT.into(), "1".into());
+        t.write_parquet(&path).unwrap();
+        let e = Table::read_parquet(&path).unwrap_err().to_string();
+        assert!(e.contains("a results table of format 1"), "{e}");
+        t.metadata
+            .insert(keys::FORMAT.into(), keys::FORMAT_VERSION.into());
+        t.write_parquet(&path).unwrap();
+        assert_eq!(Table::read_parquet(&path).unwrap().rows(), 1);
+    }
 }

@@ -94,7 +94,12 @@ fn each_model_gets_its_seed_table_headed_by_its_model() {
                 "—" => 0.0,
                 r => 2.0 * r.parse::<f64>().unwrap(),
             };
-            let expected = mean_of(table, &row[0], width, "pedestal_y_acceleration_peak");
+            let expected = mean_of(
+                table,
+                &row[0],
+                width,
+                "pedestal_y_acceleration_peak_m_per_s2",
+            );
             close(&row[9], expected * 1e3, &format!("{model} {row:?}"));
         }
     }
@@ -164,7 +169,12 @@ fn the_side_by_side_table_shows_both_tables_and_their_ratio() {
         };
         for (j, measure) in measures.iter().enumerate() {
             let (quantity, stat) = measure.split_once('_').unwrap();
-            let column = format!("pedestal_{}_{quantity}_{stat}", row[3]);
+            let unit = if quantity == "velocity" {
+                "m_per_s"
+            } else {
+                "m_per_s2"
+            };
+            let column = format!("pedestal_{}_{quantity}_{stat}_{unit}", row[3]);
             let what = format!("{row:?} {column}");
             close(&row[4 + 3 * j], at(&own, &column) * 1e3, &what);
             close(&row[5 + 3 * j], at(&other, &column) * 1e3, &what);
@@ -216,7 +226,9 @@ fn a_beside_table_of_another_study_is_refused_before_anything_is_written() {
         .expect_err("refused")
         .to_string();
     assert!(
-        error.contains("ball.parquet: the table lacks the statistics `pedestal_x_velocity_peak`"),
+        error.contains(
+            "ball.parquet: the table lacks the statistics `pedestal_x_velocity_peak_m_per_s`"
+        ),
         "{error}"
     );
     assert!(!dir.path().join("report").exists());

@@ -74,7 +74,7 @@ fn every_figure_is_a_valid_non_blank_png_and_svg() {
         "main-effect-defect_kind",
         "main-effect-size_mm",
         "main-effect-speed_rpm",
-        "heatmap-defect_kind-size_mm-pedestal_y_acceleration_peak",
+        "heatmap-defect_kind-size_mm-pedestal_y_acceleration_peak_m_per_s2",
         "series-short-ball",
         "envelope-short-ball",
     ] {

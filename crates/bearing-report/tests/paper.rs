@@ -108,8 +108,8 @@ fn seed_finding_2_our_model_disagrees_acceleration_does_not_rise_more_than_veloc
         c.healthy_at_round_off, [true; 4],
         "the healthy bearing left round-off: rewrite the discussion of finding 2"
     );
-    assert!(peak(&t, "none", 0.0, "pedestal_y_acceleration_peak") < 1e-6);
-    assert!(peak(&t, "none", 0.0, "pedestal_y_velocity_peak") < 1e-9);
+    assert!(peak(&t, "none", 0.0, "pedestal_y_acceleration_peak_m_per_s2") < 1e-6);
+    assert!(peak(&t, "none", 0.0, "pedestal_y_velocity_peak_m_per_s") < 1e-9);
     for row in c.rows.iter().filter(|r| r.kind != "none") {
         assert_eq!(
             row.ratios,
@@ -123,8 +123,22 @@ fn seed_finding_2_our_model_disagrees_acceleration_does_not_rise_more_than_veloc
     // faster than acceleration, for both kinds and both axes.
     for kind in ["outer", "ball"] {
         for axis in ["x", "y"] {
-            let v = |r| peak(&t, kind, r, &format!("pedestal_{axis}_velocity_peak"));
-            let a = |r| peak(&t, kind, r, &format!("pedestal_{axis}_acceleration_peak"));
+            let v = |r| {
+                peak(
+                    &t,
+                    kind,
+                    r,
+                    &format!("pedestal_{axis}_velocity_peak_m_per_s"),
+                )
+            };
+            let a = |r| {
+                peak(
+                    &t,
+                    kind,
+                    r,
+                    &format!("pedestal_{axis}_acceleration_peak_m_per_s2"),
+                )
+            };
             for r in [0.4, 0.6] {
                 let (rise_v, rise_a) = (v(r) / v(0.2), a(r) / a(0.2));
                 assert!(
@@ -242,7 +256,7 @@ fn the_committed_report_has_the_ball_resolved_study_beside_the_rigid_ring_one() 
     assert_eq!(rows.len(), 1 + 7 * 2);
     for row in &rows[1..] {
         let radius: f64 = row[1].parse::<f64>().unwrap() / 2.0;
-        let stat = format!("pedestal_{}_acceleration_peak", row[2]);
+        let stat = format!("pedestal_{}_acceleration_peak_m_per_s2", row[2]);
         let (a, b) = (
             peak(&own, &row[0], radius, &stat),
             peak(&beside, &row[0], radius, &stat),

@@ -1,7 +1,9 @@
 //! Synthetic sweep tables with the agreed schema, and checks of the files
 //! a report writes.
 
+use bearing_dynamics::{Channel, Quantity};
 use bearing_report::{Column, Table};
+use bearing_table::{Stat, Statistic};
 use std::path::Path;
 
 pub const KINDS: [&str; 3] = ["none", "outer", "ball"];
@@ -127,14 +129,23 @@ pub fn table(cases: &[Case], healthy_scale: f64) -> Table {
     {
         for quantity in ["displacement", "velocity", "acceleration"] {
             for s in ["peak", "rms", "p2p", "crest", "kurtosis"] {
+                let name = Statistic::new(
+                    Channel::from_name(channel).unwrap(),
+                    Quantity::from_name(quantity).unwrap(),
+                    Stat::from_name(s).unwrap(),
+                )
+                .column();
                 t.push(
-                    format!("{channel}_{quantity}_{s}"),
+                    name,
                     num(&|_, c| (!c.failed).then(|| stat(c, ci, quantity, s, healthy_scale))),
                 );
             }
         }
     }
-    t.push("envelope_bpfo", num(&|_, c| (!c.failed).then_some(1.0)));
+    t.push(
+        "envelope_bpfo_m2_per_s4",
+        num(&|_, c| (!c.failed).then_some(1.0)),
+    );
     t.push("bpfo_hz", num(&|_, c| Some(153.0 * c.speed_rpm / 3000.0)));
     t.push("solver_steps", num(&|i, _| Some(1000.0 + i as f64)));
     t.push("wall_s", num(&|i, _| Some(0.5 + 0.01 * i as f64)));

@@ -80,14 +80,17 @@ fn summary_table_matches_the_parquet_data() {
     // 1 healthy + 3 outer + 3 ball sizes, at 2 speeds.
     assert_eq!(rows.len() - 1, 14);
     let stats = [
-        ("peak velocity x (mm/s)", "pedestal_x_velocity_peak"),
-        ("peak velocity y (mm/s)", "pedestal_y_velocity_peak"),
-        ("rms velocity x (mm/s)", "pedestal_x_velocity_rms"),
+        ("peak velocity x (mm/s)", "pedestal_x_velocity_peak_m_per_s"),
+        ("peak velocity y (mm/s)", "pedestal_y_velocity_peak_m_per_s"),
+        ("rms velocity x (mm/s)", "pedestal_x_velocity_rms_m_per_s"),
         (
             "peak acceleration x (mm/s²)",
-            "pedestal_x_acceleration_peak",
+            "pedestal_x_acceleration_peak_m_per_s2",
         ),
-        ("rms acceleration y (mm/s²)", "pedestal_y_acceleration_rms"),
+        (
+            "rms acceleration y (mm/s²)",
+            "pedestal_y_acceleration_rms_m_per_s2",
+        ),
     ];
     for row in &rows[1..] {
         let kind = row[0].clone();
@@ -132,7 +135,7 @@ fn ratios_are_to_the_healthy_case_of_the_same_speed() {
     for row in &rows[1..] {
         let (kind, size, speed) = (row[0].as_str(), parse(&row[1]), parse(&row[2]));
         let at = |k: &str, s: f64| {
-            mean_where(&table, "pedestal_y_acceleration_peak", &|r| {
+            mean_where(&table, "pedestal_y_acceleration_peak_m_per_s2", &|r| {
                 table.text("defect_kind", r).as_deref() == Some(k)
                     && (table.num("size_mm", r).unwrap() - s).abs() < 1e-9
                     && table.num("speed_rpm", r) == Some(speed)
@@ -192,7 +195,7 @@ fn csv_copies_hold_the_same_numbers_in_si() {
     assert_eq!(csv.len(), rows.len());
     let j = csv[0]
         .iter()
-        .position(|h| *h == "pedestal_x_acceleration_peak")
+        .position(|h| *h == "pedestal_x_acceleration_peak_m_per_s2")
         .unwrap();
     let i = rows[0]
         .iter()

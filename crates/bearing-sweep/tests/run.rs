@@ -81,7 +81,7 @@ fn one_or_two_threads_and_two_shards_give_the_same_table() {
     let t = table(&one);
     let batch = &t.batches[0];
     let rms = batch
-        .column_by_name("pedestal_y_acceleration_rms")
+        .column_by_name("pedestal_y_acceleration_rms_m_per_s2")
         .unwrap()
         .as_any()
         .downcast_ref::<Float64Array>()
@@ -178,7 +178,7 @@ values = [0.5, 20.0]
     assert!(status[1..].iter().all(|s| s.as_deref() == Some("failed")));
     // A failed row has no results but keeps its parameters.
     let rms = batch
-        .column_by_name("pedestal_y_acceleration_rms")
+        .column_by_name("pedestal_y_acceleration_rms_m_per_s2")
         .unwrap()
         .as_any()
         .downcast_ref::<Float64Array>()

@@ -100,8 +100,10 @@ pub fn result_columns() -> Vec<ResultColumn> {
             value: ResultValue::Statistic(s),
         })
         .collect();
+    // Each name is its stem with its unit's suffix (`bpfo_hz`,
+    // `envelope_bpfo_m2_per_s4`); counts are dimensionless and have none.
     let output = |stem: &str, unit: Unit, get: fn(&SimulationReport) -> f64| ResultColumn {
-        name: stem.to_string(),
+        name: unit.name(stem),
         unit,
         role: Role::Output,
         value: ResultValue::Float(get),
@@ -115,7 +117,7 @@ pub fn result_columns() -> Vec<ResultColumn> {
     // The squared envelope spectrum of an acceleration in m/s^2.
     let envelope = units::M2_PER_S4;
     columns.extend([
-        output("envelope_peak_frequency_hz", units::HZ, |r| {
+        output("envelope_peak_frequency", units::HZ, |r| {
             r.envelope.peak_frequency_hz
         }),
         output("envelope_median", envelope, |r| r.envelope.median),
@@ -124,22 +126,22 @@ pub fn result_columns() -> Vec<ResultColumn> {
         output("envelope_bpfi", envelope, |r| r.envelope.bpfi),
         output("envelope_bsf", envelope, |r| r.envelope.bsf),
         output("envelope_bsf2", envelope, |r| r.envelope.bsf2),
-        output("envelope_band_low_hz", units::HZ, |r| r.envelope_band.0),
-        output("envelope_band_high_hz", units::HZ, |r| r.envelope_band.1),
-        output("shaft_hz", units::HZ, |r| r.frequencies.shaft),
-        output("ftf_hz", units::HZ, |r| r.frequencies.ftf),
-        output("bpfo_hz", units::HZ, |r| r.frequencies.bpfo),
-        output("bpfi_hz", units::HZ, |r| r.frequencies.bpfi),
-        output("bsf_hz", units::HZ, |r| r.frequencies.bsf),
-        output("contact_stiffness_n_per_m1_5", units::N_PER_M1_5, |r| {
+        output("envelope_band_low", units::HZ, |r| r.envelope_band.0),
+        output("envelope_band_high", units::HZ, |r| r.envelope_band.1),
+        output("shaft", units::HZ, |r| r.frequencies.shaft),
+        output("ftf", units::HZ, |r| r.frequencies.ftf),
+        output("bpfo", units::HZ, |r| r.frequencies.bpfo),
+        output("bpfi", units::HZ, |r| r.frequencies.bpfi),
+        output("bsf", units::HZ, |r| r.frequencies.bsf),
+        output("contact_stiffness", units::N_PER_M1_5, |r| {
             r.stiffness.combined
         }),
-        output("static_max_ball_load_n", units::N, |r| {
+        output("static_max_ball_load", units::N, |r| {
             r.statics.max_ball_load
         }),
-        output("static_dx_m", units::M, |r| r.statics.relative[0]),
-        output("static_dy_m", units::M, |r| r.statics.relative[1]),
-        output("static_dz_m", units::M, |r| r.statics.relative[2]),
+        output("static_dx", units::M, |r| r.statics.relative[0]),
+        output("static_dy", units::M, |r| r.statics.relative[1]),
+        output("static_dz", units::M, |r| r.statics.relative[2]),
         count("sample_count", Role::Output, |r| r.sample_count as u64),
         count("solver_steps", Role::Run, |r| r.solver.steps as u64),
         count("solver_rejected_steps", Role::Run, |r| {
@@ -185,6 +187,12 @@ mod tests {
         assert_eq!(names.len(), columns.len());
         for c in &columns {
             assert!(c.unit.is_some(), "{} has no unit", c.name);
+            assert!(
+                c.unit.suffix.is_empty() || c.name.ends_with(&format!("_{}", c.unit.suffix)),
+                "{} does not end with its unit's suffix {}",
+                c.name,
+                c.unit.suffix
+            );
             assert_eq!(role(&c.name), c.role, "{}", c.name);
         }
     }
@@ -199,6 +207,11 @@ mod tests {
         assert_eq!(role("static_dz_m"), Role::Output);
         assert_eq!(role("sample_count"), Role::Output);
         assert_eq!(role("pedestal_y_acceleration_crest"), Role::Statistic);
+        assert_eq!(
+            role("pedestal_y_acceleration_rms_m_per_s2"),
+            Role::Statistic
+        );
+        assert_eq!(role("envelope_bpfo_m2_per_s4"), Role::Output);
         assert_eq!(role("speed_rpm"), Role::Parameter);
         assert!(Role::Label.describes_case() && !Role::Output.describes_case());
     }

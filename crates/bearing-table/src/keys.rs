@@ -35,5 +35,7 @@ pub const LABELS: &str = "bearing_sweep.labels";
 /// A series file: its resolved case file, as JSON.
 pub const CASE: &str = "bearing_sweep.case";
 
-/// The current table format.
-pub const FORMAT_VERSION: &str = "1";
+/// The current table format. Version 2 names every result column with its
+/// unit's suffix (`pedestal_y_acceleration_rms_m_per_s2`,
+/// `envelope_bpfo_m2_per_s4`); version 1 did not.
+pub const FORMAT_VERSION: &str = "2";

@@ -119,9 +119,11 @@ impl Statistic {
         )
     }
 
-    /// The column name: `pedestal_y_acceleration_rms`.
+    /// The column name: the stem with its unit's suffix,
+    /// `pedestal_y_acceleration_rms_m_per_s2`; crest factor and kurtosis
+    /// have none (`pedestal_y_acceleration_kurtosis`).
     pub fn column(self) -> String {
-        self.stem()
+        self.unit().name(&self.stem())
     }
 
     /// The statistic whose column is `name`; `None` for any other name.
@@ -140,11 +142,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_statistic_has_a_column_and_a_unit() {
+    fn names_carry_the_unit_of_the_series_or_none() {
         let rms = Statistic::new(Channel::PedestalY, Quantity::Acceleration, Stat::Rms);
-        assert_eq!(rms.column(), "pedestal_y_acceleration_rms");
+        assert_eq!(rms.column(), "pedestal_y_acceleration_rms_m_per_s2");
         assert_eq!(rms.stem(), "pedestal_y_acceleration_rms");
         assert_eq!(rms.unit().symbol, "m/s^2");
+        let peak = Statistic::new(Channel::PedestalY, Quantity::Velocity, Stat::Peak);
+        assert_eq!(peak.column(), "pedestal_y_velocity_peak_m_per_s");
+        let p2p = Statistic::new(Channel::ShaftX, Quantity::Displacement, Stat::P2p);
+        assert_eq!(p2p.column(), "shaft_x_displacement_p2p_m");
         let crest = Statistic::new(Channel::PedestalY, Quantity::Acceleration, Stat::Crest);
         assert_eq!(crest.column(), "pedestal_y_acceleration_crest");
         assert_eq!(crest.unit().symbol, "1");
@@ -152,7 +158,7 @@ mod tests {
             assert_eq!(Statistic::parse(&s.column()), Some(s));
         }
         assert_eq!(Statistic::all().count(), 6 * 3 * 5);
-        assert_eq!(Statistic::parse("pedestal_y_acceleration_rms_x"), None);
+        assert_eq!(Statistic::parse("pedestal_y_acceleration_rms"), None);
         assert_eq!(Stat::from_name("kurtosis"), Some(Stat::Kurtosis));
         assert_eq!(Stat::from_name("kurtosys"), None);
     }

@@ -30,7 +30,8 @@ pub struct Args {
     /// The two axes of the heat map [default: the first two swept axes].
     #[arg(long, value_name = "A,B", value_parser = parse_pair)]
     heatmap: Option<(String, String)>,
-    /// The statistic of the heat map [default: pedestal_y_acceleration_peak].
+    /// The statistic of the heat map [default:
+    /// pedestal_y_acceleration_peak_m_per_s2].
     #[arg(long, value_name = "COLUMN")]
     heatmap_stat: Option<String>,
     /// Cases of the sweep to draw as time series and envelope spectra: a

@@ -240,6 +240,10 @@ fn seed_cell(value: Option<SeedValue>) -> Cell {
     }
 }
 
+/// How the seed's velocities (mm/s) and accelerations (mm/s²) end a column
+/// name.
+const SEED_UNIT_SUFFIX: [&str; 2] = ["mm_per_s", "mm_per_s2"];
+
 fn values_table(c: &SeedComparison) -> TextTable {
     let mut headers = kind_headers();
     headers.push(Header::same("cases"));
@@ -251,7 +255,7 @@ fn values_table(c: &SeedComparison) -> TextTable {
         ));
         headers.push(Header::new(
             format!("seed ({unit})"),
-            format!("seed_{}_mm", s.stem()),
+            format!("seed_{}_{}", s.stem(), SEED_UNIT_SUFFIX[i / 2]),
         ));
     }
     let mut t = TextTable::new(headers);
