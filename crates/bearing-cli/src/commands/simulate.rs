@@ -7,7 +7,7 @@ use bearing_dynamics::{
     AppliedNoise, Channel, NoSink, Quantity, SampleSink, SimulationReport, Workspace, simulate,
 };
 use bearing_sweep::series::{SeriesRecorder, parse_series};
-use bearing_table::keys;
+use bearing_table::{Stat, keys};
 use serde_json::{Value, json};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -76,10 +76,11 @@ fn stats_json(report: &SimulationReport, channel: Channel) -> Value {
     let mut quantities = serde_json::Map::new();
     for quantity in Quantity::ALL {
         let s = report.channels.get(channel, quantity);
-        quantities.insert(
-            quantity.name().into(),
-            json!({"peak": s.peak, "rms": s.rms, "p2p": s.p2p, "crest": s.crest, "kurtosis": s.kurtosis}),
-        );
+        let stats: serde_json::Map<String, Value> = Stat::ALL
+            .into_iter()
+            .map(|stat| (stat.name().to_string(), json!(stat.of(s))))
+            .collect();
+        quantities.insert(quantity.name().into(), Value::Object(stats));
     }
     Value::Object(quantities)
 }
