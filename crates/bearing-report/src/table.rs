@@ -13,11 +13,10 @@ use arrow_array::types::{
 };
 use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, StringArray};
 use arrow_schema::{DataType, Field, Schema};
+use bearing_table::{Metadata, keys};
 use parquet::arrow::ArrowWriter;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
-use std::collections::BTreeMap;
 use std::fmt;
 use std::path::Path;
 use std::sync::Arc;
@@ -101,9 +100,9 @@ pub struct Table {
     names: Vec<String>,
     columns: Vec<Column>,
     rows: usize,
-    /// The Parquet file's key-value metadata (the sweep writes its spec
-    /// text and model name there).
-    pub metadata: BTreeMap<String, String>,
+    /// The file's key-value metadata (`bearing_table::keys`: the sweep
+    /// writes its spec text and model name there).
+    pub metadata: Metadata,
 }
 
 impl Table {
@@ -160,26 +159,22 @@ impl Table {
         }
     }
 
-    /// Reads every column of a Parquet file.
+    /// Reads every column of a table file (`bearing_table::read_table`).
     pub fn read_parquet(path: &Path) -> Result<Table, ReportError> {
-        let parquet_error = |cause| ReportError::Parquet {
-            path: path.to_path_buf(),
-            cause,
-        };
-        let file = std::fs::File::open(path).map_err(|e| ReportError::io(path, e))?;
-        let builder = ParquetRecordBatchReaderBuilder::try_new(file).map_err(parquet_error)?;
-        let mut metadata = BTreeMap::new();
-        if let Some(kv) = builder.metadata().file_metadata().key_value_metadata() {
-            for KeyValue { key, value } in kv {
-                // The Arrow schema is stored there too; it is not ours to show.
-                if key != "ARROW:schema" {
-                    metadata.insert(key.clone(), value.clone().unwrap_or_default());
-                }
-            }
+        let file = bearing_table::read_table(path)?;
+        if let Some(format) = file.get(keys::FORMAT)
+            && format != keys::FORMAT_VERSION
+        {
+            return Err(ReportError::Table {
+                path: path.to_path_buf(),
+                message: format!(
+                    "a results table of format {format}, written by another version of bearing; this one reads format {} (its column names differ): run its sweep again",
+                    keys::FORMAT_VERSION
+                ),
+            });
         }
-        let schema = builder.schema().clone();
-        let reader = builder.build().map_err(parquet_error)?;
-        let mut columns: Vec<Column> = schema
+        let mut columns: Vec<Column> = file
+            .schema
             .fields()
             .iter()
             .map(|f| match is_numeric(f.data_type()) {
@@ -187,8 +182,7 @@ impl Table {
                 false => Column::Text(Vec::new()),
             })
             .collect();
-        for batch in reader {
-            let batch = batch?;
+        for batch in &file.batches {
             for (column, array) in columns.iter_mut().zip(batch.columns()) {
                 append(column, array).map_err(|message| ReportError::Table {
                     path: path.to_path_buf(),
@@ -197,10 +191,10 @@ impl Table {
             }
         }
         let mut table = Table::new();
-        for (field, column) in schema.fields().iter().zip(columns) {
+        for (field, column) in file.schema.fields().iter().zip(columns) {
             table.push(field.name().clone(), column);
         }
-        table.metadata = metadata;
+        table.metadata = file.metadata;
         Ok(table)
     }
 
@@ -318,4 +312,25 @@ fn append(column: &mut Column, array: &ArrayRef) -> Result<(), String> {
         },
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_table_of_another_format_is_refused_with_its_format() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("old.parquet");
+        let mut t = Table::new();
+        t.push("status", Column::Text(vec![Some("ok".into())]));
+        t.metadata.insert(keys::FORMAT.into(), "1".into());
+        t.write_parquet(&path).unwrap();
+        let e = Table::read_parquet(&path).unwrap_err().to_string();
+        assert!(e.contains("a results table of format 1"), "{e}");
+        t.metadata
+            .insert(keys::FORMAT.into(), keys::FORMAT_VERSION.into());
+        t.write_parquet(&path).unwrap();
+        assert_eq!(Table::read_parquet(&path).unwrap().rows(), 1);
+    }
 }
