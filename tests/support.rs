@@ -62,7 +62,7 @@ pub fn exact_hertz_stiffness(inv_rx: f64, inv_ry: f64, reduced_modulus: f64) -> 
     deflection_per_load.powf(-1.5)
 }
 
-use bearing_dynamics::simulate::comparison_floor;
+use bearing_dynamics::record::comparison_floor;
 use bearing_dynamics::{PedestalStatistics, Quantity, SimulationReport, pedestal_deviation};
 
 /// Floors of MODEL.md section 6, under which a value counts as zero.

@@ -27,6 +27,7 @@ pub mod kinematics;
 pub mod model;
 pub mod noise;
 pub mod ode;
+pub mod record;
 pub mod signal;
 pub mod simulate;
 pub mod statics;
@@ -39,10 +40,11 @@ pub use contact::ContactStiffness;
 pub use defect::{Defect, DefectLocation, DefectProfile};
 pub use geometry::BearingGeometry;
 pub use kinematics::FaultFrequencies;
+pub use record::{
+    AppliedNoise, Channel, ChannelTable, NoSink, PedestalStatistics, Quantity, Sample, SampleSink,
+    SimulationReport, SolverStats, StaticSolution, pedestal_deviation,
+};
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{
-    AppliedNoise, Channel, ChannelTable, InstructionSet, Integrator, NoSink, PedestalStatistics,
-    Quantity, Sample, SampleSink, SimulationError, SimulationReport, SolverStats, Workspace,
-    pedestal_deviation, simulate, simulate_using,
+    InstructionSet, Integrator, SimulationError, Workspace, simulate, simulate_using,
 };
-pub use statics::StaticSolution;

@@ -21,8 +21,8 @@
 //! a replicate) get independent noise, without a seed axis for it.
 
 use crate::case::{Case, NoiseLevel};
+use crate::record::{Channel, Quantity, SERIES_COUNT, Sample, series_index};
 use crate::signal::{BlockStats, RunningStats};
-use crate::simulate::{Channel, Quantity, SERIES_COUNT, Sample, series_index};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};

@@ -21,199 +21,12 @@ use crate::ode::{
     Dopri5, OdeError, OdeStats, OdeSystem, StateVector, StepLimits, Tolerances, dopri5_stable_step,
     rk4_step,
 };
-use crate::signal::{BlockStats, ChannelStats, EnvelopeAnalyzer, EnvelopeSummary, summarize};
-use crate::statics::{StaticError, StaticSolution, solve_static};
-use serde::{Deserialize, Serialize};
-
-/// A recorded body coordinate; the order is the model's state order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum Channel {
-    ShaftX,
-    ShaftY,
-    ShaftZ,
-    PedestalX,
-    PedestalY,
-    ResonatorY,
-}
-
-impl Channel {
-    pub const ALL: [Channel; DOF] = [
-        Channel::ShaftX,
-        Channel::ShaftY,
-        Channel::ShaftZ,
-        Channel::PedestalX,
-        Channel::PedestalY,
-        Channel::ResonatorY,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Channel::ShaftX => "shaft_x",
-            Channel::ShaftY => "shaft_y",
-            Channel::ShaftZ => "shaft_z",
-            Channel::PedestalX => "pedestal_x",
-            Channel::PedestalY => "pedestal_y",
-            Channel::ResonatorY => "resonator_y",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Channel> {
-        Channel::ALL.into_iter().find(|c| c.name() == name)
-    }
-
-    fn index(self) -> usize {
-        self as usize
-    }
-}
-
-/// What is recorded of a channel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum Quantity {
-    /// Deviation from the static equilibrium (m).
-    Displacement,
-    /// m/s
-    Velocity,
-    /// m/s^2, from the equations of motion.
-    Acceleration,
-}
-
-impl Quantity {
-    pub const ALL: [Quantity; 3] = [
-        Quantity::Displacement,
-        Quantity::Velocity,
-        Quantity::Acceleration,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Quantity::Displacement => "displacement",
-            Quantity::Velocity => "velocity",
-            Quantity::Acceleration => "acceleration",
-        }
-    }
-
-    /// SI unit, for column names and plots.
-    pub fn unit(self) -> &'static str {
-        match self {
-            Quantity::Displacement => "m",
-            Quantity::Velocity => "m_per_s",
-            Quantity::Acceleration => "m_per_s2",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Quantity> {
-        Quantity::ALL.into_iter().find(|q| q.name() == name)
-    }
-}
-
-/// Number of recorded series: every channel times every quantity.
-pub const SERIES_COUNT: usize = DOF * 3;
-
-pub(crate) fn series_index(channel: Channel, quantity: Quantity) -> usize {
-    channel.index() * 3 + quantity as usize
-}
-
-/// One sample of every recorded series.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(transparent)]
-pub struct Sample {
-    pub values: [f64; SERIES_COUNT],
-}
-
-impl Sample {
-    /// A row of values seen as a sample, in place.
-    fn in_place(values: &mut [f64; SERIES_COUNT]) -> &mut Sample {
-        // SAFETY: `Sample` is `repr(transparent)` over the array.
-        unsafe { &mut *(values as *mut [f64; SERIES_COUNT]).cast::<Sample>() }
-    }
-
-    pub fn get(&self, channel: Channel, quantity: Quantity) -> f64 {
-        self.values[series_index(channel, quantity)]
-    }
-}
-
-/// Receives the recorded samples in time order.
-pub trait SampleSink {
-    /// Sample `index` at time `t` (s).
-    fn record(&mut self, index: usize, t: f64, sample: &Sample);
-}
-
-/// A sink that keeps nothing.
-pub struct NoSink;
-
-impl SampleSink for NoSink {
-    fn record(&mut self, _index: usize, _t: f64, _sample: &Sample) {}
-}
-
-/// Statistics of every recorded series.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct ChannelTable {
-    pub stats: [ChannelStats; SERIES_COUNT],
-}
-
-impl ChannelTable {
-    pub fn get(&self, channel: Channel, quantity: Quantity) -> &ChannelStats {
-        &self.stats[series_index(channel, quantity)]
-    }
-
-    /// Every series with its statistics, channel-major.
-    pub fn iter(&self) -> impl Iterator<Item = (Channel, Quantity, &ChannelStats)> {
-        Channel::ALL.into_iter().flat_map(move |c| {
-            Quantity::ALL
-                .into_iter()
-                .map(move |q| (c, q, self.get(c, q)))
-        })
-    }
-}
-
-/// The integrator's work.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-pub struct SolverStats {
-    /// Accepted steps.
-    pub steps: usize,
-    pub rejected_steps: usize,
-    /// Right-hand-side evaluations, the sampling ones included.
-    pub rhs_evals: usize,
-}
-
-/// Everything one simulation reports.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SimulationReport {
-    pub model: ModelKind,
-    pub frequencies: FaultFrequencies,
-    pub stiffness: ContactStiffness,
-    pub statics: StaticSolution,
-    pub channels: ChannelTable,
-    /// Squared envelope spectrum of the resonator's acceleration.
-    pub envelope: EnvelopeSummary,
-    /// The band-pass used for the envelope (Hz).
-    pub envelope_band: (f64, f64),
-    pub sample_count: usize,
-    pub solver: SolverStats,
-    /// The measurement noise in the statistics, the envelope and the
-    /// samples sent to the sink; `None` for a clean record.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub noise: Option<AppliedNoise>,
-}
-
-/// The noise a record was given (`crate::noise`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct AppliedNoise {
-    /// The case's seed.
-    pub seed: u64,
-    /// The key of its streams (`crate::noise::stream_key`).
-    pub stream_key: u64,
-    /// Standard deviation of the noise on each series, in [`Sample`]
-    /// order (SI units).
-    pub levels: [f64; SERIES_COUNT],
-}
-
-impl AppliedNoise {
-    /// The noise's standard deviation on one series.
-    pub fn level(&self, channel: Channel, quantity: Quantity) -> f64 {
-        self.levels[series_index(channel, quantity)]
-    }
-}
+use crate::record::{
+    AppliedNoise, Channel, ChannelTable, ENVELOPE_SERIES, SERIES_COUNT, Sample, SampleSink,
+    SimulationReport, SolverStats, StaticSolution, series_index,
+};
+use crate::signal::{BlockStats, EnvelopeAnalyzer, EnvelopeSummary, summarize};
+use crate::statics::{StaticError, solve_static};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimulationError {
@@ -231,78 +44,6 @@ pub enum SimulationError {
         coordinate: &'static str,
         displacement: f64,
     },
-}
-
-/// Floors of MODEL.md section 6: a value under its quantity's floor counts
-/// as zero in comparisons (m, m/s, m/s^2).
-pub fn comparison_floor(quantity: Quantity) -> f64 {
-    match quantity {
-        Quantity::Displacement => 1e-12,
-        Quantity::Velocity => 1e-9,
-        Quantity::Acceleration => 1e-6,
-    }
-}
-
-/// Which pedestal statistics [`pedestal_deviation`] compares.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PedestalStatistics {
-    /// Peak and rms: MODEL.md's convergence rule.
-    PeakAndRms,
-    /// Peak, rms, peak-to-peak, crest factor and kurtosis.
-    All,
-}
-
-/// The largest relative difference of a pedestal statistic (`x_p`, `y_p`;
-/// displacement, velocity, acceleration) of `a` from `b`, and a description
-/// of it. Series whose rms is under the floor in both runs are left out, and
-/// so is a peak or peak-to-peak under the floor in both: MODEL.md counts
-/// those as zero.
-pub fn pedestal_deviation(
-    a: &SimulationReport,
-    b: &SimulationReport,
-    statistics: PedestalStatistics,
-) -> (f64, String) {
-    let mut worst = (0.0, String::new());
-    for channel in [Channel::PedestalX, Channel::PedestalY] {
-        for quantity in Quantity::ALL {
-            let floor = comparison_floor(quantity);
-            let (sa, sb) = (
-                a.channels.get(channel, quantity),
-                b.channels.get(channel, quantity),
-            );
-            if sa.rms < floor && sb.rms < floor {
-                continue;
-            }
-            let mut compared = vec![
-                ("peak", sa.peak, sb.peak, true),
-                ("rms", sa.rms, sb.rms, true),
-            ];
-            if statistics == PedestalStatistics::All {
-                compared.extend([
-                    ("p2p", sa.p2p, sb.p2p, true),
-                    ("crest", sa.crest, sb.crest, false),
-                    ("kurtosis", sa.kurtosis, sb.kurtosis, false),
-                ]);
-            }
-            for (name, va, vb, dimensional) in compared {
-                if dimensional && va.abs() < floor && vb.abs() < floor {
-                    continue;
-                }
-                let change = (va - vb).abs() / vb.abs();
-                if change > worst.0 || change.is_nan() {
-                    worst = (
-                        change,
-                        format!(
-                            "{} {} {name}: {va:.6e} vs {vb:.6e}",
-                            channel.name(),
-                            quantity.name()
-                        ),
-                    );
-                }
-            }
-        }
-    }
-    worst
 }
 
 /// The machine code a simulation's integration loop runs as. The loop
@@ -847,7 +588,7 @@ fn simulate_measured(
     crate::noise::add_noise(&mut samples, &levels, stream_key);
 
     let recording = case.recording;
-    let envelope_series = series_index(Channel::ResonatorY, Quantity::Acceleration);
+    let envelope_series = series_index(ENVELOPE_SERIES.0, ENVELOPE_SERIES.1);
     let mut stats = BlockStats::<SERIES_COUNT>::new();
     workspace.envelope_signal.clear();
     for (k, sample) in samples.iter().enumerate() {
@@ -1103,7 +844,7 @@ fn record_with<D: Dynamics, const AVX2: bool>(
     let mut stats = BlockStats::<SERIES_COUNT>::new();
     workspace.envelope_signal.clear();
     workspace.envelope_signal.reserve(sample_count);
-    let envelope_series = series_index(Channel::ResonatorY, Quantity::Acceleration);
+    let envelope_series = series_index(ENVELOPE_SERIES.0, ENVELOPE_SERIES.1);
     let mut y = dynamics.initial_state();
     for k in 0..sample_count {
         let t = recording.sample_time(k);

@@ -12,26 +12,9 @@
 use crate::model::{
     PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y, SHAFT_Z,
 };
+use crate::record::StaticSolution;
 use faer::Mat;
 use faer::linalg::solvers::Solve;
-use serde::{Deserialize, Serialize};
-
-/// The static equilibrium, SI units.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StaticSolution {
-    /// Generalised coordinates `x_s, y_s, z_s, x_p, y_p, y_r` (m).
-    pub positions: [f64; 6],
-    /// Inner ring relative to outer ring, `dx, dy, dz` (m).
-    pub relative: [f64; 3],
-    /// Each ball's load `Q_j` (N) at `t = 0`.
-    pub ball_loads: Vec<f64>,
-    /// The largest of `ball_loads` (N).
-    pub max_ball_load: f64,
-    /// Newton iterations taken.
-    pub iterations: usize,
-    /// Largest force residual left (N).
-    pub residual: f64,
-}
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum StaticError {

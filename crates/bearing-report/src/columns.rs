@@ -35,7 +35,7 @@ pub const STATS: [&str; 5] = ["peak", "rms", "p2p", "crest", "kurtosis"];
 /// bearing with every ball loaded vibrates at round-off level.
 pub fn floor(quantity: &str) -> f64 {
     bearing_dynamics::Quantity::from_name(quantity)
-        .map_or(0.0, bearing_dynamics::simulate::comparison_floor)
+        .map_or(0.0, bearing_dynamics::record::comparison_floor)
 }
 
 /// How a quantity is shown in tables and figures: the factor from SI and

@@ -39,9 +39,8 @@ pub use statics::BallResolvedStatics;
 pub use system::BallResolvedSystem;
 
 use crate::case::Case;
-use crate::simulate::{
-    Integrator, SampleSink, SimulationError, SimulationReport, Workspace, integrate,
-};
+use crate::record::{SampleSink, SimulationReport};
+use crate::simulate::{Integrator, SimulationError, Workspace, integrate};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the ball-resolved model that the case format does not

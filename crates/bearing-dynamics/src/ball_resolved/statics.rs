@@ -16,7 +16,8 @@
 
 use super::equations::{BallResolvedModel, ball_index};
 use crate::model::{DOF, RESONATOR_Y};
-use crate::statics::{StaticError, StaticSolution, solve_static};
+use crate::record::StaticSolution;
+use crate::statics::{StaticError, solve_static};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 use serde::{Deserialize, Serialize};

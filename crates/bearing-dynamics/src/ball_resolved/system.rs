@@ -11,7 +11,8 @@ use super::statics::BallResolvedStatics;
 use crate::case::SolverOptions;
 use crate::model::DOF;
 use crate::ode::OdeSystem;
-use crate::simulate::{Dynamics, Sample, Stretch, stable_step};
+use crate::record::Sample;
+use crate::simulate::{Dynamics, Stretch, stable_step};
 
 /// The model with the equilibrium its state is measured from.
 pub struct BallResolvedSystem {

@@ -1,0 +1,100 @@
+//! What one simulation reports: plain data, serialisable, built once the
+//! record is complete.
+
+use super::{Channel, Quantity, SERIES_COUNT, series_index};
+use crate::case::ModelKind;
+use crate::contact::ContactStiffness;
+use crate::kinematics::FaultFrequencies;
+use crate::signal::{ChannelStats, EnvelopeSummary};
+use serde::{Deserialize, Serialize};
+
+/// Statistics of every recorded series.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ChannelTable {
+    pub stats: [ChannelStats; SERIES_COUNT],
+}
+
+impl ChannelTable {
+    pub fn get(&self, channel: Channel, quantity: Quantity) -> &ChannelStats {
+        &self.stats[series_index(channel, quantity)]
+    }
+
+    /// Every series with its statistics, channel-major.
+    pub fn iter(&self) -> impl Iterator<Item = (Channel, Quantity, &ChannelStats)> {
+        Channel::ALL.into_iter().flat_map(move |c| {
+            Quantity::ALL
+                .into_iter()
+                .map(move |q| (c, q, self.get(c, q)))
+        })
+    }
+}
+
+/// The integrator's work.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct SolverStats {
+    /// Accepted steps.
+    pub steps: usize,
+    pub rejected_steps: usize,
+    /// Right-hand-side evaluations, the sampling ones included.
+    pub rhs_evals: usize,
+}
+
+/// The series the envelope spectrum is taken of: the resonator's
+/// acceleration, which rings at the structural resonance a sensor sees.
+pub const ENVELOPE_SERIES: (Channel, Quantity) = (Channel::ResonatorY, Quantity::Acceleration);
+
+/// Everything one simulation reports.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimulationReport {
+    pub model: ModelKind,
+    pub frequencies: FaultFrequencies,
+    pub stiffness: ContactStiffness,
+    pub statics: StaticSolution,
+    pub channels: ChannelTable,
+    /// Squared envelope spectrum of [`ENVELOPE_SERIES`].
+    pub envelope: EnvelopeSummary,
+    /// The band-pass used for the envelope (Hz).
+    pub envelope_band: (f64, f64),
+    pub sample_count: usize,
+    pub solver: SolverStats,
+    /// The measurement noise in the statistics, the envelope and the
+    /// samples sent to the sink; `None` for a clean record.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<AppliedNoise>,
+}
+
+/// The noise a record was given (`crate::noise`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AppliedNoise {
+    /// The case's seed.
+    pub seed: u64,
+    /// The key of its streams (`crate::noise::stream_key`).
+    pub stream_key: u64,
+    /// Standard deviation of the noise on each series, in [`Sample`]
+    /// order (SI units).
+    pub levels: [f64; SERIES_COUNT],
+}
+
+impl AppliedNoise {
+    /// The noise's standard deviation on one series.
+    pub fn level(&self, channel: Channel, quantity: Quantity) -> f64 {
+        self.levels[series_index(channel, quantity)]
+    }
+}
+
+/// The static equilibrium, SI units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StaticSolution {
+    /// Generalised coordinates `x_s, y_s, z_s, x_p, y_p, y_r` (m).
+    pub positions: [f64; 6],
+    /// Inner ring relative to outer ring, `dx, dy, dz` (m).
+    pub relative: [f64; 3],
+    /// Each ball's load `Q_j` (N) at `t = 0`.
+    pub ball_loads: Vec<f64>,
+    /// The largest of `ball_loads` (N).
+    pub max_ball_load: f64,
+    /// Newton iterations taken.
+    pub iterations: usize,
+    /// Largest force residual left (N).
+    pub residual: f64,
+}
