@@ -6,10 +6,11 @@
 use bearing_dynamics::ball_resolved::{
     BallResolvedModel, BallResolvedOptions, BallResolvedSystem, STEEL_DENSITY, simulate_with,
 };
+use bearing_dynamics::integrate::{
+    Dopri5, Dynamics, OdeSystem, StepLimits, Tolerances, stable_step,
+};
 use bearing_dynamics::kinematics::cage_speed;
 use bearing_dynamics::model::RigidRingModel;
-use bearing_dynamics::ode::{Dopri5, OdeSystem, StepLimits, Tolerances};
-use bearing_dynamics::simulate::{Dynamics, stable_step};
 use bearing_dynamics::statics::solve_static;
 use bearing_dynamics::{
     Case, Channel, DefectLocation, ModelKind, NoSink, Quantity, SimulationReport, Workspace,

@@ -2,9 +2,9 @@
 //! distribution, convergence of the integrator, and the envelope spectrum's
 //! defect lines.
 
+use bearing_dynamics::integrate::{Dopri5, Dynamics, StepLimits};
 use bearing_dynamics::model::{RigidRingModel, STATE_LEN};
-use bearing_dynamics::ode::{Dopri5, StepLimits};
-use bearing_dynamics::simulate::{DeviationSystem, Dynamics, tolerances};
+use bearing_dynamics::simulate::{DeviationSystem, tolerances};
 use bearing_dynamics::statics::solve_static;
 use bearing_dynamics::{
     Case, Channel, DefectLocation, DefectProfile, NoSink, Quantity, SimulationReport, Workspace,

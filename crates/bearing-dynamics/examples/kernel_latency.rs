@@ -8,9 +8,9 @@
 //! The same again for the evaluation inside a step between defect passages
 //! in the AVX2 copy of the integration loop, where the processor has it.
 use bearing_dynamics::Case;
+use bearing_dynamics::integrate::{FastPath, OdeSystem, Stretch};
 use bearing_dynamics::model::{RigidRingModel, STATE_LEN};
-use bearing_dynamics::ode::OdeSystem;
-use bearing_dynamics::simulate::{DeviationSystem, Dynamics, Stretch};
+use bearing_dynamics::simulate::DeviationSystem;
 use bearing_dynamics::statics::solve_static;
 use std::hint::black_box;
 
@@ -102,7 +102,7 @@ fn chained_and_independent(
 
 /// The evaluation as the integration loop runs it between defect passages:
 /// inside one step (its context taken once), the healthy bearing, compiled
-/// for AVX2 and FMA as `simulate::record`'s fast copy is.
+/// for AVX2 and FMA as the integration loop's fast copy is.
 #[target_feature(enable = "avx2,fma")]
 fn in_step_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> (f64, f64) {
     let start_time = 0.01;

@@ -23,10 +23,10 @@ pub mod contact;
 pub mod defect;
 pub mod fastmath;
 pub mod geometry;
+pub mod integrate;
 pub mod kinematics;
 pub mod model;
 pub mod noise;
-pub mod ode;
 pub mod record;
 pub mod signal;
 pub mod simulate;
@@ -39,12 +39,11 @@ pub use case::{
 pub use contact::ContactStiffness;
 pub use defect::{Defect, DefectLocation, DefectProfile};
 pub use geometry::BearingGeometry;
+pub use integrate::{InstructionSet, Integrator};
 pub use kinematics::FaultFrequencies;
 pub use record::{
     AppliedNoise, Channel, ChannelTable, NoSink, PedestalStatistics, Quantity, Sample, SampleSink,
     SimulationReport, SolverStats, StaticSolution, pedestal_deviation,
 };
 pub use signal::{ChannelStats, EnvelopeSummary};
-pub use simulate::{
-    InstructionSet, Integrator, SimulationError, Workspace, simulate, simulate_using,
-};
+pub use simulate::{SimulationError, Workspace, simulate, simulate_using};

@@ -39,8 +39,9 @@ pub use statics::BallResolvedStatics;
 pub use system::BallResolvedSystem;
 
 use crate::case::Case;
+use crate::integrate::{Integrator, Plain};
 use crate::record::{SampleSink, SimulationReport};
-use crate::simulate::{Integrator, SimulationError, Workspace, integrate};
+use crate::simulate::{SimulationError, Workspace, integrate_and_report};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the ball-resolved model that the case format does not
@@ -91,7 +92,7 @@ impl BallResolvedOptions {
 }
 
 /// Runs one case in the ball-resolved model with the default options:
-/// static equilibrium of rings and balls, then [`integrate`].
+/// static equilibrium of rings and balls, then the integration.
 pub fn simulate(
     case: &Case,
     workspace: &mut Workspace,
@@ -122,5 +123,12 @@ pub fn simulate_using(
     let model = BallResolvedModel::new(case, options);
     let statics = model.solve_static()?;
     let system = BallResolvedSystem::new(&model, &statics);
-    integrate(&system, statics.solution, case, integrator, workspace, sink)
+    integrate_and_report(
+        &Plain(&system),
+        statics.solution,
+        case,
+        integrator,
+        workspace,
+        sink,
+    )
 }

@@ -1,18 +1,15 @@
-//! The ball-resolved model as a first-order system for [`integrate`]: state
+//! The ball-resolved model as a first-order system for the integrator: state
 //! `(positions, velocities)` with positions the deviation from the static
 //! equilibrium of rings and balls. The first [`DOF`] positions are the
 //! rigid-ring model's bodies in [`crate::Channel`] order, so the recorded
 //! channels and reports compare like with like.
-//!
-//! [`integrate`]: crate::simulate::integrate
 
 use super::equations::{BallResolvedModel, ContactLoads};
 use super::statics::BallResolvedStatics;
 use crate::case::SolverOptions;
+use crate::integrate::{Dynamics, OdeSystem, stable_step};
 use crate::model::DOF;
-use crate::ode::OdeSystem;
 use crate::record::Sample;
-use crate::simulate::{Dynamics, Stretch, stable_step};
 
 /// The model with the equilibrium its state is measured from.
 pub struct BallResolvedSystem {
@@ -88,9 +85,6 @@ impl OdeSystem<Vec<f64>> for BallResolvedSystem {
 
 impl Dynamics for BallResolvedSystem {
     type State = Vec<f64>;
-    type Step = ();
-
-    fn step_context(&self, _stretch: Stretch, _t: f64) {}
 
     fn initial_state(&self) -> Vec<f64> {
         vec![0.0; 2 * self.equilibrium.len()]

@@ -7,58 +7,15 @@
 //! stretches, so a fixed step wastes most of its work; an embedded error
 //! estimate shrinks the step at an impact and grows it between, and the
 //! continuous extension delivers the state at every sample time without
-//! tying the step to the sample rate. The state is any [`StateVector`]: a
-//! fixed array for the rigid-ring model (the compiler unrolls the stages),
-//! a `Vec` for models whose size depends on the ball count; the stage
-//! buffers are allocated once, so a step allocates nothing.
+//! tying the step to the sample rate. The stage buffers are allocated once,
+//! so a step allocates nothing.
 
 // The stage formulas combine several arrays component by component; index
 // loops read like the tableau they implement.
 #![allow(clippy::needless_range_loop)]
 
+use super::ode::{OdeSystem, StateVector};
 use crate::fastmath::{exp_moderate, ln_positive};
-
-/// Storage for a state: a fixed-size array or a `Vec`.
-pub trait StateVector: Clone {
-    /// A zero vector of the same length.
-    fn zeros_like(&self) -> Self;
-    fn as_slice(&self) -> &[f64];
-    fn as_mut_slice(&mut self) -> &mut [f64];
-}
-
-impl<const N: usize> StateVector for [f64; N] {
-    #[inline]
-    fn zeros_like(&self) -> Self {
-        [0.0; N]
-    }
-    #[inline]
-    fn as_slice(&self) -> &[f64] {
-        self
-    }
-    #[inline]
-    fn as_mut_slice(&mut self) -> &mut [f64] {
-        self
-    }
-}
-
-impl StateVector for Vec<f64> {
-    fn zeros_like(&self) -> Self {
-        vec![0.0; self.len()]
-    }
-    #[inline]
-    fn as_slice(&self) -> &[f64] {
-        self
-    }
-    #[inline]
-    fn as_mut_slice(&mut self) -> &mut [f64] {
-        self
-    }
-}
-
-/// A first-order system `y' = f(t, y)`.
-pub trait OdeSystem<V: StateVector> {
-    fn rhs(&self, t: f64, y: &V, dydt: &mut V);
-}
 
 /// Error control: a step is accepted when the RMS over components of
 /// `err_i / (absolute_i + relative max(|y_old_i|, |y_new_i|))` is at most 1.
@@ -98,7 +55,7 @@ pub enum OdeError {
 }
 
 /// The Dormand-Prince 5(4) coefficients.
-mod dopri5 {
+mod tableau {
     pub const C2: f64 = 1.0 / 5.0;
     pub const C3: f64 = 3.0 / 10.0;
     pub const C4: f64 = 4.0 / 5.0;
@@ -221,7 +178,7 @@ impl<V: StateVector> Dopri5<V> {
             h: 0.0,
             tolerances,
             limits,
-            previous_ln_error: dopri5::MIN_LN_ERROR,
+            previous_ln_error: tableau::MIN_LN_ERROR,
             rejected_last: false,
             t_old: t0,
             h_old: 0.0,
@@ -307,7 +264,7 @@ impl<V: StateVector> Dopri5<V> {
     /// [`Self::interpolate`] covers the step just taken.
     #[inline(always)]
     pub fn step<S: OdeSystem<V>>(&mut self, system: &S, t_end: f64) -> Result<(), OdeError> {
-        use dopri5::*;
+        use tableau::*;
         loop {
             let steps = self.stats.accepted_steps + self.stats.rejected_steps;
             if steps >= self.limits.max_steps {
@@ -534,134 +491,16 @@ impl<V: StateVector> Dopri5<V> {
     }
 }
 
-/// The stability function of Dormand-Prince 5(4):
-/// `R(z) = sum_{k<=5} z^k / k! + z^6 / 600`.
-fn dopri5_stability(re: f64, im: f64) -> f64 {
-    // Horner in complex arithmetic, coefficients from z^6 down.
-    let coefficients = [
-        1.0 / 600.0,
-        1.0 / 120.0,
-        1.0 / 24.0,
-        1.0 / 6.0,
-        0.5,
-        1.0,
-        1.0,
-    ];
-    let (mut r, mut i) = (0.0, 0.0);
-    for c in coefficients {
-        let (nr, ni) = (r * re - i * im + c, r * im + i * re);
-        r = nr;
-        i = ni;
-    }
-    (r * r + i * i).sqrt()
-}
-
-/// The largest step `h` for which every `h lambda` of a linear system with
-/// eigenvalues `lambda = (re, im)` lies in Dormand-Prince 5(4)'s stability
-/// region (`|R(h lambda)| <= 1`). Eigenvalues with a positive real part
-/// (unstable physics) or zero are ignored.
-pub fn dopri5_stable_step(eigenvalues: &[(f64, f64)]) -> f64 {
-    let stable = |h: f64| {
-        eigenvalues
-            .iter()
-            .filter(|(re, _)| *re < 0.0)
-            .all(|&(re, im)| dopri5_stability(h * re, h * im) <= 1.0)
-    };
-    let magnitude = eigenvalues
-        .iter()
-        .filter(|(re, _)| *re < 0.0)
-        .map(|(re, im)| re.hypot(*im))
-        .fold(0.0, f64::max);
-    if magnitude == 0.0 {
-        return f64::INFINITY;
-    }
-    // The region reaches at most |z| = 3.4; scan up to it, then bisect the
-    // first crossing.
-    let (mut low, mut high) = (0.0, 3.5 / magnitude);
-    let scan = 64;
-    for k in 1..=scan {
-        let h = high * k as f64 / scan as f64;
-        if !stable(h) {
-            high = h;
-            break;
-        }
-        low = h;
-    }
-    for _ in 0..40 {
-        let mid = 0.5 * (low + high);
-        if stable(mid) {
-            low = mid;
-        } else {
-            high = mid;
-        }
-    }
-    low
-}
-
-/// The classical fourth-order Runge-Kutta method with a fixed step: slow and
-/// obviously correct, the reference the adaptive path is held to in tests.
-pub fn rk4_step<V: StateVector, S: OdeSystem<V>>(system: &S, t: f64, y: &mut V, h: f64) {
-    let mut k1 = y.zeros_like();
-    let mut k2 = y.zeros_like();
-    let mut k3 = y.zeros_like();
-    let mut k4 = y.zeros_like();
-    let mut stage = y.zeros_like();
-    let combine = |stage: &mut V, y: &V, k: &V, factor: f64| {
-        for ((s, y), k) in stage
-            .as_mut_slice()
-            .iter_mut()
-            .zip(y.as_slice())
-            .zip(k.as_slice())
-        {
-            *s = y + factor * k;
-        }
-    };
-    system.rhs(t, y, &mut k1);
-    combine(&mut stage, y, &k1, 0.5 * h);
-    system.rhs(t + 0.5 * h, &stage, &mut k2);
-    combine(&mut stage, y, &k2, 0.5 * h);
-    system.rhs(t + 0.5 * h, &stage, &mut k3);
-    combine(&mut stage, y, &k3, h);
-    system.rhs(t + h, &stage, &mut k4);
-    let y = y.as_mut_slice();
-    let (k1, k2, k3, k4) = (k1.as_slice(), k2.as_slice(), k3.as_slice(), k4.as_slice());
-    for i in 0..y.len() {
-        y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::integrate::ode::Oscillator;
 
     #[test]
     fn controller_logarithms_are_the_constants_they_stand_for() {
-        use dopri5::*;
+        use tableau::*;
         assert!((MIN_LN_ERROR - 1e-4f64.ln()).abs() <= 2.0 * f64::EPSILON * 9.3);
         assert!((LN_SAFETY - 0.9f64.ln()).abs() <= 2.0 * f64::EPSILON * 0.11);
-    }
-
-    /// A damped oscillator `x'' + 2 zeta w x' + w^2 x = 0` with a known
-    /// solution.
-    struct Oscillator {
-        omega: f64,
-        zeta: f64,
-    }
-
-    impl OdeSystem<[f64; 2]> for Oscillator {
-        fn rhs(&self, _t: f64, y: &[f64; 2], dydt: &mut [f64; 2]) {
-            dydt[0] = y[1];
-            dydt[1] = -2.0 * self.zeta * self.omega * y[1] - self.omega * self.omega * y[0];
-        }
-    }
-
-    impl Oscillator {
-        fn exact(&self, t: f64) -> f64 {
-            // x(0) = 1, x'(0) = 0.
-            let wd = self.omega * (1.0 - self.zeta * self.zeta).sqrt();
-            let decay = (-self.zeta * self.omega * t).exp();
-            decay * ((wd * t).cos() + self.zeta * self.omega / wd * (wd * t).sin())
-        }
     }
 
     fn run(tol: f64) -> (f64, OdeStats) {
@@ -706,38 +545,6 @@ mod tests {
         // the steps for a fifth-order method.
         let ratio = fine_stats.accepted_steps as f64 / coarse_stats.accepted_steps as f64;
         assert!((2.5..6.5).contains(&ratio), "step ratio {ratio}");
-    }
-
-    #[test]
-    fn dopri5_stability_limit_matches_the_known_region() {
-        // Real axis: the region of DOPRI5 ends near -3.31.
-        let h = dopri5_stable_step(&[(-1.0, 0.0)]);
-        assert!((h - 3.306).abs() < 0.01, "real-axis limit {h}");
-        // A lightly damped oscillator (zeta = 0.16): about 2.89 / omega.
-        let (zeta, omega) = (0.16f64, 1000.0);
-        let h = dopri5_stable_step(&[(-zeta * omega, omega * (1.0 - zeta * zeta).sqrt())]);
-        assert!((h * omega - 2.89).abs() < 0.02, "h omega {}", h * omega);
-    }
-
-    #[test]
-    fn rk4_is_fourth_order_on_the_oscillator() {
-        let system = Oscillator {
-            omega: 10.0,
-            zeta: 0.1,
-        };
-        let error = |h: f64| {
-            let mut y = [1.0, 0.0];
-            let steps = (1.0 / h).round() as usize;
-            for k in 0..steps {
-                rk4_step(&system, k as f64 * h, &mut y, h);
-            }
-            (y[0] - system.exact(1.0)).abs()
-        };
-        let ratio = error(1e-2) / error(5e-3);
-        assert!(
-            (14.0..18.0).contains(&ratio),
-            "halving the step divided the error by {ratio}"
-        );
     }
 
     #[test]

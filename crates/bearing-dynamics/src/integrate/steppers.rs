@@ -1,0 +1,207 @@
+//! The two ways from one sample time to the next: the adaptive
+//! Dormand-Prince stepper, which ends a step on every defect edge and
+//! restarts from its far side, and the fixed-step RK4 reference; both
+//! stop a run whose bodies leave the bearing's scale.
+
+use super::IntegrationError;
+use super::dopri5::{Dopri5, OdeStats, StepLimits, Tolerances};
+use super::dynamics::{FastPath, Stretch};
+use super::ode::{OdeSystem, StateVector};
+use super::rk4::rk4_step;
+use crate::case::SolverOptions;
+use crate::defect::EVENT_RESOLUTION;
+use crate::record::Channel;
+
+/// Advances a model's state from sample time to sample time.
+pub(super) trait Stepper<D: FastPath> {
+    /// Integrates up to `t` and writes the state at `t` into `y`; `AVX2`
+    /// as in [`FastPath::rhs_in`].
+    fn advance_to<const AVX2: bool>(
+        &mut self,
+        dynamics: &D,
+        t: f64,
+        y: &mut D::State,
+    ) -> Result<(), IntegrationError>;
+    fn stats(&self) -> OdeStats;
+    /// The context for sampling at `t`, the time just advanced to.
+    fn sampling_context(&self, dynamics: &D, t: f64) -> D::Step;
+}
+
+pub(super) struct AdaptiveStepper<D: FastPath> {
+    dopri5: Dopri5<D::State>,
+    t_last: f64,
+    /// The next defect-edge event, where a step must end.
+    next_event: f64,
+    /// What lies between the last event and the next.
+    stretch: Stretch,
+    /// The context of the last step taken, which holds the sample times
+    /// advanced to.
+    last_step: D::Step,
+}
+
+impl<D: FastPath> AdaptiveStepper<D> {
+    /// Starts from `dynamics`' initial state at `t = 0`, to integrate up to
+    /// `t_last` with `solver`'s error control. The largest step is the
+    /// model's own limit, the solver's if smaller, and at most 1 ms.
+    pub(super) fn new(dynamics: &D, solver: &SolverOptions, t_last: f64) -> Self {
+        let automatic = dynamics.max_step().min(1e-3);
+        let max_step = solver.max_step.map_or(automatic, |h| h.min(automatic));
+        let dopri5 = Dopri5::new(
+            dynamics,
+            0.0,
+            dynamics.initial_state(),
+            Tolerances {
+                relative: solver.relative_tolerance,
+                absolute: dynamics.absolute_tolerances(solver),
+            },
+            StepLimits {
+                max_step,
+                max_steps: solver.max_steps,
+            },
+        );
+        let next_event = dynamics.next_event(0.0);
+        let stretch = dynamics.stretch(0.0, next_event);
+        Self {
+            dopri5,
+            t_last,
+            next_event,
+            stretch,
+            last_step: dynamics.step_context(stretch, 0.0),
+        }
+    }
+}
+
+impl<D: FastPath> Stepper<D> for AdaptiveStepper<D> {
+    #[inline(always)]
+    fn advance_to<const AVX2: bool>(
+        &mut self,
+        dynamics: &D,
+        t: f64,
+        y: &mut D::State,
+    ) -> Result<(), IntegrationError> {
+        while self.dopri5.time() < t {
+            let now = self.dopri5.time();
+            if now >= self.next_event - EVENT_RESOLUTION {
+                // On a defect edge: take the derivative from the far side of
+                // it (a rectangular pit's force jumps here).
+                self.dopri5.restart_after(dynamics, now + EVENT_RESOLUTION);
+                self.next_event = dynamics.next_event(now);
+                self.stretch = dynamics.stretch(now, self.next_event);
+            }
+            let system = InStep::<D, AVX2> {
+                dynamics,
+                step: dynamics.step_context(self.stretch, now),
+            };
+            self.dopri5
+                .step(&system, self.t_last.min(self.next_event))?;
+            self.last_step = system.step;
+            check_divergence(self.dopri5.time(), self.dopri5.state().as_slice())?;
+        }
+        self.dopri5.interpolate(t, y);
+        Ok(())
+    }
+
+    fn stats(&self) -> OdeStats {
+        self.dopri5.stats()
+    }
+
+    fn sampling_context(&self, _dynamics: &D, _t: f64) -> D::Step {
+        self.last_step
+    }
+}
+
+pub(super) struct FixedStepper<V> {
+    t: f64,
+    y: V,
+    nominal_step: f64,
+    steps: usize,
+}
+
+impl<V: StateVector> FixedStepper<V> {
+    /// Starts from `y` at `t = 0`, with steps of about `nominal_step`.
+    pub(super) fn new(y: V, nominal_step: f64) -> Self {
+        Self {
+            t: 0.0,
+            y,
+            nominal_step,
+            steps: 0,
+        }
+    }
+}
+
+impl<D: FastPath> Stepper<D> for FixedStepper<D::State> {
+    fn advance_to<const AVX2: bool>(
+        &mut self,
+        dynamics: &D,
+        t: f64,
+        y: &mut D::State,
+    ) -> Result<(), IntegrationError> {
+        // Equal steps that land on `t` exactly.
+        let span = t - self.t;
+        if span > 0.0 {
+            let count = ((span / self.nominal_step).round() as usize).max(1);
+            let h = span / count as f64;
+            for k in 0..count {
+                rk4_step(dynamics, self.t + k as f64 * h, &mut self.y, h);
+                check_divergence(self.t + (k + 1) as f64 * h, self.y.as_slice())?;
+            }
+            self.steps += count;
+            self.t = t;
+        }
+        y.as_mut_slice().copy_from_slice(self.y.as_slice());
+        Ok(())
+    }
+
+    fn stats(&self) -> OdeStats {
+        OdeStats {
+            accepted_steps: self.steps,
+            rejected_steps: 0,
+            rhs_evals: 4 * self.steps,
+        }
+    }
+
+    fn sampling_context(&self, dynamics: &D, t: f64) -> D::Step {
+        dynamics.step_context(Stretch::MayTouchDefects, t)
+    }
+}
+
+/// A model seen inside one integrator step, as the integrator's system;
+/// `AVX2` as in [`FastPath::rhs_in`].
+struct InStep<'d, D: FastPath, const AVX2: bool> {
+    dynamics: &'d D,
+    step: D::Step,
+}
+
+impl<D: FastPath, const AVX2: bool> OdeSystem<D::State> for InStep<'_, D, AVX2> {
+    #[inline(always)]
+    fn rhs(&self, t: f64, y: &D::State, dydt: &mut D::State) {
+        self.dynamics.rhs_in::<AVX2>(&self.step, t, y, dydt);
+    }
+}
+
+/// A deviation beyond this (m) means the case diverged: bearing clearances
+/// and deflections are micrometres.
+const DIVERGENCE_DISPLACEMENT: f64 = 1e-2;
+
+#[inline(always)]
+fn check_divergence(time: f64, y: &[f64]) -> Result<(), IntegrationError> {
+    // One test for all coordinates on the way (no branch per coordinate;
+    // `<=` is false for NaN and infinities); the culprit is looked for
+    // only once something is wrong.
+    let within = y[..Channel::ALL.len()].iter().fold(true, |within, v| {
+        within & (v.abs() <= DIVERGENCE_DISPLACEMENT)
+    });
+    if within {
+        return Ok(());
+    }
+    for (c, channel) in Channel::ALL.iter().enumerate() {
+        if !y[c].is_finite() || y[c].abs() > DIVERGENCE_DISPLACEMENT {
+            return Err(IntegrationError::Diverged {
+                time,
+                coordinate: channel.name(),
+                displacement: y[c],
+            });
+        }
+    }
+    Ok(())
+}
