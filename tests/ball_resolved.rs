@@ -10,8 +10,8 @@ use bearing_dynamics::integrate::{
     Dopri5, Dynamics, OdeSystem, StepLimits, Tolerances, stable_step,
 };
 use bearing_dynamics::kinematics::cage_speed;
-use bearing_dynamics::model::RigidRingModel;
-use bearing_dynamics::statics::solve_static;
+use bearing_dynamics::rigid_ring::RigidRingModel;
+use bearing_dynamics::rigid_ring::solve_static;
 use bearing_dynamics::{
     Case, Channel, DefectLocation, ModelKind, NoSink, Quantity, SimulationReport, Workspace,
     simulate,

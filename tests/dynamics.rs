@@ -3,9 +3,11 @@
 //! defect lines.
 
 use bearing_dynamics::integrate::{Dopri5, Dynamics, StepLimits};
-use bearing_dynamics::model::{RigidRingModel, STATE_LEN};
-use bearing_dynamics::simulate::{DeviationSystem, tolerances};
-use bearing_dynamics::statics::solve_static;
+use bearing_dynamics::rigid_ring::RigidRingModel;
+use bearing_dynamics::rigid_ring::RigidRingSystem;
+use bearing_dynamics::rigid_ring::solve_static;
+use bearing_dynamics::simulate::tolerances;
+use bearing_dynamics::supports::STATE_LEN;
 use bearing_dynamics::{
     Case, Channel, DefectLocation, DefectProfile, NoSink, Quantity, SimulationReport, Workspace,
     simulate,
@@ -48,7 +50,7 @@ fn dynamic_run_settles_onto_the_static_solution() {
     case.operating.shaft_speed = 0.0;
     let model = RigidRingModel::new(&case);
     let statics = solve_static(&model).unwrap();
-    let system = DeviationSystem {
+    let system = RigidRingSystem {
         model: &model,
         equilibrium: statics.positions,
     };

@@ -9,9 +9,10 @@
 //! in the AVX2 copy of the integration loop, where the processor has it.
 use bearing_dynamics::Case;
 use bearing_dynamics::integrate::{FastPath, OdeSystem, Stretch};
-use bearing_dynamics::model::{RigidRingModel, STATE_LEN};
-use bearing_dynamics::simulate::DeviationSystem;
-use bearing_dynamics::statics::solve_static;
+use bearing_dynamics::rigid_ring::RigidRingModel;
+use bearing_dynamics::rigid_ring::RigidRingSystem;
+use bearing_dynamics::rigid_ring::solve_static;
+use bearing_dynamics::supports::STATE_LEN;
 use std::hint::black_box;
 
 const EVALUATIONS: usize = 2_000_000;
@@ -23,7 +24,7 @@ fn main() {
     ] {
         let model = RigidRingModel::new(&case);
         let statics = solve_static(&model).expect("the MODEL.md cases have a static solution");
-        let system = DeviationSystem {
+        let system = RigidRingSystem {
             model: &model,
             equilibrium: statics.positions,
         };
@@ -104,7 +105,7 @@ fn chained_and_independent(
 /// inside one step (its context taken once), the healthy bearing, compiled
 /// for AVX2 and FMA as the integration loop's fast copy is.
 #[target_feature(enable = "avx2,fma")]
-fn in_step_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> (f64, f64) {
+fn in_step_avx2(system: &RigidRingSystem, states: &[[f64; STATE_LEN]]) -> (f64, f64) {
     let start_time = 0.01;
     let step = system.step_context(Stretch::Healthy, start_time);
     // Times inside a step of 40 us, as DOPRI5's stages are.
@@ -120,7 +121,7 @@ fn in_step_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> (f64, 
 /// two would overlap and each would take less (what running two cases
 /// interleaved in one thread would gain).
 #[target_feature(enable = "avx2,fma")]
-fn two_chains_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> f64 {
+fn two_chains_avx2(system: &RigidRingSystem, states: &[[f64; STATE_LEN]]) -> f64 {
     let start_time = 0.01;
     let step = system.step_context(Stretch::Healthy, start_time);
     let time = |k: usize| start_time + (k % 8) as f64 * 5e-6;

@@ -384,12 +384,12 @@ impl Case {
                 format!("the envelope band [{low}, {high}] Hz is empty"),
             ));
         }
-        if self.defects.len() > crate::model::MAX_DEFECTS {
+        if self.defects.len() > crate::defect::MAX_DEFECTS {
             return Err(case_error(
                 "defects",
                 format!(
                     "at most {} defects per bearing, got {}",
-                    crate::model::MAX_DEFECTS,
+                    crate::defect::MAX_DEFECTS,
                     self.defects.len()
                 ),
             ));

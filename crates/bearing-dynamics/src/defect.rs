@@ -10,6 +10,10 @@ use crate::kinematics::Orbit;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_1_PI, FRAC_PI_2, PI};
 
+/// Most defects one bearing may carry (the right-hand side keeps them on
+/// the stack).
+pub const MAX_DEFECTS: usize = 8;
+
 /// Where a defect sits.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum DefectLocation {

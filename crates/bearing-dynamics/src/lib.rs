@@ -25,12 +25,12 @@ pub mod fastmath;
 pub mod geometry;
 pub mod integrate;
 pub mod kinematics;
-pub mod model;
 pub mod noise;
 pub mod record;
+pub mod rigid_ring;
 pub mod signal;
 pub mod simulate;
-pub mod statics;
+pub mod supports;
 
 pub use case::{
     Case, CaseError, EnvelopeOptions, MeasurementNoise, ModelKind, NoiseLevel, Operating,

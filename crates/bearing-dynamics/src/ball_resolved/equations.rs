@@ -29,11 +29,10 @@ use super::BallResolvedOptions;
 use super::defects::SplitDefect;
 use crate::case::{Case, Support};
 use crate::contact::ContactStiffness;
+use crate::defect::MAX_DEFECTS;
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
-use crate::model::{
-    DOF, MAX_DEFECTS, PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y,
-    SHAFT_Z,
-};
+use crate::rigid_ring::RigidRingModel;
+use crate::supports::{DOF, PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, SHAFT_X, SHAFT_Y, SHAFT_Z};
 
 /// Position index of ball `j`'s offset `w_j = B_j - M_j` from the midpoint
 /// of its curvature centres, radial then axial.

@@ -7,7 +7,7 @@
 //! MODEL.md section 1. The derivation, with every assumption, is
 //! `docs/ball-resolved-model.md`.
 //!
-//! It sits beside the rigid-ring model of [`crate::model`] and shares its
+//! It sits beside the rigid-ring model of [`crate::rigid_ring`] and shares its
 //! ring equations (MODEL.md section 5), its recorded channels and its
 //! defect profiles; with massless balls it reduces to that model exactly,
 //! and the test suite holds the two together at low speed and small ball

@@ -15,9 +15,9 @@
 //! split into two contacts) to add.
 
 use super::equations::{BallResolvedModel, ball_index};
-use crate::model::{DOF, RESONATOR_Y};
 use crate::record::StaticSolution;
-use crate::statics::{StaticError, solve_static};
+use crate::rigid_ring::{StaticError, solve_static};
+use crate::supports::{DOF, RESONATOR_Y};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 use serde::{Deserialize, Serialize};

@@ -8,8 +8,8 @@ use super::equations::{BallResolvedModel, ContactLoads};
 use super::statics::BallResolvedStatics;
 use crate::case::SolverOptions;
 use crate::integrate::{Dynamics, OdeSystem, stable_step};
-use crate::model::DOF;
 use crate::record::Sample;
+use crate::supports::DOF;
 
 /// The model with the equilibrium its state is measured from.
 pub struct BallResolvedSystem {

@@ -3,7 +3,7 @@
 //! all eighteen per sample time, pushed to the caller's [`SampleSink`] as
 //! it is produced, so a sweep never holds a time series it does not want.
 
-use crate::model::DOF;
+use crate::supports::DOF;
 use serde::{Deserialize, Serialize};
 
 /// A recorded body coordinate; the order is the model's state order.

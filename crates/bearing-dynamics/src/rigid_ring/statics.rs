@@ -9,10 +9,9 @@
 //! by the lower half), so the Jacobian is never the zero matrix of a ring
 //! floating in its clearance.
 
-use crate::model::{
-    PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y, SHAFT_Z,
-};
+use super::equations::RigidRingModel;
 use crate::record::StaticSolution;
+use crate::supports::{PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, SHAFT_X, SHAFT_Y, SHAFT_Z};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
 

@@ -1,0 +1,367 @@
+//! The contact sum of section 3 as the integrator evaluates it, a
+//! hundred thousand times a case: written for the vectoriser and checked
+//! against the ball-by-ball form of `super::equations` by the tests.
+//!
+//! Everything an evaluation needs is resolved once in
+//! [`RigidRingModel::new`]; the evaluation itself allocates nothing and
+//! takes one sine and cosine, of the cage angle, at the start of an
+//! integrator step ([`StepContext`]), turned by a short series for the
+//! evaluations later in the step. The relative displacement is turned into
+//! ball 0's frame once, every ball then needs only its fixed offset angle's
+//! cosine and sine (a table of [`LANES`] balls a block), and a ball out of
+//! contact contributes `max(delta, 0) = 0` instead of taking a branch. The
+//! loop sees the healthy bearing; a ball in a defect then has its healthy
+//! contribution swapped for the one with its clearance, which most
+//! evaluations never need.
+
+use super::equations::{ContactForces, RigidRingModel};
+use crate::defect::{MAX_DEFECTS, ResolvedDefect};
+
+/// Balls evaluated together by the contact kernel; ball tables are padded
+/// to a multiple of it with weightless balls. Four: one AVX2 register
+/// (two SSE2 ones in the baseline build). Against two, paper-6307-ball's
+/// eight balls run 12 % faster in the AVX2 loop; cwru-6205-outer's nine
+/// take three padding balls instead of one, and run as fast.
+pub(super) const LANES: usize = 4;
+
+/// [`LANES`] balls' offsets from ball 0 in the cage, `cos(2 pi j / Z)` and
+/// `sin(2 pi j / Z)`, with weight 1 for a real ball and 0 for padding: one
+/// block is one pass of the contact kernel, with no slice bounds to check.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct BallBlock {
+    pub(super) offset_cos: [f64; LANES],
+    pub(super) offset_sin: [f64; LANES],
+    pub(super) weight: [f64; LANES],
+}
+
+/// The blocks of `ball_count` balls `ball_spacing` apart, padded to whole
+/// blocks with weightless balls.
+pub(super) fn ball_blocks(ball_count: usize, ball_spacing: f64) -> Vec<BallBlock> {
+    let real = |j: usize| j < ball_count;
+    let offset = |j: usize| ball_spacing * j as f64;
+    let block = |first: usize| BallBlock {
+        offset_cos: std::array::from_fn(|lane| {
+            let j = first + lane;
+            if real(j) { offset(j).cos() } else { 0.0 }
+        }),
+        offset_sin: std::array::from_fn(|lane| {
+            let j = first + lane;
+            if real(j) { offset(j).sin() } else { 0.0 }
+        }),
+        weight: std::array::from_fn(|lane| if real(first + lane) { 1.0 } else { 0.0 }),
+    };
+    (0..ball_count.div_ceil(LANES))
+        .map(|b| block(b * LANES))
+        .collect()
+}
+
+/// What the evaluations of one integrator step share, worked out once at
+/// the step's start: whether a defect can hold a ball during the step, and
+/// the cage angle's sine and cosine at its start. An evaluation later in
+/// the step turns that sine and cosine by the small angle the cage has
+/// moved since, instead of taking a sine and cosine of its own (a fifth of
+/// an evaluation's work).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepContext {
+    /// False where every defect is known to be empty.
+    with_defects: bool,
+    /// The step's start (s) and ball 0's angle's sine and cosine there.
+    time: f64,
+    sin_cage: f64,
+    cos_cage: f64,
+}
+
+/// The relative displacement in ball 0's frame: `p` along ball 0's
+/// direction, `q` across it, `dz` axial (m).
+#[derive(Debug)]
+pub(super) struct BallFrame {
+    pub(super) p: f64,
+    pub(super) q: f64,
+    pub(super) dz: f64,
+}
+
+/// Sums over balls of `Q cos(alpha) cos(phi_j)`, `Q cos(alpha) sin(phi_j)`
+/// and `Q / A` (ball `j` at `phi_j` from ball 0).
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct ForceSums {
+    pub(super) along: f64,
+    pub(super) across: f64,
+    pub(super) axial: f64,
+}
+
+impl RigidRingModel {
+    /// The [`StepContext`] of a step starting at `t`; `with_defects` false
+    /// for a step throughout which every defect is empty.
+    pub fn step_context(&self, t: f64, with_defects: bool) -> StepContext {
+        let (sin_cage, cos_cage) = crate::fastmath::sin_cos(self.ball_angle(0, t));
+        StepContext {
+            with_defects,
+            time: t,
+            sin_cage,
+            cos_cage,
+        }
+    }
+
+    /// Ball 0's angle's sine and cosine at time `t`, turned from the ones at
+    /// the start of `step` (MODEL.md's `theta_j` is linear in `t`, so the
+    /// turn is `omega_c (t - t_start)`); a full sine and cosine if the turn
+    /// is too large for the short series.
+    #[inline(always)]
+    fn cage_sin_cos(&self, step: &StepContext, t: f64) -> (f64, f64) {
+        let turn = self.orbit.cage_speed * (t - step.time);
+        if turn.abs() > crate::fastmath::SMALL_ANGLE || turn.is_nan() {
+            return crate::fastmath::sin_cos(self.ball_angle(0, t));
+        }
+        let (sin_turn, cos_turn) = crate::fastmath::small_angle_sin_cos(turn);
+        (
+            step.sin_cage * cos_turn + step.cos_cage * sin_turn,
+            step.cos_cage * cos_turn - step.sin_cage * sin_turn,
+        )
+    }
+
+    /// The balls that sit in a defect at time `t` with ball 0 at
+    /// `theta_first`, and their clearances; at most one ball per defect.
+    #[inline]
+    fn touched_balls(&self, theta_first: f64, t: f64) -> ([(usize, f64); MAX_DEFECTS], usize) {
+        let mut touched = [(usize::MAX, 0.0); MAX_DEFECTS];
+        let mut count = 0;
+        for defect in &self.defects {
+            if let Some(contact) = self.touching(defect, theta_first, t) {
+                touched[count] = contact;
+                count += 1;
+            }
+        }
+        (touched, count)
+    }
+
+    /// Whether any ball is in any defect at time `t`.
+    pub fn any_ball_in_a_defect(&self, t: f64) -> bool {
+        self.touched_balls(self.ball_angle(0, t), t).1 > 0
+    }
+
+    /// Contact forces on the inner ring, MODEL.md section 3.
+    ///
+    /// With ball 0 at angle `theta_0` and ball `j` at `theta_0 + phi_j`, the
+    /// radial distance is `A_r = A0 - P_d/2 + p cos(phi_j) + q sin(phi_j)`
+    /// with `p = dx cos(theta_0) + dy sin(theta_0)` and
+    /// `q = dy cos(theta_0) - dx sin(theta_0)`, and the force sums turn back
+    /// by `theta_0` at the end: one sine and cosine per evaluation, and a
+    /// loop over balls with nothing but arithmetic in it. The loop sees the
+    /// healthy bearing; a ball in a defect then has its healthy contribution
+    /// swapped for the one with its clearance, which most evaluations never
+    /// need. `t` lies in the integrator step `step` (its start or later).
+    #[inline(always)]
+    pub fn contact_forces(&self, step: &StepContext, t: f64, relative: [f64; 3]) -> ContactForces {
+        self.contact_forces_with::<false>(step, t, relative)
+    }
+
+    /// [`Self::contact_forces`]; `AVX2` true runs the kernel as written out
+    /// for AVX2 ([`Self::healthy_sums_avx2`], with the same results), and
+    /// must be true only where the processor has AVX2 and FMA.
+    #[inline(always)]
+    pub fn contact_forces_with<const AVX2: bool>(
+        &self,
+        step: &StepContext,
+        t: f64,
+        relative: [f64; 3],
+    ) -> ContactForces {
+        let [dx, dy, dz] = relative;
+        let (sin_first, cos_first) = self.cage_sin_cos(step, t);
+        let frame = BallFrame {
+            p: dx * cos_first + dy * sin_first,
+            q: dy * cos_first - dx * sin_first,
+            dz,
+        };
+        let mut sums = self.healthy_sums_with::<AVX2>(&frame);
+        if step.with_defects {
+            let theta_first = self.ball_angle(0, t);
+            for (index, defect) in self.defects.iter().enumerate() {
+                let Some((ball, lambda)) = self.touching(defect, theta_first, t) else {
+                    continue;
+                };
+                // Clearance that earlier defects already gave this ball, so
+                // two defects on one ball add up exactly.
+                let earlier: f64 = self.defects[..index]
+                    .iter()
+                    .filter_map(|d| self.touching(d, theta_first, t))
+                    .filter(|(b, _)| *b == ball)
+                    .map(|(_, l)| l)
+                    .sum();
+                let before = self.ball_sums(ball, &frame, earlier);
+                let after = self.ball_sums(ball, &frame, earlier + lambda);
+                sums.along += after.along - before.along;
+                sums.across += after.across - before.across;
+                sums.axial += after.axial - before.axial;
+            }
+        }
+        ContactForces {
+            fx: -(sums.along * cos_first - sums.across * sin_first),
+            fy: -(sums.along * sin_first + sums.across * cos_first),
+            fz: -sums.axial * dz,
+        }
+    }
+
+    #[inline(always)]
+    fn touching(&self, defect: &ResolvedDefect, theta_first: f64, t: f64) -> Option<(usize, f64)> {
+        defect.touching_ball(
+            theta_first,
+            self.orbit.ball_spacing,
+            self.ball_count,
+            t,
+            self.orbit.shaft_speed,
+        )
+    }
+
+    /// One ball's share of [`ForceSums`] with clearance `clearance`.
+    #[inline]
+    fn ball_sums(&self, ball: usize, frame: &BallFrame, clearance: f64) -> ForceSums {
+        let block = &self.ball_blocks[ball / LANES];
+        let (offset_cos, offset_sin) = (
+            block.offset_cos[ball % LANES],
+            block.offset_sin[ball % LANES],
+        );
+        let radial = self.radial_offset + frame.p * offset_cos + frame.q * offset_sin;
+        let distance = (radial * radial + frame.dz * frame.dz).sqrt();
+        let deflection = (distance - self.a0 - clearance).max(0.0);
+        let per_distance = self.stiffness * deflection * deflection.sqrt() / distance;
+        ForceSums {
+            along: per_distance * radial * offset_cos,
+            across: per_distance * radial * offset_sin,
+            axial: per_distance,
+        }
+    }
+
+    /// The force sums of the healthy bearing, every ball at once.
+    #[inline(always)]
+    pub(super) fn healthy_sums(&self, frame: &BallFrame) -> ForceSums {
+        let (mut along, mut across, mut axial) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        for BallBlock {
+            offset_cos,
+            offset_sin,
+            weight,
+        } in &self.ball_blocks
+        {
+            for lane in 0..LANES {
+                let radial =
+                    self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];
+                // Plain sqrt, not hypot: A_r and dz are millimetres, far
+                // from overflow, and hypot costs several times as much.
+                let distance = (radial * radial + frame.dz * frame.dz).sqrt();
+                let deflection = (distance - self.a0).max(0.0);
+                let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
+                // Q cos(alpha) = Q A_r / A, Q sin(alpha) = Q A_a / A.
+                let per_distance = load / distance;
+                let radial_load = per_distance * radial;
+                along[lane] += radial_load * offset_cos[lane];
+                across[lane] += radial_load * offset_sin[lane];
+                axial[lane] += per_distance;
+            }
+        }
+        ForceSums {
+            along: along.iter().sum(),
+            across: across.iter().sum(),
+            axial: axial.iter().sum(),
+        }
+    }
+
+    /// [`Self::healthy_sums`] with the grooves aligned (`dz = 0`, no axial
+    /// load): `A = A_r > 0`, `alpha = 0`, one square root per ball and no
+    /// division.
+    #[inline(always)]
+    pub(super) fn healthy_sums_aligned(&self, frame: &BallFrame) -> ForceSums {
+        let (mut along, mut across) = ([0.0; LANES], [0.0; LANES]);
+        for BallBlock {
+            offset_cos,
+            offset_sin,
+            weight,
+        } in &self.ball_blocks
+        {
+            for lane in 0..LANES {
+                let radial =
+                    self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];
+                let deflection = (radial - self.a0).max(0.0);
+                let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
+                along[lane] += load * offset_cos[lane];
+                across[lane] += load * offset_sin[lane];
+            }
+        }
+        ForceSums {
+            along: along.iter().sum(),
+            across: across.iter().sum(),
+            axial: 0.0,
+        }
+    }
+
+    /// [`Self::healthy_sums`], or [`Self::healthy_sums_aligned`] with the
+    /// grooves aligned; `AVX2` as in [`Self::contact_forces_with`].
+    #[inline(always)]
+    fn healthy_sums_with<const AVX2: bool>(&self, frame: &BallFrame) -> ForceSums {
+        #[cfg(target_arch = "x86_64")]
+        if AVX2 {
+            // The frame goes in as numbers, not by reference: by reference
+            // it went through the stack, and the kernel's loads of it
+            // waited on stores they could not be forwarded from (6 % of
+            // paper-6307-ball's time).
+            // SAFETY: `AVX2` is true only on a processor with AVX2 and FMA
+            // (the contract of `contact_forces_with`).
+            return unsafe {
+                if frame.dz == 0.0 {
+                    self.healthy_sums_aligned_avx2(frame.p, frame.q)
+                } else {
+                    self.healthy_sums_avx2(frame.p, frame.q, frame.dz)
+                }
+            };
+        }
+        if frame.dz == 0.0 {
+            self.healthy_sums_aligned(frame)
+        } else {
+            self.healthy_sums(frame)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::Case;
+
+    #[test]
+    fn contact_kernel_matches_the_ball_by_ball_sum() {
+        for case in [Case::cwru_6205_outer(), Case::paper_6307_ball()] {
+            let model = RigidRingModel::new(&case);
+            let statics = super::super::solve_static(&model).expect("static start");
+            let [xs, ys, zs, xp, yp, _] = statics.positions;
+            let mut in_defect = 0;
+            for k in 0..20_000 {
+                let t = k as f64 * 2.7e-5;
+                // Wander around the equilibrium by up to a micron.
+                let wobble = 1e-6 * (0.37 * k as f64).sin();
+                let relative = [xs - xp + wobble, ys - yp - 0.5 * wobble, zs + 0.3 * wobble];
+                let (_, touched) = model.touched_balls(model.ball_angle(0, t), t);
+                in_defect += touched;
+                let reference = model.ball_by_ball_forces(t, relative, true);
+                let scale = reference.fx.abs() + reference.fy.abs() + reference.fz.abs();
+                // From a step starting at `t` itself, and from one that
+                // started 80 us earlier (the cage angle turned, not taken).
+                for start in [t, t - 8e-5] {
+                    let kernel =
+                        model.contact_forces(&model.step_context(start, true), t, relative);
+                    for (got, want) in [
+                        (kernel.fx, reference.fx),
+                        (kernel.fy, reference.fy),
+                        (kernel.fz, reference.fz),
+                    ] {
+                        assert!(
+                            (got - want).abs() <= 1e-12 * scale,
+                            "t = {t}, step from {start}: {kernel:?} vs {reference:?}"
+                        );
+                    }
+                }
+            }
+            assert!(
+                in_defect > 100,
+                "the scan must pass the defect: {in_defect}"
+            );
+        }
+    }
+}

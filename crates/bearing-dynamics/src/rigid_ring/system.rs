@@ -1,0 +1,208 @@
+//! The rigid-ring model as the integrator takes it: a first-order system
+//! in the deviation from the static equilibrium, with the fast path's
+//! hooks (the per-step context, the stretches between defect passages, the
+//! AVX2 kernel) and the model's own step limit.
+
+use super::equations::RigidRingModel;
+use super::kernel::StepContext;
+use crate::case::SolverOptions;
+use crate::integrate::{
+    Dynamics, FastPath, OdeSystem, Stretch, dopri5_stable_step, linearised_eigenvalues,
+};
+use crate::record::Sample;
+use crate::supports::{
+    DOF, PEDESTAL_X, PEDESTAL_Y, RingForces, SHAFT_X, SHAFT_Y, SHAFT_Z, STATE_LEN,
+};
+
+/// The rigid-ring model as a first-order system in the deviation from
+/// equilibrium.
+pub struct RigidRingSystem<'a> {
+    pub model: &'a RigidRingModel,
+    pub equilibrium: [f64; DOF],
+}
+
+impl RigidRingSystem<'_> {
+    /// Absolute positions, velocities and accelerations of a deviation state
+    /// at a time `t` inside the integrator step `step`; `AVX2` as in
+    /// [`FastPath::rhs_in`].
+    #[inline(always)]
+    pub fn evaluate<const AVX2: bool>(
+        &self,
+        step: &StepContext,
+        t: f64,
+        y: &[f64; STATE_LEN],
+    ) -> ([f64; DOF], [f64; DOF], [f64; DOF]) {
+        let q: [f64; DOF] = std::array::from_fn(|i| self.equilibrium[i] + y[i]);
+        let v: [f64; DOF] = std::array::from_fn(|i| y[DOF + i]);
+        let relative = [
+            q[SHAFT_X] - q[PEDESTAL_X],
+            q[SHAFT_Y] - q[PEDESTAL_Y],
+            q[SHAFT_Z],
+        ];
+        let f = self.model.contact_forces_with::<AVX2>(step, t, relative);
+        // The balls are massless: the outer ring gets the inner ring's
+        // force back.
+        let contact = RingForces {
+            shaft: [f.fx, f.fy, f.fz],
+            pedestal: [-f.fx, -f.fy],
+        };
+        let a = self.model.supports().accelerations(&contact, &q, &v);
+        (q, v, a)
+    }
+}
+
+impl RigidRingSystem<'_> {
+    /// The largest stable step, from the eigenvalues of the model linearised
+    /// at its static equilibrium with the contact stiffened by
+    /// [`CONTACT_STIFFENING`]: Hertz stiffness rises as `Q^(1/3)`, so a ball
+    /// carrying several times its static load at a defect's exit stiffens
+    /// its mode. The supports and the resonator are linear and need no such
+    /// allowance; on the MODEL.md rigs the resonator's mode sets the limit.
+    pub fn stable_step(&self) -> f64 {
+        let stiffened = self.model.with_contact_stiffness_scaled(CONTACT_STIFFENING);
+        let system = RigidRingSystem {
+            model: &stiffened,
+            equilibrium: self.equilibrium,
+        };
+        RIGID_STABILITY_MARGIN * dopri5_stable_step(&linearised_eigenvalues(&system))
+    }
+}
+
+/// Contact stiffening allowed for in [`RigidRingSystem::stable_step`]: 1.5,
+/// the stiffness of a ball under 3.4 times its load.
+const CONTACT_STIFFENING: f64 = 1.5;
+
+/// Fraction of the stiffened linearised limit a rigid-ring step may use.
+const RIGID_STABILITY_MARGIN: f64 = 0.95;
+
+impl OdeSystem<[f64; STATE_LEN]> for RigidRingSystem<'_> {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; STATE_LEN], dydt: &mut [f64; STATE_LEN]) {
+        let step = self.step_context(Stretch::MayTouchDefects, t);
+        self.rhs_in::<false>(&step, t, y, dydt);
+    }
+}
+
+impl Dynamics for RigidRingSystem<'_> {
+    type State = [f64; STATE_LEN];
+
+    fn initial_state(&self) -> Self::State {
+        [0.0; STATE_LEN]
+    }
+
+    fn absolute_tolerances(&self, solver: &SolverOptions) -> Self::State {
+        let mut absolute = [solver.displacement_tolerance; STATE_LEN];
+        absolute[DOF..].fill(solver.velocity_tolerance);
+        absolute
+    }
+
+    fn max_step(&self) -> f64 {
+        let model = self.model;
+        let passage = model
+            .defects()
+            .iter()
+            .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
+            .fold(f64::INFINITY, f64::min);
+        // Steps end on every defect edge (`next_event`), so no step can
+        // jump a defect; half a passage only keeps a few steps inside it.
+        (passage / 2.0).min(self.stable_step())
+    }
+
+    fn next_event(&self, t: f64) -> f64 {
+        let model = self.model;
+        crate::defect::next_kink_time_of(model.defects(), t, &model.orbit())
+    }
+
+    #[inline]
+    fn sample(&self, t: f64, y: &Self::State, sample: &mut Sample) {
+        let step = self.step_context(Stretch::MayTouchDefects, t);
+        self.sample_in::<false>(&step, t, y, sample);
+    }
+}
+
+impl FastPath for RigidRingSystem<'_> {
+    type Step = StepContext;
+
+    fn step_context(&self, stretch: Stretch, t: f64) -> StepContext {
+        self.model
+            .step_context(t, stretch == Stretch::MayTouchDefects)
+    }
+
+    /// Between two events the defects are all empty or not throughout
+    /// (every edge is an event), so one look at the middle tells.
+    fn stretch(&self, t0: f64, t1: f64) -> Stretch {
+        let model = self.model;
+        if model.defects().is_empty() {
+            return Stretch::Healthy;
+        }
+        if !t1.is_finite() {
+            return Stretch::MayTouchDefects;
+        }
+        let middle = 0.5 * (t0 + t1);
+        if model.any_ball_in_a_defect(middle) {
+            Stretch::MayTouchDefects
+        } else {
+            Stretch::Healthy
+        }
+    }
+
+    #[inline(always)]
+    fn rhs_in<const AVX2: bool>(
+        &self,
+        step: &StepContext,
+        t: f64,
+        y: &Self::State,
+        dydt: &mut Self::State,
+    ) {
+        let (_, v, a) = self.evaluate::<AVX2>(step, t, y);
+        write_derivative::<AVX2>(dydt, &v, &a);
+    }
+
+    #[inline(always)]
+    fn sample_in<const AVX2: bool>(
+        &self,
+        step: &StepContext,
+        t: f64,
+        y: &Self::State,
+        sample: &mut Sample,
+    ) {
+        let (_, v, a) = self.evaluate::<AVX2>(step, t, y);
+        for c in 0..DOF {
+            sample.values[3 * c] = y[c];
+            sample.values[3 * c + 1] = v[c];
+            sample.values[3 * c + 2] = a[c];
+        }
+    }
+}
+
+/// `dydt = [v, a]`; `AVX2` as in [`FastPath::rhs_in`].
+///
+/// The integrator reads a derivative back four components a register; one
+/// written a number at a time cannot be forwarded to those loads, which
+/// then wait for the stores to land, once a stage. The AVX2 copy writes it
+/// in registers of four.
+#[inline(always)]
+fn write_derivative<const AVX2: bool>(dydt: &mut [f64; STATE_LEN], v: &[f64; DOF], a: &[f64; DOF]) {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        // SAFETY: `AVX2` is true only on a processor with AVX2 and FMA.
+        return unsafe { write_derivative_avx2(dydt, v, a) };
+    }
+    dydt[..DOF].copy_from_slice(v);
+    dydt[DOF..].copy_from_slice(a);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn write_derivative_avx2(dydt: &mut [f64; STATE_LEN], v: &[f64; DOF], a: &[f64; DOF]) {
+    use std::arch::x86_64::*;
+    const { assert!(STATE_LEN == 12 && DOF == 6) };
+    let out = dydt.as_mut_ptr();
+    // SAFETY: three stores of four into twelve.
+    unsafe {
+        _mm256_storeu_pd(out, _mm256_set_pd(v[3], v[2], v[1], v[0]));
+        _mm256_storeu_pd(out.add(4), _mm256_set_pd(a[1], a[0], v[5], v[4]));
+        _mm256_storeu_pd(out.add(8), _mm256_set_pd(a[5], a[4], a[3], a[2]));
+    }
+}
