@@ -58,6 +58,18 @@ pub fn hamrock_brewe_stiffness(curvature: ContactCurvature, reduced_modulus: f64
     PI * k * reduced_modulus * (r * ee / (4.5 * ff.powi(3))).sqrt()
 }
 
+/// The Hertz load of one contact, `Q = K delta^1.5` (N) for a deflection
+/// `delta` (m) and a load-deflection constant `K` (N/m^1.5); no load for a
+/// gap (`delta <= 0`). Every scalar path that loads a contact takes it
+/// from here; the AVX2 contact kernel is its vector copy. Written as
+/// `K d sqrt(d)` with `d = max(delta, 0)`: a square root rather than a
+/// power, and no branch, so a loop over balls vectorises.
+#[inline(always)]
+pub fn hertz_load(stiffness: f64, deflection: f64) -> f64 {
+    let deflection = deflection.max(0.0);
+    stiffness * deflection * deflection.sqrt()
+}
+
 /// `K_n = (K_i^(-2/3) + K_o^(-2/3))^(-3/2)`.
 pub fn series_stiffness(inner: f64, outer: f64) -> f64 {
     (inner.powf(-2.0 / 3.0) + outer.powf(-2.0 / 3.0)).powf(-1.5)

@@ -28,7 +28,7 @@
 use super::BallResolvedOptions;
 use super::defects::SplitDefect;
 use crate::case::{Case, Support};
-use crate::contact::ContactStiffness;
+use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::MAX_DEFECTS;
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 use crate::rigid_ring::RigidRingModel;
@@ -184,11 +184,10 @@ fn contact(
             load: 0.0,
         };
     }
-    let root = deflection.sqrt();
-    let elastic = stiffness * deflection * root;
+    let elastic = hertz_load(stiffness, deflection);
     let load = if damping > 0.0 {
         let rate = n[0] * d_rate[0] + n[1] * d_rate[1];
-        (elastic + damping * root.sqrt() * rate).max(0.0)
+        (elastic + damping * deflection.sqrt().sqrt() * rate).max(0.0)
     } else {
         elastic
     };

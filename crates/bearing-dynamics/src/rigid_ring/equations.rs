@@ -7,7 +7,7 @@
 
 use super::kernel::{BallBlock, ball_blocks};
 use crate::case::{Case, Support};
-use crate::contact::ContactStiffness;
+use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 use crate::supports::SupportEquations;
@@ -213,7 +213,7 @@ impl RigidRingModel {
         let mut forces = ContactForces::default();
         self.for_each_ball(t, relative, with_defects, |_, c| {
             if c.deflection > 0.0 {
-                let load = self.stiffness * c.deflection.powf(1.5);
+                let load = hertz_load(self.stiffness, c.deflection);
                 let cos_alpha = c.radial / c.distance;
                 let sin_alpha = relative[2] / c.distance;
                 forces.fx -= load * cos_alpha * c.cos_theta;
@@ -227,11 +227,7 @@ impl RigidRingModel {
     /// Each ball's load `Q_j` (N) into `loads` (length `Z`).
     pub fn ball_loads(&self, t: f64, relative: [f64; 3], with_defects: bool, loads: &mut [f64]) {
         self.for_each_ball(t, relative, with_defects, |ball, c| {
-            loads[ball] = if c.deflection > 0.0 {
-                self.stiffness * c.deflection * c.deflection.sqrt()
-            } else {
-                0.0
-            };
+            loads[ball] = hertz_load(self.stiffness, c.deflection);
         });
     }
 
@@ -248,9 +244,9 @@ impl RigidRingModel {
             if c.deflection <= 0.0 {
                 return;
             }
-            let root = c.deflection.sqrt();
-            let load = self.stiffness * c.deflection * root;
-            let load_rate = 1.5 * self.stiffness * root;
+            let load = hertz_load(self.stiffness, c.deflection);
+            // dQ/d(delta) = 1.5 K delta^0.5.
+            let load_rate = 1.5 * self.stiffness * c.deflection.sqrt();
             // n = dA/d(dx, dy, dz) = (cos a cos t, cos a sin t, sin a).
             let cos_alpha = c.radial / c.distance;
             let n = [

@@ -15,6 +15,7 @@
 //! evaluations never need.
 
 use super::equations::{ContactForces, RigidRingModel};
+use crate::contact::hertz_load;
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
 
 /// Balls evaluated together by the contact kernel; ball tables are padded
@@ -222,8 +223,7 @@ impl RigidRingModel {
         );
         let radial = self.radial_offset + frame.p * offset_cos + frame.q * offset_sin;
         let distance = (radial * radial + frame.dz * frame.dz).sqrt();
-        let deflection = (distance - self.a0 - clearance).max(0.0);
-        let per_distance = self.stiffness * deflection * deflection.sqrt() / distance;
+        let per_distance = hertz_load(self.stiffness, distance - self.a0 - clearance) / distance;
         ForceSums {
             along: per_distance * radial * offset_cos,
             across: per_distance * radial * offset_sin,
@@ -247,8 +247,7 @@ impl RigidRingModel {
                 // Plain sqrt, not hypot: A_r and dz are millimetres, far
                 // from overflow, and hypot costs several times as much.
                 let distance = (radial * radial + frame.dz * frame.dz).sqrt();
-                let deflection = (distance - self.a0).max(0.0);
-                let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
+                let load = hertz_load(weight[lane] * self.stiffness, distance - self.a0);
                 // Q cos(alpha) = Q A_r / A, Q sin(alpha) = Q A_a / A.
                 let per_distance = load / distance;
                 let radial_load = per_distance * radial;
@@ -279,8 +278,7 @@ impl RigidRingModel {
             for lane in 0..LANES {
                 let radial =
                     self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];
-                let deflection = (radial - self.a0).max(0.0);
-                let load = weight[lane] * self.stiffness * deflection * deflection.sqrt();
+                let load = hertz_load(weight[lane] * self.stiffness, radial - self.a0);
                 along[lane] += load * offset_cos[lane];
                 across[lane] += load * offset_sin[lane];
             }

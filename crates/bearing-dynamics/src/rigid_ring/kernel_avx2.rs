@@ -2,8 +2,9 @@
 //! for the integration loop's AVX2 copy: left to the vectoriser, the
 //! aligned-grooves kernel came out scalar there. Each function is the
 //! portable one operation for operation (each lane's sums over the blocks,
-//! then the lanes added in order; nothing fused), so the results are the
-//! same bit for bit; the tests hold them to that.
+//! then the lanes added in order; nothing fused), the Hertz law included
+//! (`Avx2Kernel::load` is [`crate::contact::hertz_load`] four lanes wide),
+//! so the results are the same bit for bit; the tests hold them to that.
 
 use super::equations::RigidRingModel;
 use super::kernel::{BallBlock, ForceSums, LANES};
@@ -104,7 +105,8 @@ impl Avx2Kernel {
         )
     }
 
-    /// `weight K_n max(A - A0, 0)^1.5` for the distances `A`.
+    /// `weight K_n max(A - A0, 0)^1.5` for the distances `A`:
+    /// [`crate::contact::hertz_load`] of four balls at once.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     fn load(&self, distance: __m256d, balls: &Avx2Block) -> __m256d {

@@ -10,6 +10,7 @@
 //! floating in its clearance.
 
 use super::equations::RigidRingModel;
+use crate::contact::hertz_load;
 use crate::record::StaticSolution;
 use crate::supports::{PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, SHAFT_X, SHAFT_Y, SHAFT_Z};
 use faer::Mat;
@@ -83,7 +84,7 @@ fn initial_guess(model: &RigidRingModel) -> Unknowns {
         let axial_of = |delta: f64| {
             let a = a0 + delta;
             let dz = (a * a - radial_offset * radial_offset).max(0.0).sqrt();
-            (z * stiffness * delta.powf(1.5) * dz / a, dz)
+            (z * hertz_load(stiffness, delta) * dz / a, dz)
         };
         let (mut low, mut high) = (0.0, a0);
         for _ in 0..200 {
