@@ -26,10 +26,9 @@
 //! its steady path, not a ball at rest that the orbit then jerks along.
 
 use super::BallResolvedOptions;
-use super::defects::SplitDefect;
 use crate::case::{Case, Support};
 use crate::contact::{ContactStiffness, hertz_load};
-use crate::defect::MAX_DEFECTS;
+use crate::defect::{MAX_DEFECTS, ResolvedDefect};
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 use crate::rigid_ring::RigidRingModel;
 use crate::supports::{DOF, PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, SHAFT_X, SHAFT_Y, SHAFT_Z};
@@ -73,7 +72,7 @@ pub struct BallResolvedModel {
     /// Restraint spring (N/m) and dashpot (N s/m).
     pub(super) restraint_stiffness: f64,
     restraint_damping: f64,
-    pub(super) defects: Vec<SplitDefect>,
+    pub(super) defects: Vec<ResolvedDefect>,
     pub(super) support: Support,
     pub(super) radial_load: f64,
     pub(super) axial_load: f64,
@@ -240,7 +239,7 @@ impl BallResolvedModel {
             defects: case
                 .defects
                 .iter()
-                .map(|d| SplitDefect::new(*d, g, spin_rate))
+                .map(|d| ResolvedDefect::new(*d, g, spin_rate))
                 .collect(),
             support: case.support,
             radial_load: case.operating.radial_load,
@@ -294,7 +293,7 @@ impl BallResolvedModel {
         &self.options
     }
 
-    pub fn defects(&self) -> &[SplitDefect] {
+    pub fn defects(&self) -> &[ResolvedDefect] {
         &self.defects
     }
 
@@ -345,14 +344,14 @@ impl BallResolvedModel {
         let mut touched = [(usize::MAX, 0.0, 0.0); MAX_DEFECTS];
         if with_defects {
             for (slot, defect) in touched.iter_mut().zip(&self.defects) {
-                let (ball, theta) = defect.resolved.candidate_ball(
+                let (ball, theta) = defect.candidate_ball(
                     theta_first,
                     self.orbit.ball_spacing,
                     self.ball_count,
                     t,
                     self.orbit.shaft_speed,
                 );
-                let c = defect.clearances(ball, theta, t, self.orbit.shaft_speed);
+                let c = defect.raceway_clearances(ball, theta, t, self.orbit.shaft_speed);
                 *slot = (ball, c.inner, c.outer);
             }
         }

@@ -28,12 +28,10 @@
 //! assert!((radial_excess / model.centrifugal_force() - 1.0).abs() < 1e-2);
 //! ```
 
-mod defects;
 mod equations;
 mod statics;
 mod system;
 
-pub use defects::{Clearances, SplitDefect};
 pub use equations::{BallResolvedModel, ContactLoads};
 pub use statics::BallResolvedStatics;
 pub use system::BallResolvedSystem;

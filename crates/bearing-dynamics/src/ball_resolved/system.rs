@@ -102,10 +102,7 @@ impl Dynamics for BallResolvedSystem {
         let passage = model
             .defects()
             .iter()
-            .map(|d| {
-                d.resolved
-                    .passage_time(model.shaft_speed(), model.cage_speed())
-            })
+            .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
             .fold(f64::INFINITY, f64::min);
         (passage / 4.0).min(stable_step(self))
     }
@@ -117,11 +114,7 @@ impl Dynamics for BallResolvedSystem {
     /// moved the statistics by as much as a tenfold tighter tolerance).
     fn next_event(&self, t: f64) -> f64 {
         let model = &self.model;
-        crate::defect::next_kink_time_of(
-            model.defects().iter().map(|d| &d.resolved),
-            t,
-            &model.orbit(),
-        )
+        crate::defect::next_kink_time_of(model.defects(), t, &model.orbit())
     }
 
     #[inline]
