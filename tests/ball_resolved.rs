@@ -4,17 +4,16 @@
 //! nothing dissipates, and it meets MODEL.md's convergence rule.
 
 use bearing_dynamics::ball_resolved::{
-    BallResolvedModel, BallResolvedOptions, BallResolvedSystem, STEEL_DENSITY, simulate_with,
+    BallResolvedModel, BallResolvedOptions, BallResolvedSystem, STEEL_DENSITY,
 };
 use bearing_dynamics::integrate::{
     Dopri5, Dynamics, OdeSystem, StepLimits, Tolerances, stable_step,
 };
 use bearing_dynamics::kinematics::cage_speed;
-use bearing_dynamics::rigid_ring::RigidRingModel;
-use bearing_dynamics::rigid_ring::solve_static;
+use bearing_dynamics::rigid_ring::{RigidRingModel, solve_static};
 use bearing_dynamics::{
-    Case, Channel, DefectLocation, ModelKind, NoSink, Quantity, SimulationReport, Workspace,
-    simulate,
+    Case, Channel, DefectLocation, ModelKind, NoSink, Quantity, SimulationOptions,
+    SimulationReport, Workspace, simulate,
 };
 use bearing_tests::pedestal_change;
 use std::f64::consts::PI;
@@ -298,7 +297,13 @@ fn ball_defect_opens_only_the_contact_it_faces() {
 }
 
 fn run(case: &Case) -> SimulationReport {
-    simulate(case, &mut Workspace::new(), &mut NoSink).unwrap()
+    simulate(
+        case,
+        SimulationOptions::default(),
+        &mut Workspace::new(),
+        &mut NoSink,
+    )
+    .unwrap()
 }
 
 #[test]
@@ -365,7 +370,16 @@ fn light_balls_reproduce_the_rigid_ring_dynamics() {
         ball_density: STEEL_DENSITY / 100.0,
         ..BallResolvedOptions::default()
     };
-    let resolved = simulate_with(&case, light, &mut Workspace::new(), &mut NoSink).unwrap();
+    let resolved = simulate(
+        &case,
+        SimulationOptions {
+            ball_resolved: light,
+            ..SimulationOptions::default()
+        },
+        &mut Workspace::new(),
+        &mut NoSink,
+    )
+    .unwrap();
     let mut worst: f64 = 0.0;
     for channel in [Channel::PedestalX, Channel::PedestalY] {
         for quantity in Quantity::ALL {

@@ -1,8 +1,7 @@
 //! MODEL.md section 8: closed-form and static quantities of the two
 //! benchmark cases against an independent implementation's values.
 
-use bearing_dynamics::rigid_ring::RigidRingModel;
-use bearing_dynamics::rigid_ring::solve_static;
+use bearing_dynamics::rigid_ring::{RigidRingModel, solve_static};
 use bearing_dynamics::{Case, ContactStiffness, FaultFrequencies};
 
 fn assert_close(name: &str, got: f64, want: f64, relative: f64) {

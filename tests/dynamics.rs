@@ -2,20 +2,23 @@
 //! distribution, convergence of the integrator, and the envelope spectrum's
 //! defect lines.
 
-use bearing_dynamics::integrate::{Dopri5, Dynamics, StepLimits};
-use bearing_dynamics::rigid_ring::RigidRingModel;
-use bearing_dynamics::rigid_ring::RigidRingSystem;
-use bearing_dynamics::rigid_ring::solve_static;
-use bearing_dynamics::simulate::tolerances;
+use bearing_dynamics::integrate::{Dopri5, Dynamics, StepLimits, Tolerances};
+use bearing_dynamics::rigid_ring::{RigidRingModel, RigidRingSystem, solve_static};
 use bearing_dynamics::supports::STATE_LEN;
 use bearing_dynamics::{
-    Case, Channel, DefectLocation, DefectProfile, NoSink, Quantity, SimulationReport, Workspace,
-    simulate,
+    Case, Channel, DefectLocation, DefectProfile, NoSink, Quantity, SimulationOptions,
+    SimulationReport, Workspace, simulate,
 };
 use bearing_tests::pedestal_change;
 
 fn run(case: &Case) -> SimulationReport {
-    simulate(case, &mut Workspace::new(), &mut NoSink).unwrap()
+    simulate(
+        case,
+        SimulationOptions::default(),
+        &mut Workspace::new(),
+        &mut NoSink,
+    )
+    .unwrap()
 }
 
 fn zero_clearance_radial_case() -> Case {
@@ -62,7 +65,10 @@ fn dynamic_run_settles_onto_the_static_solution() {
         &system,
         0.0,
         y0,
-        tolerances(&case),
+        Tolerances {
+            relative: case.solver.relative_tolerance,
+            absolute: system.absolute_tolerances(&case.solver),
+        },
         StepLimits {
             // The production path's limit: beyond the stability step a
             // resting bearing is integrated into noise at the tolerance.
@@ -166,7 +172,13 @@ fn envelope_run(location: DefectLocation) -> (SimulationReport, Vec<f64>, f64) {
     case.defects[0].location = location;
     case.recording.record_time = 1.0;
     let mut workspace = Workspace::new();
-    let report = simulate(&case, &mut workspace, &mut NoSink).unwrap();
+    let report = simulate(
+        &case,
+        SimulationOptions::default(),
+        &mut workspace,
+        &mut NoSink,
+    )
+    .unwrap();
     let (spectrum, bin_width) = workspace.envelope_spectrum();
     (report, spectrum.to_vec(), bin_width)
 }

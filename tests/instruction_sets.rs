@@ -5,14 +5,22 @@
 //! the comparison says so.
 
 use bearing_dynamics::{
-    Case, InstructionSet, Integrator, ModelKind, NoSink, SimulationReport, Workspace,
-    simulate_using,
+    Case, InstructionSet, Integrator, ModelKind, NoSink, SimulationOptions, SimulationReport,
+    Workspace, simulate,
 };
 
 fn run(case: &Case, integrator: Integrator, set: InstructionSet) -> (SimulationReport, Vec<f64>) {
     let mut workspace = Workspace::new().with_instruction_set(set);
-    let report =
-        simulate_using(case, integrator, &mut workspace, &mut NoSink).expect("the case runs");
+    let report = simulate(
+        case,
+        SimulationOptions {
+            integrator,
+            ..SimulationOptions::default()
+        },
+        &mut workspace,
+        &mut NoSink,
+    )
+    .expect("the case runs");
     (report, workspace.envelope_spectrum().0.to_vec())
 }
 

@@ -5,7 +5,7 @@
 use bearing_dynamics::noise::{standard_deviations, stream_key};
 use bearing_dynamics::{
     Case, Channel, MeasurementNoise, ModelKind, NoSink, NoiseLevel, Quantity, Sample, SampleSink,
-    SimulationReport, Workspace, simulate,
+    SimulationOptions, SimulationReport, Workspace, simulate,
 };
 
 struct Keep(Vec<Sample>);
@@ -19,7 +19,13 @@ impl SampleSink for Keep {
 
 fn run(case: &Case) -> (SimulationReport, Vec<Sample>) {
     let mut keep = Keep(Vec::new());
-    let report = simulate(case, &mut Workspace::new(), &mut keep).expect("the case runs");
+    let report = simulate(
+        case,
+        SimulationOptions::default(),
+        &mut Workspace::new(),
+        &mut keep,
+    )
+    .expect("the case runs");
     (report, keep.0)
 }
 
@@ -176,11 +182,29 @@ fn noise_is_reproducible_and_a_seed_or_any_other_field_draws_anew() {
         NoiseLevel::SignalToNoise { snr_db: 10.0 },
         3,
     );
-    let first = simulate(&case, &mut Workspace::new(), &mut NoSink).unwrap();
+    let first = simulate(
+        &case,
+        SimulationOptions::default(),
+        &mut Workspace::new(),
+        &mut NoSink,
+    )
+    .unwrap();
     // The same workspace again, after another case has used it.
     let mut workspace = Workspace::new();
-    simulate(&Case::paper_6307_ball(), &mut workspace, &mut NoSink).unwrap();
-    let second = simulate(&case, &mut workspace, &mut NoSink).unwrap();
+    simulate(
+        &Case::paper_6307_ball(),
+        SimulationOptions::default(),
+        &mut workspace,
+        &mut NoSink,
+    )
+    .unwrap();
+    let second = simulate(
+        &case,
+        SimulationOptions::default(),
+        &mut workspace,
+        &mut NoSink,
+    )
+    .unwrap();
     assert_eq!(first, second);
 
     let reseeded = with_noise(
@@ -188,7 +212,13 @@ fn noise_is_reproducible_and_a_seed_or_any_other_field_draws_anew() {
         NoiseLevel::SignalToNoise { snr_db: 10.0 },
         4,
     );
-    let third = simulate(&reseeded, &mut Workspace::new(), &mut NoSink).unwrap();
+    let third = simulate(
+        &reseeded,
+        SimulationOptions::default(),
+        &mut Workspace::new(),
+        &mut NoSink,
+    )
+    .unwrap();
     let peak = |r: &SimulationReport| {
         r.channels
             .get(Channel::PedestalY, Quantity::Acceleration)
@@ -204,9 +234,21 @@ fn the_defect_line_stands_out_of_the_envelope_noise_floor() {
     // of the BPFO line (README, "Validation"). At a signal-to-noise ratio of
     // 0 dB it is the noise's, and the BPFO line still stands well above it.
     let clean_case = Case::cwru_6205_outer();
-    let clean = simulate(&clean_case, &mut Workspace::new(), &mut NoSink).unwrap();
+    let clean = simulate(
+        &clean_case,
+        SimulationOptions::default(),
+        &mut Workspace::new(),
+        &mut NoSink,
+    )
+    .unwrap();
     let noisy_case = with_noise(&clean_case, NoiseLevel::SignalToNoise { snr_db: 0.0 }, 0);
-    let noisy = simulate(&noisy_case, &mut Workspace::new(), &mut NoSink).unwrap();
+    let noisy = simulate(
+        &noisy_case,
+        SimulationOptions::default(),
+        &mut Workspace::new(),
+        &mut NoSink,
+    )
+    .unwrap();
     assert!(
         noisy.envelope.median > 10.0 * clean.envelope.median,
         "median {} clean against {} at 0 dB",

@@ -8,8 +8,8 @@
 //! kind and profile, at the default tolerances.
 
 use bearing_dynamics::{
-    Case, Integrator, NoSink, PedestalStatistics, SimulationReport, Workspace, pedestal_deviation,
-    simulate_using,
+    Case, Integrator, NoSink, PedestalStatistics, SimulationOptions, SimulationReport, Workspace,
+    pedestal_deviation, simulate,
 };
 use std::collections::HashSet;
 
@@ -18,7 +18,16 @@ const REFERENCE: Integrator = Integrator::FixedRk4 {
 };
 
 fn run(case: &Case, integrator: Integrator) -> SimulationReport {
-    simulate_using(case, integrator, &mut Workspace::new(), &mut NoSink).expect("case runs")
+    simulate(
+        case,
+        SimulationOptions {
+            integrator,
+            ..SimulationOptions::default()
+        },
+        &mut Workspace::new(),
+        &mut NoSink,
+    )
+    .expect("case runs")
 }
 
 fn check(label: &str, case: &Case) -> f64 {

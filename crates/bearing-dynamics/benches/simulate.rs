@@ -25,8 +25,8 @@
 //! cases on the baseline and the fast set in alternating runs.
 
 use bearing_dynamics::{
-    Case, InstructionSet, Integrator, ModelKind, NoSink, PedestalStatistics, SimulationReport,
-    Workspace, pedestal_deviation, simulate, simulate_using,
+    Case, InstructionSet, Integrator, ModelKind, NoSink, PedestalStatistics, SimulationOptions,
+    SimulationReport, Workspace, pedestal_deviation, simulate,
 };
 use std::time::{Duration, Instant};
 
@@ -49,12 +49,14 @@ struct Row {
 fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
     // One untimed run first: the workspace's buffers and FFT plans are
     // made on a worker's first case, and the core may still be clocking up.
-    simulate(case, workspace, &mut NoSink).expect("benchmark case runs");
+    simulate(case, SimulationOptions::default(), workspace, &mut NoSink)
+        .expect("benchmark case runs");
     let mut walls = Vec::with_capacity(repeats);
     let mut report = None;
     for _ in 0..repeats {
         let start = Instant::now();
-        let r = simulate(case, workspace, &mut NoSink).expect("benchmark case runs");
+        let r = simulate(case, SimulationOptions::default(), workspace, &mut NoSink)
+            .expect("benchmark case runs");
         walls.push(start.elapsed().as_secs_f64() * 1e3);
         report = Some(r);
     }
@@ -64,9 +66,25 @@ fn measure(case: &Case, workspace: &mut Workspace, repeats: usize) -> Row {
     tight.solver = case.solver.tightened(10.0);
     let mut nudged = case.clone();
     nudged.solver = case.solver.tightened(1.0 + 1e-6);
-    let nudged_report = simulate(&nudged, workspace, &mut NoSink).expect("nudged run");
-    let tight_report = simulate(&tight, workspace, &mut NoSink).expect("tight run");
-    let reference = simulate_using(case, REFERENCE, workspace, &mut NoSink).expect("reference run");
+    let nudged_report = simulate(
+        &nudged,
+        SimulationOptions::default(),
+        workspace,
+        &mut NoSink,
+    )
+    .expect("nudged run");
+    let tight_report =
+        simulate(&tight, SimulationOptions::default(), workspace, &mut NoSink).expect("tight run");
+    let reference = simulate(
+        case,
+        SimulationOptions {
+            integrator: REFERENCE,
+            ..SimulationOptions::default()
+        },
+        workspace,
+        &mut NoSink,
+    )
+    .expect("reference run");
     Row {
         median_ms: walls[repeats / 2],
         simulated_s: case.recording.settle_time + case.recording.record_time,
@@ -124,7 +142,13 @@ fn main() {
     let mut workspace = Workspace::new();
     let warm_up = Instant::now();
     while warm_up.elapsed() < WARM_UP {
-        simulate(&Case::cwru_6205_outer(), &mut workspace, &mut NoSink).expect("warm-up runs");
+        simulate(
+            &Case::cwru_6205_outer(),
+            SimulationOptions::default(),
+            &mut workspace,
+            &mut NoSink,
+        )
+        .expect("warm-up runs");
     }
     println!(
         "The MODEL.md cases (0.55 s simulated, 50 kHz samples), integration loop on {}:",
@@ -189,7 +213,8 @@ fn compare_instruction_sets() {
     ] {
         let time = |workspace: &mut Workspace| {
             let start = Instant::now();
-            simulate(&case, workspace, &mut NoSink).expect("benchmark case runs");
+            simulate(&case, SimulationOptions::default(), workspace, &mut NoSink)
+                .expect("benchmark case runs");
             start.elapsed().as_secs_f64() * 1e3
         };
         time(&mut baseline_workspace);

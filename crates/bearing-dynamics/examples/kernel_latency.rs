@@ -9,9 +9,7 @@
 //! in the AVX2 copy of the integration loop, where the processor has it.
 use bearing_dynamics::Case;
 use bearing_dynamics::integrate::{FastPath, OdeSystem, Stretch};
-use bearing_dynamics::rigid_ring::RigidRingModel;
-use bearing_dynamics::rigid_ring::RigidRingSystem;
-use bearing_dynamics::rigid_ring::solve_static;
+use bearing_dynamics::rigid_ring::{RigidRingModel, RigidRingSystem, solve_static};
 use bearing_dynamics::supports::STATE_LEN;
 use std::hint::black_box;
 

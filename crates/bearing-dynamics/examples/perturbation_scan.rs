@@ -9,7 +9,8 @@
 //! with no event there) shows differences as large as `tol10`, which is
 //! then no measure of convergence.
 use bearing_dynamics::{
-    Case, ModelKind, NoSink, PedestalStatistics, Workspace, pedestal_deviation, simulate,
+    Case, ModelKind, NoSink, PedestalStatistics, SimulationOptions, Workspace, pedestal_deviation,
+    simulate,
 };
 
 fn main() {
@@ -24,7 +25,13 @@ fn main() {
                 ..case.clone()
             };
             let mut run = |case: &Case| {
-                simulate(case, &mut workspace, &mut NoSink).expect("the MODEL.md cases run")
+                simulate(
+                    case,
+                    SimulationOptions::default(),
+                    &mut workspace,
+                    &mut NoSink,
+                )
+                .expect("the MODEL.md cases run")
             };
             let base = run(&case);
             print!("{name:<16} {:<16}", model.name());

@@ -3,7 +3,9 @@
 //! `cwru-6205-outer` or `paper-6307-ball`, either with `-ball-resolved`
 //! appended for the ball-resolved model, and any of them with `-noisy`
 //! appended for measurement noise at 10 dB (what `[noise]` costs).
-use bearing_dynamics::{Case, MeasurementNoise, NoSink, NoiseLevel, Workspace, simulate};
+use bearing_dynamics::{
+    Case, MeasurementNoise, NoSink, NoiseLevel, SimulationOptions, Workspace, simulate,
+};
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -37,7 +39,13 @@ fn main() {
     let mut walls = Vec::with_capacity(repeats);
     for _ in 0..repeats {
         let start = std::time::Instant::now();
-        let report = simulate(&case, &mut workspace, &mut NoSink).expect("case runs");
+        let report = simulate(
+            &case,
+            SimulationOptions::default(),
+            &mut workspace,
+            &mut NoSink,
+        )
+        .expect("case runs");
         walls.push(start.elapsed().as_secs_f64() * 1e3);
         steps = report.solver.steps;
     }

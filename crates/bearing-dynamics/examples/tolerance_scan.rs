@@ -7,8 +7,8 @@
 //! column is the reference at 1/8 of the sample interval against 1/32: the
 //! reference's own error.
 use bearing_dynamics::{
-    Case, Defect, DefectLocation, DefectProfile, Integrator, NoSink, PedestalStatistics, Workspace,
-    pedestal_deviation, simulate_using,
+    Case, Defect, DefectLocation, DefectProfile, Integrator, NoSink, PedestalStatistics,
+    SimulationOptions, Workspace, pedestal_deviation, simulate,
 };
 use std::f64::consts::FRAC_PI_2;
 
@@ -89,7 +89,16 @@ fn main() {
         .map(|a| a.parse().expect("a tolerance factor"))
         .collect();
     let mut run = |case: &Case, integrator| {
-        simulate_using(case, integrator, &mut ws, &mut NoSink).expect("the case runs")
+        simulate(
+            case,
+            SimulationOptions {
+                integrator,
+                ..SimulationOptions::default()
+            },
+            &mut ws,
+            &mut NoSink,
+        )
+        .expect("the case runs")
     };
     for (label, mut case) in cases() {
         case.recording.record_time = 0.2;

@@ -46,4 +46,4 @@ pub use record::{
     SimulationReport, SolverStats, StaticSolution, pedestal_deviation,
 };
 pub use signal::{ChannelStats, EnvelopeSummary};
-pub use simulate::{SimulationError, Workspace, simulate, simulate_using};
+pub use simulate::{SimulationError, SimulationOptions, Workspace, simulate};

@@ -1,5 +1,8 @@
-//! One simulation, end to end: static start, integration, sampling,
-//! statistics and envelope spectrum (MODEL.md section 6).
+//! One simulation, end to end, through one entry point, [`simulate`]:
+//! the case checked, the static start of its model, the integration and
+//! sampling, the statistics and the envelope spectrum (MODEL.md section 6).
+//! Everything else in the crate is a part this assembles; nothing in it
+//! calls back here.
 //!
 //! Only the one series that the envelope spectrum needs is kept whole, in
 //! a buffer of the reusable [`Workspace`]. A case with measurement noise is
@@ -7,11 +10,10 @@
 //! record, so that record is kept and measured once it is complete
 //! (`simulate_measured`).
 
+use crate::ball_resolved::{BallResolvedModel, BallResolvedOptions, BallResolvedSystem};
 use crate::case::{Case, CaseError, MeasurementNoise, ModelKind};
 use crate::contact::ContactStiffness;
-use crate::integrate::{
-    FastPath, InstructionSet, IntegrationError, Integrator, Tolerances, integrate,
-};
+use crate::integrate::{FastPath, InstructionSet, IntegrationError, Integrator, Plain, integrate};
 use crate::kinematics::FaultFrequencies;
 use crate::record::{
     AppliedNoise, ChannelTable, ENVELOPE_SERIES, SERIES_COUNT, Sample, SampleSink,
@@ -19,7 +21,6 @@ use crate::record::{
 };
 use crate::rigid_ring::{RigidRingModel, RigidRingSystem, StaticError, solve_static};
 use crate::signal::{BlockStats, EnvelopeAnalyzer, EnvelopeSummary, summarize};
-use crate::supports::{DOF, STATE_LEN};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimulationError {
@@ -97,47 +98,42 @@ impl Workspace {
     }
 }
 
-/// The rigid-ring model's tolerances for a case.
-pub fn tolerances(case: &Case) -> Tolerances<[f64; STATE_LEN]> {
-    let mut absolute = [case.solver.displacement_tolerance; STATE_LEN];
-    absolute[DOF..].fill(case.solver.velocity_tolerance);
-    Tolerances {
-        relative: case.solver.relative_tolerance,
-        absolute,
-    }
+/// How a case is simulated, beyond what the case itself says.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SimulationOptions {
+    /// How the equations of motion are integrated: the adaptive
+    /// Dormand-Prince path unless a reference run asks for fixed-step RK4.
+    pub integrator: Integrator,
+    /// The ball-resolved model's parameters that the case format does not
+    /// carry; used when the case's model is `ball-resolved`.
+    pub ball_resolved: BallResolvedOptions,
 }
 
-/// Runs one case: validates it, finds the static equilibrium, integrates,
-/// and returns the statistics; every sample also goes to `sink`.
+/// Runs one case: validates it, finds the static equilibrium of its model,
+/// integrates, and returns the statistics; every sample also goes to
+/// `sink`. `workspace` carries buffers and FFT plans from one call to the
+/// next.
 pub fn simulate(
     case: &Case,
-    workspace: &mut Workspace,
-    sink: &mut dyn SampleSink,
-) -> Result<SimulationReport, SimulationError> {
-    simulate_using(case, Integrator::Adaptive, workspace, sink)
-}
-
-/// [`simulate`] with a chosen integrator.
-pub fn simulate_using(
-    case: &Case,
-    integrator: Integrator,
+    options: SimulationOptions,
     workspace: &mut Workspace,
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
     case.validate()?;
     match case.noise {
-        None => simulate_clean(case, integrator, workspace, sink),
-        Some(noise) => simulate_measured(case, noise, integrator, workspace, sink),
+        None => simulate_clean(case, options, workspace, sink),
+        Some(noise) => simulate_measured(case, noise, options, workspace, sink),
     }
 }
 
 /// The record as integrated, streamed to the statistics and the sink.
 fn simulate_clean(
     case: &Case,
-    integrator: Integrator,
+    options: SimulationOptions,
     workspace: &mut Workspace,
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
+    let integrator = options.integrator;
     match case.model {
         ModelKind::RigidRing6Dof => {
             let model = RigidRingModel::new(case);
@@ -148,13 +144,13 @@ fn simulate_clean(
             };
             integrate_and_report(&system, statics, case, integrator, workspace, sink)
         }
-        ModelKind::BallResolved => crate::ball_resolved::simulate_using(
-            case,
-            crate::ball_resolved::BallResolvedOptions::default(),
-            integrator,
-            workspace,
-            sink,
-        ),
+        ModelKind::BallResolved => {
+            let model = BallResolvedModel::new(case, options.ball_resolved);
+            let statics = model.solve_static()?;
+            let system = BallResolvedSystem::new(&model, &statics);
+            let solution = statics.solution;
+            integrate_and_report(&Plain(&system), solution, case, integrator, workspace, sink)
+        }
     }
 }
 
@@ -175,14 +171,14 @@ impl SampleSink for KeepSamples<'_> {
 fn simulate_measured(
     case: &Case,
     noise: MeasurementNoise,
-    integrator: Integrator,
+    options: SimulationOptions,
     workspace: &mut Workspace,
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
     let mut samples = std::mem::take(&mut workspace.noisy_samples);
     samples.clear();
     samples.reserve(case.recording.sample_count());
-    let clean = simulate_clean(case, integrator, workspace, &mut KeepSamples(&mut samples));
+    let clean = simulate_clean(case, options, workspace, &mut KeepSamples(&mut samples));
     let mut report = match clean {
         Ok(report) => report,
         Err(e) => {
@@ -239,7 +235,7 @@ fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> EnvelopeSummary
 
 /// Integrates a model from its static equilibrium `statics`, samples it,
 /// and reduces the samples to statistics and the envelope spectrum.
-pub(crate) fn integrate_and_report<D: FastPath>(
+fn integrate_and_report<D: FastPath>(
     dynamics: &D,
     statics: StaticSolution,
     case: &Case,

@@ -8,7 +8,8 @@ use crate::error::ReportError;
 use crate::plot::{Line, Marker, Panel, PanelFigure, decimate};
 use bearing_case::ResolvedCase;
 use bearing_dynamics::{
-    Channel, FaultFrequencies, Quantity, Sample, SampleSink, SimulationReport, Workspace, simulate,
+    Channel, FaultFrequencies, Quantity, Sample, SampleSink, SimulationOptions, SimulationReport,
+    Workspace, simulate,
 };
 
 /// The series a report draws: pedestal velocity and acceleration in x and
@@ -58,11 +59,15 @@ impl SampleSink for Recorder {
 pub fn simulate_series(label: &str, case: &ResolvedCase) -> Result<CaseSeries, ReportError> {
     let mut workspace = Workspace::new();
     let mut recorder = Recorder::default();
-    let report = simulate(&case.case, &mut workspace, &mut recorder).map_err(|e| {
-        ReportError::Simulation {
-            case: label.to_string(),
-            message: e.to_string(),
-        }
+    let report = simulate(
+        &case.case,
+        SimulationOptions::default(),
+        &mut workspace,
+        &mut recorder,
+    )
+    .map_err(|e| ReportError::Simulation {
+        case: label.to_string(),
+        message: e.to_string(),
     })?;
     let (spectrum, bin_width_hz) = workspace.envelope_spectrum();
     let labels = &case.labels;

@@ -27,7 +27,7 @@
 //!
 //!     cargo bench -p bearing-sweep --bench throughput
 
-use bearing_dynamics::{Case, NoSink, Workspace, simulate};
+use bearing_dynamics::{Case, NoSink, SimulationOptions, Workspace, simulate};
 use bearing_sweep::progress::{Bar, Progress};
 use bearing_sweep::{Plan, RunOptions, Shard, SpecSource, run_sweep};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -355,7 +355,13 @@ fn time_bare(cases: &[Case], threads: usize) -> f64 {
             scope.spawn(move || {
                 let mut workspace = Workspace::new();
                 for case in cases.iter().skip(first).step_by(threads) {
-                    simulate(case, &mut workspace, &mut NoSink).expect("the bench cases run");
+                    simulate(
+                        case,
+                        SimulationOptions::default(),
+                        &mut workspace,
+                        &mut NoSink,
+                    )
+                    .expect("the bench cases run");
                 }
             });
         }

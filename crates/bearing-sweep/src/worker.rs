@@ -7,7 +7,9 @@ use crate::plan::{Plan, PlannedCase};
 use crate::series::SeriesRecorder;
 use crate::store::keys;
 use crate::table::{CaseRow, Outcome, TableLayout};
-use bearing_dynamics::{Case, NoSink, SampleSink, SimulationReport, Workspace, simulate};
+use bearing_dynamics::{
+    Case, NoSink, SampleSink, SimulationOptions, SimulationReport, Workspace, simulate,
+};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 use std::time::Instant;
@@ -23,7 +25,7 @@ pub trait Simulator: Sync {
     ) -> Result<SimulationReport, String>;
 }
 
-/// `bearing_dynamics::simulate`.
+/// `bearing_dynamics::simulate` with the default options.
 pub struct CoreSimulator;
 
 impl Simulator for CoreSimulator {
@@ -33,7 +35,7 @@ impl Simulator for CoreSimulator {
         workspace: &mut Workspace,
         sink: &mut dyn SampleSink,
     ) -> Result<SimulationReport, String> {
-        simulate(case, workspace, sink).map_err(|e| e.to_string())
+        simulate(case, SimulationOptions::default(), workspace, sink).map_err(|e| e.to_string())
     }
 }
 

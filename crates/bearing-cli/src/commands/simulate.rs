@@ -4,7 +4,8 @@
 use anyhow::Context;
 use bearing_case::load_case;
 use bearing_dynamics::{
-    AppliedNoise, Channel, NoSink, Quantity, SampleSink, SimulationReport, Workspace, simulate,
+    AppliedNoise, Channel, NoSink, Quantity, SampleSink, SimulationOptions, SimulationReport,
+    Workspace, simulate,
 };
 use bearing_sweep::series::{SeriesRecorder, parse_series};
 use serde_json::{Value, json};
@@ -45,8 +46,13 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         None => &mut NoSink,
     };
     let start = Instant::now();
-    let report = simulate(&resolved.case, &mut Workspace::new(), sink)
-        .with_context(|| format!("{}: simulation failed", args.case.display()))?;
+    let report = simulate(
+        &resolved.case,
+        SimulationOptions::default(),
+        &mut Workspace::new(),
+        sink,
+    )
+    .with_context(|| format!("{}: simulation failed", args.case.display()))?;
     let wall_s = start.elapsed().as_secs_f64();
     if let (Some(path), Some(recorder)) = (&args.series, &recorder) {
         let labels = serde_json::to_string(&resolved.labels)?;

@@ -36,10 +36,6 @@ pub use equations::{BallResolvedModel, ContactLoads};
 pub use statics::BallResolvedStatics;
 pub use system::BallResolvedSystem;
 
-use crate::case::Case;
-use crate::integrate::{Integrator, Plain};
-use crate::record::{SampleSink, SimulationReport};
-use crate::simulate::{SimulationError, Workspace, integrate_and_report};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the ball-resolved model that the case format does not
@@ -87,46 +83,4 @@ impl BallResolvedOptions {
             ..*self
         }
     }
-}
-
-/// Runs one case in the ball-resolved model with the default options:
-/// static equilibrium of rings and balls, then the integration.
-pub fn simulate(
-    case: &Case,
-    workspace: &mut Workspace,
-    sink: &mut dyn SampleSink,
-) -> Result<SimulationReport, SimulationError> {
-    simulate_with(case, BallResolvedOptions::default(), workspace, sink)
-}
-
-/// [`simulate`] with explicit options.
-pub fn simulate_with(
-    case: &Case,
-    options: BallResolvedOptions,
-    workspace: &mut Workspace,
-    sink: &mut dyn SampleSink,
-) -> Result<SimulationReport, SimulationError> {
-    simulate_using(case, options, Integrator::Adaptive, workspace, sink)
-}
-
-/// [`simulate_with`] with a chosen integrator.
-pub fn simulate_using(
-    case: &Case,
-    options: BallResolvedOptions,
-    integrator: Integrator,
-    workspace: &mut Workspace,
-    sink: &mut dyn SampleSink,
-) -> Result<SimulationReport, SimulationError> {
-    case.validate()?;
-    let model = BallResolvedModel::new(case, options);
-    let statics = model.solve_static()?;
-    let system = BallResolvedSystem::new(&model, &statics);
-    integrate_and_report(
-        &Plain(&system),
-        statics.solution,
-        case,
-        integrator,
-        workspace,
-        sink,
-    )
 }
