@@ -25,7 +25,7 @@
 //! vibration, not its orbit, and `w' = 0` at the start is the ball riding
 //! its steady path, not a ball at rest that the orbit then jerks along.
 
-use super::BallResolvedOptions;
+use super::options::BallResolvedOptions;
 use crate::case::{Case, Support};
 use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};

@@ -4,8 +4,8 @@
 //! a step on each of these never straddles a discontinuity, so its error
 //! estimate is not spent on locating it.
 
+use super::definition::{Defect, DefectLocation, DefectProfile};
 use super::resolved::ResolvedDefect;
-use super::{Defect, DefectLocation, DefectProfile};
 use crate::kinematics::Orbit;
 use std::f64::consts::PI;
 
@@ -111,8 +111,8 @@ impl ResolvedDefect {
 
 #[cfg(test)]
 mod tests {
-    use super::super::testing::EVERY_LOCATION;
-    use super::super::wrap_angle;
+    use super::super::definition::testing::EVERY_LOCATION;
+    use super::super::profile::wrap_angle;
     use super::*;
 
     #[test]

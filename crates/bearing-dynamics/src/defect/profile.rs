@@ -2,7 +2,7 @@
 //! 4), for each profile, as a function of the arc length `u` from the
 //! defect's centre along the surface the ball rolls on.
 
-use super::DefectProfile;
+use super::definition::DefectProfile;
 use crate::geometry::BearingGeometry;
 use std::f64::consts::{FRAC_1_PI, FRAC_PI_2, PI};
 

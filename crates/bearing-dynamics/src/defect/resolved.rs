@@ -3,11 +3,11 @@
 //! section 4), and the fast lookup the rigid-ring kernel takes of the one
 //! ball it can hold, tested against the plain clearance.
 
+use super::definition::{Defect, DefectLocation};
 use super::profile::{
     clearance_if_inside, inner_relative_curvature, outer_relative_curvature, profile_clearance,
     round_to_integer, wrap_angle,
 };
-use super::{Defect, DefectLocation};
 use crate::geometry::BearingGeometry;
 use std::f64::consts::{FRAC_1_PI, PI};
 
@@ -231,8 +231,8 @@ impl ResolvedDefect {
 
 #[cfg(test)]
 mod tests {
-    use super::super::DefectProfile;
-    use super::super::testing::EVERY_LOCATION;
+    use super::super::definition::DefectProfile;
+    use super::super::definition::testing::EVERY_LOCATION;
     use super::*;
     use crate::case::Case;
     use crate::kinematics::FaultFrequencies;

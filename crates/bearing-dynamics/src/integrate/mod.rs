@@ -37,8 +37,11 @@ pub use ode::{OdeSystem, StateVector};
 pub use rk4::rk4_step;
 pub use stability::{dopri5_stable_step, linearised_eigenvalues, stable_step};
 
+pub use sampling::Integrated;
+pub use steppers::IntegrationError;
+
 use crate::case::Case;
-use crate::record::{ChannelTable, SampleSink, SolverStats};
+use crate::record::SampleSink;
 use steppers::{AdaptiveStepper, FixedStepper};
 
 /// How the equations of motion are integrated.
@@ -53,27 +56,6 @@ pub enum Integrator {
     /// obviously correct path that the adaptive one is held to in tests and
     /// benchmarks.
     FixedRk4 { steps_per_sample: usize },
-}
-
-/// What the integrator reports of a record: its statistics and its work.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Integrated {
-    pub channels: ChannelTable,
-    pub solver: SolverStats,
-}
-
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum IntegrationError {
-    #[error("integration failed: {0}")]
-    Solver(#[from] OdeError),
-    #[error(
-        "diverged at t = {time:.6e} s: {coordinate} moved {displacement:.3e} m from equilibrium"
-    )]
-    Diverged {
-        time: f64,
-        coordinate: &'static str,
-        displacement: f64,
-    },
 }
 
 /// Integrates `dynamics` from its static equilibrium over `case`'s record

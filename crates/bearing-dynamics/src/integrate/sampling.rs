@@ -10,13 +10,19 @@
 
 use super::dynamics::FastPath;
 use super::instruction_set::InstructionSet;
-use super::steppers::Stepper;
-use super::{Integrated, IntegrationError};
+use super::steppers::{IntegrationError, Stepper};
 use crate::case::Recording;
 use crate::record::{
     ChannelTable, ENVELOPE_SERIES, SERIES_COUNT, Sample, SampleSink, SolverStats, series_index,
 };
 use crate::signal::BlockStats;
+
+/// What the integrator reports of a record: its statistics and its work.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Integrated {
+    pub channels: ChannelTable,
+    pub solver: SolverStats,
+}
 
 /// The record of `dynamics` at the sample times of `recording`, in
 /// `instruction_set` where the processor runs it.

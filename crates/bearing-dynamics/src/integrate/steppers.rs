@@ -3,14 +3,28 @@
 //! restarts from its far side, and the fixed-step RK4 reference; both
 //! stop a run whose bodies leave the bearing's scale.
 
-use super::IntegrationError;
-use super::dopri5::{Dopri5, OdeStats, StepLimits, Tolerances};
+use super::dopri5::{Dopri5, OdeError, OdeStats, StepLimits, Tolerances};
 use super::dynamics::{FastPath, Stretch};
 use super::ode::{OdeSystem, StateVector};
 use super::rk4::rk4_step;
 use crate::case::SolverOptions;
 use crate::defect::EVENT_RESOLUTION;
 use crate::record::Channel;
+
+/// Why a run stopped short of its record.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum IntegrationError {
+    #[error("integration failed: {0}")]
+    Solver(#[from] OdeError),
+    #[error(
+        "diverged at t = {time:.6e} s: {coordinate} moved {displacement:.3e} m from equilibrium"
+    )]
+    Diverged {
+        time: f64,
+        coordinate: &'static str,
+        displacement: f64,
+    },
+}
 
 /// Advances a model's state from sample time to sample time.
 pub(super) trait Stepper<D: FastPath> {

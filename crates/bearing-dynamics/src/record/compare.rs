@@ -2,7 +2,8 @@
 //! quantity's floor count as zero, and the convergence rule looks at the
 //! pedestal's peaks and rms.
 
-use super::{Channel, Quantity, SimulationReport};
+use super::channels::{Channel, Quantity};
+use super::report::SimulationReport;
 
 /// Floors of MODEL.md section 6: a value under its quantity's floor counts
 /// as zero in comparisons (m, m/s, m/s^2).

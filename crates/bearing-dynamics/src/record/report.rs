@@ -1,7 +1,7 @@
 //! What one simulation reports: plain data, serialisable, built once the
 //! record is complete.
 
-use super::{Channel, Quantity, SERIES_COUNT, series_index};
+use super::channels::{Channel, Quantity, SERIES_COUNT, series_index};
 use crate::case::ModelKind;
 use crate::contact::ContactStiffness;
 use crate::kinematics::FaultFrequencies;

@@ -5,7 +5,7 @@
 //! loads use it, and the fast contact kernel (`super::kernel`) is held to
 //! it by the tests.
 
-use super::kernel::{BallBlock, ball_blocks};
+use super::lanes::{BallBlock, ball_blocks};
 use crate::case::{Case, Support};
 use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};

@@ -8,53 +8,16 @@
 //! integrator step ([`StepContext`]), turned by a short series for the
 //! evaluations later in the step. The relative displacement is turned into
 //! ball 0's frame once, every ball then needs only its fixed offset angle's
-//! cosine and sine (a table of [`LANES`] balls a block), and a ball out of
+//! cosine and sine (a table of `LANES` balls a block), and a ball out of
 //! contact contributes `max(delta, 0) = 0` instead of taking a branch. The
 //! loop sees the healthy bearing; a ball in a defect then has its healthy
 //! contribution swapped for the one with its clearance, which most
 //! evaluations never need.
 
 use super::equations::{ContactForces, RigidRingModel};
+use super::lanes::{BallBlock, BallFrame, ForceSums, LANES};
 use crate::contact::hertz_load;
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
-
-/// Balls evaluated together by the contact kernel; ball tables are padded
-/// to a multiple of it with weightless balls. Four: one AVX2 register
-/// (two SSE2 ones in the baseline build). Against two, paper-6307-ball's
-/// eight balls run 12 % faster in the AVX2 loop; cwru-6205-outer's nine
-/// take three padding balls instead of one, and run as fast.
-pub(super) const LANES: usize = 4;
-
-/// [`LANES`] balls' offsets from ball 0 in the cage, `cos(2 pi j / Z)` and
-/// `sin(2 pi j / Z)`, with weight 1 for a real ball and 0 for padding: one
-/// block is one pass of the contact kernel, with no slice bounds to check.
-#[derive(Debug, Clone, PartialEq)]
-pub(super) struct BallBlock {
-    pub(super) offset_cos: [f64; LANES],
-    pub(super) offset_sin: [f64; LANES],
-    pub(super) weight: [f64; LANES],
-}
-
-/// The blocks of `ball_count` balls `ball_spacing` apart, padded to whole
-/// blocks with weightless balls.
-pub(super) fn ball_blocks(ball_count: usize, ball_spacing: f64) -> Vec<BallBlock> {
-    let real = |j: usize| j < ball_count;
-    let offset = |j: usize| ball_spacing * j as f64;
-    let block = |first: usize| BallBlock {
-        offset_cos: std::array::from_fn(|lane| {
-            let j = first + lane;
-            if real(j) { offset(j).cos() } else { 0.0 }
-        }),
-        offset_sin: std::array::from_fn(|lane| {
-            let j = first + lane;
-            if real(j) { offset(j).sin() } else { 0.0 }
-        }),
-        weight: std::array::from_fn(|lane| if real(first + lane) { 1.0 } else { 0.0 }),
-    };
-    (0..ball_count.div_ceil(LANES))
-        .map(|b| block(b * LANES))
-        .collect()
-}
 
 /// What the evaluations of one integrator step share, worked out once at
 /// the step's start: whether a defect can hold a ball during the step, and
@@ -70,24 +33,6 @@ pub struct StepContext {
     time: f64,
     sin_cage: f64,
     cos_cage: f64,
-}
-
-/// The relative displacement in ball 0's frame: `p` along ball 0's
-/// direction, `q` across it, `dz` axial (m).
-#[derive(Debug)]
-pub(super) struct BallFrame {
-    pub(super) p: f64,
-    pub(super) q: f64,
-    pub(super) dz: f64,
-}
-
-/// Sums over balls of `Q cos(alpha) cos(phi_j)`, `Q cos(alpha) sin(phi_j)`
-/// and `Q / A` (ball `j` at `phi_j` from ball 0).
-#[derive(Debug, Clone, Copy, Default)]
-pub(super) struct ForceSums {
-    pub(super) along: f64,
-    pub(super) across: f64,
-    pub(super) axial: f64,
 }
 
 impl RigidRingModel {
@@ -327,7 +272,7 @@ mod tests {
     fn contact_kernel_matches_the_ball_by_ball_sum() {
         for case in [Case::cwru_6205_outer(), Case::paper_6307_ball()] {
             let model = RigidRingModel::new(&case);
-            let statics = super::super::solve_static(&model).expect("static start");
+            let statics = super::super::statics::solve_static(&model).expect("static start");
             let [xs, ys, zs, xp, yp, _] = statics.positions;
             let mut in_defect = 0;
             for k in 0..20_000 {

@@ -7,7 +7,7 @@
 //! so the results are the same bit for bit; the tests hold them to that.
 
 use super::equations::RigidRingModel;
-use super::kernel::{BallBlock, ForceSums, LANES};
+use super::lanes::{BallBlock, ForceSums, LANES};
 use std::arch::x86_64::*;
 
 impl RigidRingModel {
@@ -149,8 +149,8 @@ fn lanes_in_order(v: __m256d) -> f64 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::kernel::BallFrame;
-    use super::super::solve_static;
+    use super::super::lanes::BallFrame;
+    use super::super::statics::solve_static;
     use super::*;
     use crate::case::Case;
     use crate::integrate::InstructionSet;

@@ -10,7 +10,8 @@
 //!   section 3 reads;
 //! - [`kernel`] and `kernel_avx2`: the same contact sum written for speed
 //!   (a block of balls at a time, one sine and cosine a step), the AVX2
-//!   copy in intrinsics; both held to the plain form by their tests;
+//!   copy in intrinsics, over the data layout of `lanes`; the kernel is
+//!   held to the plain form, the AVX2 copy to the kernel bit for bit;
 //! - [`statics`]: the static equilibrium every run starts from;
 //! - [`system`]: the model as the integrator takes it.
 
@@ -18,6 +19,7 @@ pub mod equations;
 pub mod kernel;
 #[cfg(target_arch = "x86_64")]
 mod kernel_avx2;
+mod lanes;
 pub mod statics;
 pub mod system;
 
