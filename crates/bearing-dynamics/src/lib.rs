@@ -17,6 +17,7 @@
 //! ```
 
 pub mod ball_resolved;
+mod benchmark_cases;
 pub mod case;
 pub mod catalogue;
 pub mod contact;
