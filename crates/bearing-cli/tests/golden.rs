@@ -208,32 +208,28 @@ fn check(name: &str, case: &str, model: &str) {
     );
     let stdout = String::from_utf8(output.stdout).unwrap();
     let now = one_member_a_line(&without_wall_time(stdout.trim()));
-    let golden_path = root.join(format!("tests/golden/{name}.{model}.json"));
+    let golden_file = format!("tests/golden/{name}.{model}.json");
+    let golden_path = root.join(&golden_file);
     let golden = std::fs::read_to_string(&golden_path);
     let update = std::env::var_os(UPDATE_VARIABLE).is_some_and(|v| v == "1");
     if update {
         match &golden {
             Ok(golden) if *golden == now => {}
             Ok(golden) => eprintln!(
-                "{}: updated; moved:\n  {}",
-                golden_path.display(),
+                "{golden_file}: updated; moved:\n  {}",
                 describe_changes(golden, &now).join("\n  ")
             ),
-            Err(_) => eprintln!("{}: written", golden_path.display()),
+            Err(_) => eprintln!("{golden_file}: written"),
         }
         std::fs::write(&golden_path, &now).unwrap();
         return;
     }
     let golden = golden.unwrap_or_else(|e| {
-        panic!(
-            "{}: {e}; `{UPDATE_VARIABLE}=1 cargo test -p bearing-cli --test golden` writes it",
-            golden_path.display()
-        )
+        panic!("{golden_file}: {e}; `{UPDATE_VARIABLE}=1 cargo test -p bearing-cli --test golden` writes it")
     });
     if golden != now {
         panic!(
-            "{case} ({model}) moved from {}:\n  {}\nA change meant to move results: `{UPDATE_VARIABLE}=1 cargo test -p bearing-cli --test golden`, committed on its own with the reason",
-            golden_path.display(),
+            "{case} ({model}) moved from {golden_file}:\n  {}\nA change meant to move results: `{UPDATE_VARIABLE}=1 cargo test -p bearing-cli --test golden`, committed on its own with the reason",
             describe_changes(&golden, &now).join("\n  ")
         );
     }
