@@ -26,12 +26,15 @@
 //! its steady path, not a ball at rest that the orbit then jerks along.
 
 use super::options::BallResolvedOptions;
-use crate::case::{Case, Support};
+use crate::case::Case;
 use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 use crate::rigid_ring::RigidRingModel;
-use crate::supports::{DOF, PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, SHAFT_X, SHAFT_Y, SHAFT_Z};
+use crate::supports::{
+    DOF, PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RingForces, SHAFT_X, SHAFT_Y, SHAFT_Z,
+    SupportEquations,
+};
 
 /// Position index of ball `j`'s offset `w_j = B_j - M_j` from the midpoint
 /// of its curvature centres, radial then axial.
@@ -73,9 +76,9 @@ pub struct BallResolvedModel {
     pub(super) restraint_stiffness: f64,
     restraint_damping: f64,
     pub(super) defects: Vec<ResolvedDefect>,
-    pub(super) support: Support,
-    pub(super) radial_load: f64,
-    pub(super) axial_load: f64,
+    /// The shaft, pedestal and resonator the rings sit in (MODEL.md
+    /// section 5, shared with the rigid-ring model).
+    pub(super) supports: SupportEquations,
     pub(super) options: BallResolvedOptions,
     /// The point `(x, y)` of the fixed frame (m) the cage turns about and
     /// the balls' radial offsets `u_j` are measured from: the origin until
@@ -241,9 +244,7 @@ impl BallResolvedModel {
                 .iter()
                 .map(|d| ResolvedDefect::new(*d, g, spin_rate))
                 .collect(),
-            support: case.support,
-            radial_load: case.operating.radial_load,
-            axial_load: case.operating.axial_load,
+            supports: SupportEquations::new(case),
             options,
             orbit_centre: [0.0; 2],
             rigid: RigidRingModel::new(case),
@@ -460,34 +461,11 @@ impl BallResolvedModel {
                 a[2 * ball + 1] = f[1] * inverse_mass;
             }
         });
-        let s = &self.support;
         let q: [f64; DOF] = std::array::from_fn(&pos);
         let v: [f64; DOF] = std::array::from_fn(&vel);
-        let resonator_spring = s.resonator_damping * (v[PEDESTAL_Y] - v[RESONATOR_Y])
-            + s.resonator_stiffness * (q[PEDESTAL_Y] - q[RESONATOR_Y]);
-        let a = [
-            (shaft[0] - s.shaft_damping * v[SHAFT_X] - s.shaft_stiffness * q[SHAFT_X])
-                / s.shaft_mass,
-            (shaft[1]
-                - self.radial_load
-                - s.shaft_damping * v[SHAFT_Y]
-                - s.shaft_stiffness * q[SHAFT_Y])
-                / s.shaft_mass,
-            (shaft[2] + self.axial_load
-                - s.shaft_damping * v[SHAFT_Z]
-                - s.shaft_stiffness * q[SHAFT_Z])
-                / s.shaft_mass,
-            (pedestal[0]
-                - s.pedestal_damping * v[PEDESTAL_X]
-                - s.pedestal_stiffness * q[PEDESTAL_X])
-                / s.pedestal_mass,
-            (pedestal[1]
-                - s.pedestal_damping * v[PEDESTAL_Y]
-                - s.pedestal_stiffness * q[PEDESTAL_Y]
-                - resonator_spring)
-                / s.pedestal_mass,
-            resonator_spring / s.resonator_mass,
-        ];
+        let a = self
+            .supports
+            .accelerations(&RingForces { shaft, pedestal }, &q, &v);
         if let Some(balls) = ball_accelerations {
             self.subtract_midpoint_accelerations(t, &q, &v, &a, balls);
         }
@@ -555,7 +533,7 @@ impl BallResolvedModel {
     /// through their imposed orbit, and the work it does moves energy in
     /// and out as the loaded zone sweeps through them.
     pub fn energy(&self, t: f64, pos: impl Fn(usize) -> f64, vel: impl Fn(usize) -> f64) -> f64 {
-        let s = &self.support;
+        let s = self.supports.support();
         let q: [f64; DOF] = std::array::from_fn(&pos);
         let v: [f64; DOF] = std::array::from_fn(&vel);
         let mut kinetic = 0.5
@@ -566,8 +544,8 @@ impl BallResolvedModel {
             * (s.shaft_stiffness * (q[SHAFT_X].powi(2) + q[SHAFT_Y].powi(2) + q[SHAFT_Z].powi(2))
                 + s.pedestal_stiffness * (q[PEDESTAL_X].powi(2) + q[PEDESTAL_Y].powi(2))
                 + s.resonator_stiffness * (q[PEDESTAL_Y] - q[RESONATOR_Y]).powi(2))
-            + self.radial_load * q[SHAFT_Y]
-            - self.axial_load * q[SHAFT_Z];
+            + self.supports.radial_load() * q[SHAFT_Y]
+            - self.supports.axial_load() * q[SHAFT_Z];
         self.for_each_ball(t, &pos, &vel, true, |_, b| {
             kinetic += 0.5 * self.ball_mass * (b.velocity[0].powi(2) + b.velocity[1].powi(2));
             for (c, stiffness) in [

@@ -189,11 +189,12 @@ fn local(unknowns: &[f64], ball: usize) -> [f64; LOCAL] {
 /// The residuals of all static equations (unknowns `x_s, y_s, z_s, x_p,
 /// y_p, u_0, z_0, ...`), for the report and the tests.
 fn full_residual(model: &BallResolvedModel, unknowns: &[f64]) -> Vec<f64> {
-    let s = &model.support;
+    let s = model.supports.support();
+    let (radial_load, axial_load) = (model.supports.radial_load(), model.supports.axial_load());
     let mut r = vec![0.0; unknowns.len()];
     r[0] = -s.shaft_stiffness * unknowns[0];
-    r[1] = -model.radial_load - s.shaft_stiffness * unknowns[1];
-    r[2] = model.axial_load - s.shaft_stiffness * unknowns[2];
+    r[1] = -radial_load - s.shaft_stiffness * unknowns[1];
+    r[2] = axial_load - s.shaft_stiffness * unknowns[2];
     r[3] = -s.pedestal_stiffness * unknowns[3];
     r[4] = -s.pedestal_stiffness * unknowns[4];
     for ball in 0..model.ball_count {
@@ -214,11 +215,12 @@ fn condensed_residual(
     balls: &mut [f64],
     tolerance: f64,
 ) -> Result<(Vec<f64>, Mat<f64>), StaticError> {
-    let s = &model.support;
+    let s = model.supports.support();
+    let (radial_load, axial_load) = (model.supports.radial_load(), model.supports.axial_load());
     let mut r = vec![
         -s.shaft_stiffness * rings[0],
-        -model.radial_load - s.shaft_stiffness * rings[1],
-        model.axial_load - s.shaft_stiffness * rings[2],
+        -radial_load - s.shaft_stiffness * rings[1],
+        axial_load - s.shaft_stiffness * rings[2],
         -s.pedestal_stiffness * rings[3],
         -s.pedestal_stiffness * rings[4],
     ];
@@ -403,8 +405,10 @@ impl BallResolvedModel {
     /// Solves the static equations of the healthy bearing at `t = 0`.
     pub fn solve_static(&self) -> Result<BallResolvedStatics, StaticError> {
         let z = self.ball_count;
-        let load_scale =
-            self.radial_load + self.axial_load + 1.0 + z as f64 * self.centrifugal_force();
+        let load_scale = self.supports.radial_load()
+            + self.supports.axial_load()
+            + 1.0
+            + z as f64 * self.centrifugal_force();
         let tolerance = 1e-11 * load_scale;
         let rigid = solve_static(&self.rigid)?;
         // Each ball is solved to well below the ring tolerance, so the
@@ -537,7 +541,7 @@ mod tests {
     #[test]
     fn static_forces_are_the_equations_of_motion_at_rest() {
         let model = model(20_000.0);
-        let s = model.support;
+        let s = *model.supports.support();
         let statics = model.solve_static().unwrap();
         let z = model.ball_count;
         // Unknowns off equilibrium: rings and every ball moved.
