@@ -15,6 +15,7 @@
 //! split into two contacts) to add.
 
 use super::equations::{BallResolvedModel, ball_index};
+use crate::contact::hertz_load;
 use crate::record::StaticSolution;
 use crate::rigid_ring::{StaticError, solve_static};
 use crate::supports::{DOF, RESONATOR_Y};
@@ -138,7 +139,7 @@ fn ball_terms(model: &BallResolvedModel, ball: usize, q: &[f64; LOCAL]) -> BallT
         if deflection <= 0.0 {
             continue;
         }
-        let load = stiffness * deflection.powf(1.5);
+        let load = hertz_load(stiffness, deflection);
         let load_rate = 1.5 * stiffness * deflection.sqrt();
         let h = std::array::from_fn(|i| {
             std::array::from_fn(|j| {
