@@ -29,11 +29,13 @@
 //! ```
 
 mod equations;
+mod observables;
 mod options;
 mod statics;
 mod system;
 
-pub use equations::{BallResolvedModel, ContactLoads};
+pub use equations::BallResolvedModel;
+pub use observables::ContactLoads;
 pub use options::{BallResolvedOptions, STEEL_DENSITY};
 pub use statics::BallResolvedStatics;
 pub use system::BallResolvedSystem;

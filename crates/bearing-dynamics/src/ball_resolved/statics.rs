@@ -13,6 +13,11 @@
 //! with each ball first brought to its own equilibrium between the fixed
 //! rings; Newton then only has the balls' inertia (centrifugal force, the
 //! split into two contacts) to add.
+//!
+//! One algorithm, one file: the balls' static terms with their Jacobian,
+//! their condensation onto the rings, Newton's method, and the tests that
+//! hold the Jacobian to finite differences and the forces to the equations
+//! of motion.
 
 use super::equations::{BallResolvedModel, ball_index};
 use crate::contact::hertz_load;

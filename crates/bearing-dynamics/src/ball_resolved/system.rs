@@ -4,7 +4,8 @@
 //! rigid-ring model's bodies in [`crate::Channel`] order, so the recorded
 //! channels and reports compare like with like.
 
-use super::equations::{BallResolvedModel, ContactLoads};
+use super::equations::BallResolvedModel;
+use super::observables::ContactLoads;
 use super::statics::BallResolvedStatics;
 use crate::case::SolverOptions;
 use crate::integrate::{Dynamics, OdeSystem, stable_step};
