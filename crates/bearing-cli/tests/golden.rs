@@ -9,8 +9,8 @@
 //! why. The ball-resolved run of a case is its file with `model =
 //! "ball-resolved"` in place of `model = "rigid-ring-6dof"`.
 //!
-//! Regenerate after such a change (the test then prints what moved and
-//! passes):
+//! Regenerate after such a change (with `-- --nocapture` the test prints
+//! what moved):
 //!
 //! ```text
 //! BEARING_UPDATE_GOLDEN=1 cargo test -p bearing-cli --test golden

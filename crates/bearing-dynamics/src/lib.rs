@@ -1,11 +1,12 @@
-//! The dynamics core of bearing-sweep: the rigid-ring 6-DOF model of
-//! `MODEL.md`, its static equilibrium, an adaptive Runge-Kutta integrator
-//! with dense output, and the streaming statistics and envelope spectrum of
-//! the recorded vibration.
+//! The dynamics core of bearing-sweep: rolling-bearing models with
+//! localized defects (the rigid-ring 6-DOF model of `MODEL.md`, and the
+//! ball-resolved model beside it), their static equilibrium, an adaptive
+//! Runge-Kutta integrator with dense output, and the streaming statistics
+//! and envelope spectrum of the recorded vibration.
 //!
 //! The crate is plain data and pure functions: no files, no threads, no
 //! clocks. A caller (the sweep orchestrator, the `bearing` binary) builds a
-//! [`Case`], calls [`simulate`], and decides where the numbers go; recorded
+//! [`Case`], calls [`simulate()`], and decides where the numbers go; recorded
 //! samples are pushed into a [`SampleSink`] the caller implements, so a sweep
 //! never holds a whole time series it does not want.
 //!
@@ -15,6 +16,47 @@
 //! let f = FaultFrequencies::new(&case.geometry, case.operating.shaft_speed);
 //! assert!((f.bpfo / f.shaft - 3.5848).abs() < 2e-3);
 //! ```
+//!
+//! # Layout
+//!
+//! The modules follow `MODEL.md`'s sections, in layers; each uses only the
+//! layers above it, and no module imports one that imports it back:
+//!
+//! 1. the bearing and its inputs: [`geometry`], [`catalogue`] and
+//!    [`kinematics`] (section 1), [`contact`] (section 2: the Hamrock-Brewe
+//!    stiffness and the one Hertz law), [`defect`] (section 4), [`case`]
+//!    (one simulation's inputs, SI units, with the benchmark cases of
+//!    section 7), and [`fastmath`], the inlined elementary functions of the
+//!    hot paths;
+//! 2. [`supports`]: the bodies' coordinates, which begin every model's
+//!    state, and the shaft, pedestal and resonator equations of section 5,
+//!    which both models share;
+//! 3. [`signal`] (the statistics and the envelope spectrum) and [`record`]
+//!    (the recorded series, the sink, the report and the comparisons of
+//!    section 6);
+//! 4. [`integrate`]: the Dormand-Prince stepper and the RK4 reference, the
+//!    stability limits, the steppers that end on defect edges, the sampling
+//!    loop and its AVX2 copy. It sees a model only through its traits,
+//!    [`integrate::Dynamics`] and the optional [`integrate::FastPath`];
+//! 5. the models: [`rigid_ring`] (section 3: the equations ball by ball,
+//!    the fast contact kernel and its AVX2 copy held to them, the statics,
+//!    the integrable system) and [`ball_resolved`], which starts from the
+//!    rigid ring's static solution;
+//! 6. [`noise`], measurement noise added to a finished record;
+//! 7. [`mod@simulate`], the one entry point, [`simulate()`], which
+//!    assembles the rest.
+//!
+//! A new model is a folder beside `rigid_ring/` whose system implements
+//! [`integrate::Dynamics`]; a new defect shape is a profile in `defect/`;
+//! anything that changes how balls and rings turn (speed, slip) is
+//! [`kinematics::Orbit`], which the ball angles and the defect events of
+//! both models read.
+//!
+//! The hot path is one function per instruction set: the sampling loop,
+//! the stepper, the model's right-hand side and the contact kernel are
+//! `#[inline(always)]` down the chain, so the loop's
+//! `#[target_feature(enable = "avx2,fma")]` copy holds all of it (a
+//! function left out of line is compiled once, for the baseline).
 
 pub mod ball_resolved;
 mod benchmark_cases;

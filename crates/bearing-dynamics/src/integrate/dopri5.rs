@@ -9,6 +9,10 @@
 //! continuous extension delivers the state at every sample time without
 //! tying the step to the sample rate. The stage buffers are allocated once,
 //! so a step allocates nothing.
+//!
+//! One algorithm, one file: the tableau, the stepper with its step-size
+//! controller and continuous extension, and their tests against an
+//! oscillator with a known solution.
 
 // The stage formulas combine several arrays component by component; index
 // loops read like the tableau they implement.

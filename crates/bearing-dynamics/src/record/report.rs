@@ -70,7 +70,7 @@ pub struct AppliedNoise {
     pub seed: u64,
     /// The key of its streams (`crate::noise::stream_key`).
     pub stream_key: u64,
-    /// Standard deviation of the noise on each series, in [`Sample`]
+    /// Standard deviation of the noise on each series, in [`super::Sample`]
     /// order (SI units).
     pub levels: [f64; SERIES_COUNT],
 }

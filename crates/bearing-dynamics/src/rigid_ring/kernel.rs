@@ -102,7 +102,7 @@ impl RigidRingModel {
     }
 
     /// [`Self::contact_forces`]; `AVX2` true runs the kernel as written out
-    /// for AVX2 ([`Self::healthy_sums_avx2`], with the same results), and
+    /// for AVX2 (`kernel_avx2`, with the same results), and
     /// must be true only where the processor has AVX2 and FMA.
     #[inline(always)]
     pub fn contact_forces_with<const AVX2: bool>(

@@ -54,7 +54,7 @@ impl RigidRingSystem<'_> {
 impl RigidRingSystem<'_> {
     /// The largest stable step, from the eigenvalues of the model linearised
     /// at its static equilibrium with the contact stiffened by
-    /// [`CONTACT_STIFFENING`]: Hertz stiffness rises as `Q^(1/3)`, so a ball
+    /// `CONTACT_STIFFENING`: Hertz stiffness rises as `Q^(1/3)`, so a ball
     /// carrying several times its static load at a defect's exit stiffens
     /// its mode. The supports and the resonator are linear and need no such
     /// allowance; on the MODEL.md rigs the resonator's mode sets the limit.

@@ -24,6 +24,10 @@
 //! An [`EnvelopeAnalyzer`] is built once per record length: FFT planning and
 //! buffers are the expensive part, and a sweep analyses thousands of records
 //! of the same length (and, case after case, the same band).
+//!
+//! One algorithm, one file: the analyzer, the summary read off its
+//! spectrum, and their tests on signals with known envelopes (half the
+//! file).
 
 use crate::kinematics::FaultFrequencies;
 use realfft::{RealFftPlanner, RealToComplex};
