@@ -8,10 +8,9 @@
 //! The same again for the evaluation inside a step between defect passages
 //! in the AVX2 copy of the integration loop, where the processor has it.
 use bearing_dynamics::Case;
-use bearing_dynamics::model::{RigidRingModel, STATE_LEN};
-use bearing_dynamics::ode::OdeSystem;
-use bearing_dynamics::simulate::{DeviationSystem, Dynamics, Stretch};
-use bearing_dynamics::statics::solve_static;
+use bearing_dynamics::integrate::{FastPath, OdeSystem, Stretch};
+use bearing_dynamics::rigid_ring::{RigidRingModel, RigidRingSystem, solve_static};
+use bearing_dynamics::supports::STATE_LEN;
 use std::hint::black_box;
 
 const EVALUATIONS: usize = 2_000_000;
@@ -23,7 +22,7 @@ fn main() {
     ] {
         let model = RigidRingModel::new(&case);
         let statics = solve_static(&model).expect("the MODEL.md cases have a static solution");
-        let system = DeviationSystem {
+        let system = RigidRingSystem {
             model: &model,
             equilibrium: statics.positions,
         };
@@ -102,9 +101,9 @@ fn chained_and_independent(
 
 /// The evaluation as the integration loop runs it between defect passages:
 /// inside one step (its context taken once), the healthy bearing, compiled
-/// for AVX2 and FMA as `simulate::record`'s fast copy is.
+/// for AVX2 and FMA as the integration loop's fast copy is.
 #[target_feature(enable = "avx2,fma")]
-fn in_step_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> (f64, f64) {
+fn in_step_avx2(system: &RigidRingSystem, states: &[[f64; STATE_LEN]]) -> (f64, f64) {
     let start_time = 0.01;
     let step = system.step_context(Stretch::Healthy, start_time);
     // Times inside a step of 40 us, as DOPRI5's stages are.
@@ -120,7 +119,7 @@ fn in_step_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> (f64, 
 /// two would overlap and each would take less (what running two cases
 /// interleaved in one thread would gain).
 #[target_feature(enable = "avx2,fma")]
-fn two_chains_avx2(system: &DeviationSystem, states: &[[f64; STATE_LEN]]) -> f64 {
+fn two_chains_avx2(system: &RigidRingSystem, states: &[[f64; STATE_LEN]]) -> f64 {
     let start_time = 0.01;
     let step = system.step_context(Stretch::Healthy, start_time);
     let time = |k: usize| start_time + (k % 8) as f64 * 5e-6;

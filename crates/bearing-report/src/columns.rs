@@ -16,7 +16,7 @@ pub const SIZE: &str = bearing_table::SIZE_MM;
 /// Under these a value counts as zero (MODEL.md section 6): a healthy
 /// bearing with every ball loaded vibrates at round-off level.
 pub fn floor(quantity: Quantity) -> f64 {
-    bearing_dynamics::simulate::comparison_floor(quantity)
+    bearing_dynamics::record::comparison_floor(quantity)
 }
 
 /// How a quantity is shown in tables and figures: the factor from SI and

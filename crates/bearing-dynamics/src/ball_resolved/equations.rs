@@ -25,14 +25,14 @@
 //! vibration, not its orbit, and `w' = 0` at the start is the ball riding
 //! its steady path, not a ball at rest that the orbit then jerks along.
 
-use super::BallResolvedOptions;
-use super::defects::SplitDefect;
-use crate::case::{Case, Support};
-use crate::contact::ContactStiffness;
+use super::options::BallResolvedOptions;
+use crate::case::Case;
+use crate::contact::{ContactStiffness, hertz_load};
+use crate::defect::{MAX_DEFECTS, ResolvedDefect};
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
-use crate::model::{
-    DOF, MAX_DEFECTS, PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y,
-    SHAFT_Z,
+use crate::rigid_ring::RigidRingModel;
+use crate::supports::{
+    DOF, PEDESTAL_X, PEDESTAL_Y, RingForces, SHAFT_X, SHAFT_Y, SHAFT_Z, SupportEquations,
 };
 
 /// Position index of ball `j`'s offset `w_j = B_j - M_j` from the midpoint
@@ -74,10 +74,10 @@ pub struct BallResolvedModel {
     /// Restraint spring (N/m) and dashpot (N s/m).
     pub(super) restraint_stiffness: f64,
     restraint_damping: f64,
-    pub(super) defects: Vec<SplitDefect>,
-    pub(super) support: Support,
-    pub(super) radial_load: f64,
-    pub(super) axial_load: f64,
+    pub(super) defects: Vec<ResolvedDefect>,
+    /// The shaft, pedestal and resonator the rings sit in (MODEL.md
+    /// section 5, shared with the rigid-ring model).
+    pub(super) supports: SupportEquations,
     pub(super) options: BallResolvedOptions,
     /// The point `(x, y)` of the fixed frame (m) the cage turns about and
     /// the balls' radial offsets `u_j` are measured from: the origin until
@@ -87,21 +87,6 @@ pub struct BallResolvedModel {
     /// The same case with massless balls: its static solution is where
     /// Newton starts.
     pub(super) rigid: RigidRingModel,
-}
-
-/// Each ball's contact loads and contact angles at one instant.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct ContactLoads {
-    /// `Q_i` (N), the inner contact's load, damping included.
-    pub inner: Vec<f64>,
-    /// `Q_o` (N).
-    pub outer: Vec<f64>,
-    /// Inner contact angle (rad): the direction from the ball centre to the
-    /// inner curvature centre, from the radial plane towards +z.
-    pub inner_angles: Vec<f64>,
-    /// Outer contact angle (rad): from the outer curvature centre to the
-    /// ball centre.
-    pub outer_angles: Vec<f64>,
 }
 
 /// One contact of one ball.
@@ -185,11 +170,10 @@ fn contact(
             load: 0.0,
         };
     }
-    let root = deflection.sqrt();
-    let elastic = stiffness * deflection * root;
+    let elastic = hertz_load(stiffness, deflection);
     let load = if damping > 0.0 {
         let rate = n[0] * d_rate[0] + n[1] * d_rate[1];
-        (elastic + damping * root.sqrt() * rate).max(0.0)
+        (elastic + damping * deflection.sqrt().sqrt() * rate).max(0.0)
     } else {
         elastic
     };
@@ -242,11 +226,9 @@ impl BallResolvedModel {
             defects: case
                 .defects
                 .iter()
-                .map(|d| SplitDefect::new(*d, g, spin_rate))
+                .map(|d| ResolvedDefect::new(*d, g, spin_rate))
                 .collect(),
-            support: case.support,
-            radial_load: case.operating.radial_load,
-            axial_load: case.operating.axial_load,
+            supports: SupportEquations::new(case),
             options,
             orbit_centre: [0.0; 2],
             rigid: RigidRingModel::new(case),
@@ -296,7 +278,7 @@ impl BallResolvedModel {
         &self.options
     }
 
-    pub fn defects(&self) -> &[SplitDefect] {
+    pub fn defects(&self) -> &[ResolvedDefect] {
         &self.defects
     }
 
@@ -347,14 +329,14 @@ impl BallResolvedModel {
         let mut touched = [(usize::MAX, 0.0, 0.0); MAX_DEFECTS];
         if with_defects {
             for (slot, defect) in touched.iter_mut().zip(&self.defects) {
-                let (ball, theta) = defect.resolved.candidate_ball(
+                let (ball, theta) = defect.candidate_ball(
                     theta_first,
                     self.orbit.ball_spacing,
                     self.ball_count,
                     t,
                     self.orbit.shaft_speed,
                 );
-                let c = defect.clearances(ball, theta, t, self.orbit.shaft_speed);
+                let c = defect.raceway_clearances(ball, theta, t, self.orbit.shaft_speed);
                 *slot = (ball, c.inner, c.outer);
             }
         }
@@ -463,34 +445,11 @@ impl BallResolvedModel {
                 a[2 * ball + 1] = f[1] * inverse_mass;
             }
         });
-        let s = &self.support;
         let q: [f64; DOF] = std::array::from_fn(&pos);
         let v: [f64; DOF] = std::array::from_fn(&vel);
-        let resonator_spring = s.resonator_damping * (v[PEDESTAL_Y] - v[RESONATOR_Y])
-            + s.resonator_stiffness * (q[PEDESTAL_Y] - q[RESONATOR_Y]);
-        let a = [
-            (shaft[0] - s.shaft_damping * v[SHAFT_X] - s.shaft_stiffness * q[SHAFT_X])
-                / s.shaft_mass,
-            (shaft[1]
-                - self.radial_load
-                - s.shaft_damping * v[SHAFT_Y]
-                - s.shaft_stiffness * q[SHAFT_Y])
-                / s.shaft_mass,
-            (shaft[2] + self.axial_load
-                - s.shaft_damping * v[SHAFT_Z]
-                - s.shaft_stiffness * q[SHAFT_Z])
-                / s.shaft_mass,
-            (pedestal[0]
-                - s.pedestal_damping * v[PEDESTAL_X]
-                - s.pedestal_stiffness * q[PEDESTAL_X])
-                / s.pedestal_mass,
-            (pedestal[1]
-                - s.pedestal_damping * v[PEDESTAL_Y]
-                - s.pedestal_stiffness * q[PEDESTAL_Y]
-                - resonator_spring)
-                / s.pedestal_mass,
-            resonator_spring / s.resonator_mass,
-        ];
+        let a = self
+            .supports
+            .accelerations(&RingForces { shaft, pedestal }, &q, &v);
         if let Some(balls) = ball_accelerations {
             self.subtract_midpoint_accelerations(t, &q, &v, &a, balls);
         }
@@ -523,67 +482,5 @@ impl BallResolvedModel {
             balls[2 * ball] -= 0.5 * radial;
             balls[2 * ball + 1] -= 0.5 * a[SHAFT_Z];
         }
-    }
-
-    /// Each ball's contact loads and angles at time `t`, defects included.
-    pub fn contact_loads(
-        &self,
-        t: f64,
-        pos: impl Fn(usize) -> f64,
-        vel: impl Fn(usize) -> f64,
-    ) -> ContactLoads {
-        let z = self.ball_count;
-        let mut loads = ContactLoads {
-            inner: vec![0.0; z],
-            outer: vec![0.0; z],
-            inner_angles: vec![0.0; z],
-            outer_angles: vec![0.0; z],
-        };
-        self.for_each_ball(t, pos, vel, true, |ball, b| {
-            loads.inner[ball] = b.inner.load;
-            loads.outer[ball] = b.outer.load;
-            // n_i points from C_i to the ball; the angle is of -n_i.
-            loads.inner_angles[ball] = (-b.inner.n[1]).atan2(-b.inner.n[0]);
-            loads.outer_angles[ball] = b.outer.n[1].atan2(b.outer.n[0]);
-        });
-        loads
-    }
-
-    /// The total energy `T + V` (J): the kinetic energy of rings, resonator
-    /// and balls (their translation; the imposed spin's is a constant and
-    /// left out), the contacts' `(2/5) K delta^(5/2)`, the restraint's, the
-    /// supports' springs and the loads' potential `F_r y_s - F_a z_s`. It
-    /// is conserved only when every dissipation is off, no defect is
-    /// present and the shaft is at rest: a turning shaft drives the balls
-    /// through their imposed orbit, and the work it does moves energy in
-    /// and out as the loaded zone sweeps through them.
-    pub fn energy(&self, t: f64, pos: impl Fn(usize) -> f64, vel: impl Fn(usize) -> f64) -> f64 {
-        let s = &self.support;
-        let q: [f64; DOF] = std::array::from_fn(&pos);
-        let v: [f64; DOF] = std::array::from_fn(&vel);
-        let mut kinetic = 0.5
-            * (s.shaft_mass * (v[SHAFT_X].powi(2) + v[SHAFT_Y].powi(2) + v[SHAFT_Z].powi(2))
-                + s.pedestal_mass * (v[PEDESTAL_X].powi(2) + v[PEDESTAL_Y].powi(2))
-                + s.resonator_mass * v[RESONATOR_Y].powi(2));
-        let mut potential = 0.5
-            * (s.shaft_stiffness * (q[SHAFT_X].powi(2) + q[SHAFT_Y].powi(2) + q[SHAFT_Z].powi(2))
-                + s.pedestal_stiffness * (q[PEDESTAL_X].powi(2) + q[PEDESTAL_Y].powi(2))
-                + s.resonator_stiffness * (q[PEDESTAL_Y] - q[RESONATOR_Y]).powi(2))
-            + self.radial_load * q[SHAFT_Y]
-            - self.axial_load * q[SHAFT_Z];
-        self.for_each_ball(t, &pos, &vel, true, |_, b| {
-            kinetic += 0.5 * self.ball_mass * (b.velocity[0].powi(2) + b.velocity[1].powi(2));
-            for (c, stiffness) in [
-                (&b.inner, self.inner_stiffness),
-                (&b.outer, self.outer_stiffness),
-            ] {
-                if c.deflection > 0.0 {
-                    potential += 0.4 * stiffness * c.deflection.powf(2.5);
-                }
-            }
-            let r = b.restraint_offset;
-            potential += 0.5 * self.restraint_stiffness * (r[0] * r[0] + r[1] * r[1]);
-        });
-        kinetic + potential
     }
 }

@@ -7,7 +7,7 @@
 //! MODEL.md section 1. The derivation, with every assumption, is
 //! `docs/ball-resolved-model.md`.
 //!
-//! It sits beside the rigid-ring model of [`crate::model`] and shares its
+//! It sits beside the rigid-ring model of [`crate::rigid_ring`] and shares its
 //! ring equations (MODEL.md section 5), its recorded channels and its
 //! defect profiles; with massless balls it reduces to that model exactly,
 //! and the test suite holds the two together at low speed and small ball
@@ -28,100 +28,14 @@
 //! assert!((radial_excess / model.centrifugal_force() - 1.0).abs() < 1e-2);
 //! ```
 
-mod defects;
 mod equations;
+mod observables;
+mod options;
 mod statics;
 mod system;
 
-pub use defects::{Clearances, SplitDefect};
-pub use equations::{BallResolvedModel, ContactLoads};
+pub use equations::BallResolvedModel;
+pub use observables::ContactLoads;
+pub use options::{BallResolvedOptions, STEEL_DENSITY};
 pub use statics::BallResolvedStatics;
 pub use system::BallResolvedSystem;
-
-use crate::case::Case;
-use crate::simulate::{
-    Integrator, SampleSink, SimulationError, SimulationReport, Workspace, integrate,
-};
-use serde::{Deserialize, Serialize};
-
-/// Parameters of the ball-resolved model that the case format does not
-/// carry. Every default is documented in `docs/ball-resolved-model.md`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct BallResolvedOptions {
-    /// Ball density (kg/m^3): the ball mass is `rho pi D^3 / 6`. Lowering
-    /// it approaches MODEL.md's massless ball.
-    pub ball_density: f64,
-    /// Damping ratio `zeta_c` of each contact: a Kelvin-Voigt dashpot
-    /// `c = 2 zeta_c sqrt(k m)` beside the contact's tangent stiffness
-    /// `k = 1.5 K delta^0.5`, so that a ball ringing against one contact
-    /// decays at this ratio whatever its load. Zero turns it off.
-    pub contact_damping_ratio: f64,
-    /// Natural frequency (Hz) of the weak cage and lubricant restraint that
-    /// holds an unloaded ball near the middle of its pocket: a spring
-    /// `m (2 pi f)^2` between the ball centre and the midpoint of its two
-    /// groove curvature centres. Zero turns it off.
-    pub restraint_frequency: f64,
-    /// Damping ratio of that restraint.
-    pub restraint_damping_ratio: f64,
-}
-
-/// Bearing steel (AISI 52100), kg/m^3.
-pub const STEEL_DENSITY: f64 = 7850.0;
-
-impl Default for BallResolvedOptions {
-    fn default() -> Self {
-        Self {
-            ball_density: STEEL_DENSITY,
-            contact_damping_ratio: 0.05,
-            restraint_frequency: 50.0,
-            restraint_damping_ratio: 1.0,
-        }
-    }
-}
-
-impl BallResolvedOptions {
-    /// Every dissipation off: contact, restraint (the supports' dampers are
-    /// the case's).
-    pub fn undamped(&self) -> Self {
-        Self {
-            contact_damping_ratio: 0.0,
-            restraint_damping_ratio: 0.0,
-            ..*self
-        }
-    }
-}
-
-/// Runs one case in the ball-resolved model with the default options:
-/// static equilibrium of rings and balls, then [`integrate`].
-pub fn simulate(
-    case: &Case,
-    workspace: &mut Workspace,
-    sink: &mut dyn SampleSink,
-) -> Result<SimulationReport, SimulationError> {
-    simulate_with(case, BallResolvedOptions::default(), workspace, sink)
-}
-
-/// [`simulate`] with explicit options.
-pub fn simulate_with(
-    case: &Case,
-    options: BallResolvedOptions,
-    workspace: &mut Workspace,
-    sink: &mut dyn SampleSink,
-) -> Result<SimulationReport, SimulationError> {
-    simulate_using(case, options, Integrator::Adaptive, workspace, sink)
-}
-
-/// [`simulate_with`] with a chosen integrator.
-pub fn simulate_using(
-    case: &Case,
-    options: BallResolvedOptions,
-    integrator: Integrator,
-    workspace: &mut Workspace,
-    sink: &mut dyn SampleSink,
-) -> Result<SimulationReport, SimulationError> {
-    case.validate()?;
-    let model = BallResolvedModel::new(case, options);
-    let statics = model.solve_static()?;
-    let system = BallResolvedSystem::new(&model, &statics);
-    integrate(&system, statics.solution, case, integrator, workspace, sink)
-}

@@ -1,17 +1,16 @@
-//! The ball-resolved model as a first-order system for [`integrate`]: state
+//! The ball-resolved model as a first-order system for the integrator: state
 //! `(positions, velocities)` with positions the deviation from the static
 //! equilibrium of rings and balls. The first [`DOF`] positions are the
 //! rigid-ring model's bodies in [`crate::Channel`] order, so the recorded
 //! channels and reports compare like with like.
-//!
-//! [`integrate`]: crate::simulate::integrate
 
-use super::equations::{BallResolvedModel, ContactLoads};
+use super::equations::BallResolvedModel;
+use super::observables::ContactLoads;
 use super::statics::BallResolvedStatics;
 use crate::case::SolverOptions;
-use crate::model::DOF;
-use crate::ode::OdeSystem;
-use crate::simulate::{Dynamics, Sample, Stretch, stable_step};
+use crate::integrate::{Dynamics, OdeSystem, stable_step};
+use crate::record::Sample;
+use crate::supports::DOF;
 
 /// The model with the equilibrium its state is measured from.
 pub struct BallResolvedSystem {
@@ -87,9 +86,6 @@ impl OdeSystem<Vec<f64>> for BallResolvedSystem {
 
 impl Dynamics for BallResolvedSystem {
     type State = Vec<f64>;
-    type Step = ();
-
-    fn step_context(&self, _stretch: Stretch, _t: f64) {}
 
     fn initial_state(&self) -> Vec<f64> {
         vec![0.0; 2 * self.equilibrium.len()]
@@ -107,10 +103,7 @@ impl Dynamics for BallResolvedSystem {
         let passage = model
             .defects()
             .iter()
-            .map(|d| {
-                d.resolved
-                    .passage_time(model.shaft_speed(), model.cage_speed())
-            })
+            .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
             .fold(f64::INFINITY, f64::min);
         (passage / 4.0).min(stable_step(self))
     }
@@ -122,11 +115,7 @@ impl Dynamics for BallResolvedSystem {
     /// moved the statistics by as much as a tenfold tighter tolerance).
     fn next_event(&self, t: f64) -> f64 {
         let model = &self.model;
-        crate::defect::next_kink_time_of(
-            model.defects().iter().map(|d| &d.resolved),
-            t,
-            &model.orbit(),
-        )
+        crate::defect::next_kink_time_of(model.defects(), t, &model.orbit())
     }
 
     #[inline]

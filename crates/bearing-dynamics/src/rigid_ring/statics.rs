@@ -9,29 +9,12 @@
 //! by the lower half), so the Jacobian is never the zero matrix of a ring
 //! floating in its clearance.
 
-use crate::model::{
-    PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, RigidRingModel, SHAFT_X, SHAFT_Y, SHAFT_Z,
-};
+use super::equations::RigidRingModel;
+use crate::contact::hertz_load;
+use crate::record::StaticSolution;
+use crate::supports::{PEDESTAL_X, PEDESTAL_Y, RESONATOR_Y, SHAFT_X, SHAFT_Y, SHAFT_Z};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
-use serde::{Deserialize, Serialize};
-
-/// The static equilibrium, SI units.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StaticSolution {
-    /// Generalised coordinates `x_s, y_s, z_s, x_p, y_p, y_r` (m).
-    pub positions: [f64; 6],
-    /// Inner ring relative to outer ring, `dx, dy, dz` (m).
-    pub relative: [f64; 3],
-    /// Each ball's load `Q_j` (N) at `t = 0`.
-    pub ball_loads: Vec<f64>,
-    /// The largest of `ball_loads` (N).
-    pub max_ball_load: f64,
-    /// Newton iterations taken.
-    pub iterations: usize,
-    /// Largest force residual left (N).
-    pub residual: f64,
-}
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum StaticError {
@@ -101,7 +84,7 @@ fn initial_guess(model: &RigidRingModel) -> Unknowns {
         let axial_of = |delta: f64| {
             let a = a0 + delta;
             let dz = (a * a - radial_offset * radial_offset).max(0.0).sqrt();
-            (z * stiffness * delta.powf(1.5) * dz / a, dz)
+            (z * hertz_load(stiffness, delta) * dz / a, dz)
         };
         let (mut low, mut high) = (0.0, a0);
         for _ in 0..200 {
