@@ -1,7 +1,7 @@
 //! The ball-resolved Lagrangian model (`docs/ball-resolved-model.md`):
 //! its limit of massless balls is the rigid-ring model, its balls carry
 //! their centrifugal force on the outer raceway, it conserves energy when
-//! nothing dissipates, and it meets MODEL.md's convergence rule.
+//! nothing dissipates, and it meets docs/model.md's convergence rule.
 
 use bearing_dynamics::ball_resolved::{
     BallResolvedModel, BallResolvedOptions, BallResolvedSystem, STEEL_DENSITY,

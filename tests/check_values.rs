@@ -1,4 +1,4 @@
-//! MODEL.md section 8: closed-form and static quantities of the two
+//! docs/model.md section 8: closed-form and static quantities of the two
 //! benchmark cases against an independent implementation's values.
 
 use bearing_dynamics::rigid_ring::{RigidRingModel, solve_static};

@@ -53,7 +53,7 @@ fn hamrock_brewe_against_the_exact_hertz_solution() {
     // = 32.6 inner, 14.7 outer) the Hamrock-Brewe closed forms are off by
     // +1.27 % (K_i) and -1.42 % (K_o), measured here and with SciPy's
     // ellipk/ellipe; the errors nearly cancel in the series K_n (-0.1 %).
-    // MODEL.md prescribes Hamrock-Brewe, so the bound is 1 % for K_n, the
+    // docs/model.md prescribes Hamrock-Brewe, so the bound is 1 % for K_n, the
     // stiffness the model uses, and 1.5 % for each raceway.
     for (name, got, want, bound) in [
         ("K_i", approx.inner, exact_inner, 0.015),

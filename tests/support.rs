@@ -65,14 +65,14 @@ pub fn exact_hertz_stiffness(inv_rx: f64, inv_ry: f64, reduced_modulus: f64) -> 
 use bearing_dynamics::record::comparison_floor;
 use bearing_dynamics::{PedestalStatistics, Quantity, SimulationReport, pedestal_deviation};
 
-/// Floors of MODEL.md section 6, under which a value counts as zero.
+/// Floors of docs/model.md section 6, under which a value counts as zero.
 pub fn floor(quantity: Quantity) -> f64 {
     comparison_floor(quantity)
 }
 
 /// The largest relative change of any pedestal peak or rms between two
 /// runs, values under the floors aside, and which statistic it was: the
-/// measure of MODEL.md's 0.5 % convergence rule.
+/// measure of docs/model.md's 0.5 % convergence rule.
 pub fn pedestal_change(a: &SimulationReport, b: &SimulationReport) -> (f64, String) {
     pedestal_deviation(a, b, PedestalStatistics::PeakAndRms)
 }

@@ -3,7 +3,7 @@
 //! A case file is TOML (or JSON with the same schema) in user units, with
 //! the unit in every key (`speed_rpm`, `radial_load_n`, `width_mm`,
 //! `clearance_um`). This crate reads it, fills the gaps from the bearing
-//! catalogue and the MODEL.md section 7 defaults, checks every value in the
+//! catalogue and the docs/model.md section 7 defaults, checks every value in the
 //! user's units, and converts it into the SI [`bearing_dynamics::Case`] the
 //! core integrates. Errors ([`FieldError`]) name the field as the user
 //! spelled it and, for text, its line. Every field is declared once, in

@@ -3,7 +3,7 @@
 //!
 //! Every field a user may leave out is an `Option`, so a [`CaseFile`] keeps
 //! the difference between "not given" and "given"; [`crate::resolve`] fills
-//! the gaps from the bearing catalogue and the MODEL.md section 7 defaults.
+//! the gaps from the bearing catalogue and the docs/model.md section 7 defaults.
 //! Every struct denies unknown fields, so a misspelt key is an error with its
 //! line, never a silently ignored setting.
 
@@ -90,7 +90,7 @@ pub struct OperatingSpec {
     pub axial_load_n: Option<f64>,
 }
 
-/// `[support]`: MODEL.md section 5 masses, stiffnesses and damping.
+/// `[support]`: docs/model.md section 5 masses, stiffnesses and damping.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SupportSpec {
@@ -136,7 +136,7 @@ impl DefectKind {
     }
 }
 
-/// The clearance profile across a defect (MODEL.md section 4).
+/// The clearance profile across a defect (docs/model.md section 4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ProfileName {
@@ -184,7 +184,7 @@ pub struct DefectSpec {
     pub spin_phase_deg: Option<f64>,
 }
 
-/// `[simulation]`: what is integrated and recorded (MODEL.md section 6).
+/// `[simulation]`: what is integrated and recorded (docs/model.md section 6).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SimulationSpec {

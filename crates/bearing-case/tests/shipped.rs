@@ -1,4 +1,4 @@
-//! The two MODEL.md section 7 cases shipped in `sweeps/cases`.
+//! The two docs/model.md section 7 cases shipped in `sweeps/cases`.
 
 use crate::util::{assert_close, shipped_case};
 use bearing_case::{load_case, parse_case_toml, resolve_case_value};

@@ -1,5 +1,5 @@
 //! Golden results: the `bearing simulate CASE --json` object of the two
-//! MODEL.md benchmark cases (`sweeps/cases/`) and of an inner-race and a
+//! docs/model.md benchmark cases (`sweeps/cases/`) and of an inner-race and a
 //! ball defect on the cwru-6205 rig (`tests/golden/cases/`), each in both
 //! models, held to the objects stored in `tests/golden/` exactly: every
 //! statistic, frequency, static value and solver count (steps, rejected

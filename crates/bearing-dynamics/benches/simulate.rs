@@ -4,7 +4,7 @@
 //!
 //! A bench binary rather than criterion: the figures that matter are wall
 //! milliseconds, right-hand-side evaluations and steps per case, printed
-//! next to the two checks that make them meaningful: MODEL.md's convergence
+//! next to the two checks that make them meaningful: docs/model.md's convergence
 //! rule (`tol10`: the largest change of a pedestal peak or rms when every
 //! tolerance is divided by 10) and the deviation of every pedestal
 //! statistic (peak, rms, peak-to-peak, crest, kurtosis) from classical RK4
@@ -18,10 +18,10 @@
 //! from which the derived figures are taken; the machines are shared, so
 //! compare ratios from one run, not absolute times across runs.
 //!
-//! Rows: the two MODEL.md cases in both models (`x_rigid` is the wall time
+//! Rows: the two docs/model.md cases in both models (`x_rigid` is the wall time
 //! over the rigid-ring model's on the same case), then every defect kind
 //! and profile on the cwru-6205-outer rig in the rigid-ring model, all on
-//! the fastest instruction set the processor runs; last, the two MODEL.md
+//! the fastest instruction set the processor runs; last, the two docs/model.md
 //! cases on the baseline and the fast set in alternating runs.
 
 use bearing_dynamics::{
@@ -151,7 +151,7 @@ fn main() {
         .expect("warm-up runs");
     }
     println!(
-        "The MODEL.md cases (0.55 s simulated, 50 kHz samples), integration loop on {}:",
+        "The docs/model.md cases (0.55 s simulated, 50 kHz samples), integration loop on {}:",
         workspace.instruction_set().name()
     );
     header();
@@ -188,11 +188,11 @@ fn main() {
     }
     compare_instruction_sets();
     println!(
-        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: MODEL.md's convergence rule (at most 0.5 %); noise: the same change for tolerances changed by a part in a million, the statistics' noise floor (tol10 is an integration error only where it is far above noise); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
+        "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: docs/model.md's convergence rule (at most 0.5 %); noise: the same change for tolerances changed by a part in a million, the statistics' noise floor (tol10 is an integration error only where it is far above noise); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
     );
 }
 
-/// The two MODEL.md cases on the baseline loop and on the fast one, runs
+/// The two docs/model.md cases on the baseline loop and on the fast one, runs
 /// alternating so that both see the same host; the ratio is the median of
 /// the paired ratios.
 fn compare_instruction_sets() {

@@ -1,5 +1,5 @@
 //! `cargo run --release -p bearing-dynamics --example kernel_latency`:
-//! nanoseconds per right-hand-side evaluation of the two MODEL.md cases,
+//! nanoseconds per right-hand-side evaluation of the two docs/model.md cases,
 //! once as a chain (each evaluation's input depends on the previous
 //! output, as the stages of a Runge-Kutta step do) and once with inputs
 //! known in advance. Equal figures mean an evaluation is bound by how much
@@ -21,7 +21,7 @@ fn main() {
         ("paper-6307-ball", Case::paper_6307_ball()),
     ] {
         let model = RigidRingModel::new(&case);
-        let statics = solve_static(&model).expect("the MODEL.md cases have a static solution");
+        let statics = solve_static(&model).expect("the docs/model.md cases have a static solution");
         let system = RigidRingSystem {
             model: &model,
             equilibrium: statics.positions,

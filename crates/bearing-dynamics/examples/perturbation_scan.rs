@@ -1,5 +1,5 @@
 //! `cargo run --release -p bearing-dynamics --example perturbation_scan`:
-//! how far the pedestal statistics of the two MODEL.md cases move when the
+//! how far the pedestal statistics of the two docs/model.md cases move when the
 //! tolerances change by a part in a million, a thousand and ten, for each
 //! model. A change of a part in a million alters nothing but the last bits
 //! of the step sizes, so what it moves is the noise floor of a statistic:
@@ -31,7 +31,7 @@ fn main() {
                     &mut workspace,
                     &mut NoSink,
                 )
-                .expect("the MODEL.md cases run")
+                .expect("the docs/model.md cases run")
             };
             let base = run(&case);
             print!("{name:<16} {:<16}", model.name());

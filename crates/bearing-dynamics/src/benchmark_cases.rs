@@ -1,4 +1,4 @@
-//! The benchmark cases of MODEL.md section 7, `cwru-6205-outer` and
+//! The benchmark cases of docs/model.md section 7, `cwru-6205-outer` and
 //! `paper-6307-ball`, as constructors, and the cwru rig with one defect of
 //! every kind and profile: the known cases the tests, benchmarks and
 //! examples run. The same two cases as files are `sweeps/cases/`.
@@ -8,7 +8,7 @@ use crate::defect::{Defect, DefectLocation, DefectProfile};
 use crate::geometry::BearingGeometry;
 
 impl Case {
-    /// The MODEL.md section 7 case `cwru-6205-outer`.
+    /// The docs/model.md section 7 case `cwru-6205-outer`.
     pub fn cwru_6205_outer() -> Self {
         Case {
             model: ModelKind::RigidRing6Dof,
@@ -81,7 +81,7 @@ impl Case {
             .collect()
     }
 
-    /// The MODEL.md section 7 case `paper-6307-ball`.
+    /// The docs/model.md section 7 case `paper-6307-ball`.
     pub fn paper_6307_ball() -> Self {
         Case {
             model: ModelKind::RigidRing6Dof,

@@ -1,4 +1,4 @@
-//! A simulation case in SI units: everything MODEL.md needs to run one
+//! A simulation case in SI units: everything docs/model.md needs to run one
 //! bearing, as plain data. The user-facing case file (user units, TOML)
 //! lives in the `bearing-case` crate and converts into this.
 
@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 /// Which equations of motion to integrate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum ModelKind {
-    /// MODEL.md: rigid rings, massless balls, 6 degrees of freedom.
+    /// docs/model.md: rigid rings, massless balls, 6 degrees of freedom.
     #[default]
     RigidRing6Dof,
     /// The seed paper's Lagrangian model with ball inertia: each ball a body
@@ -37,7 +37,7 @@ impl ModelKind {
 }
 
 /// Shaft, pedestal and resonator: masses (kg), stiffnesses (N/m), damping
-/// (N s/m) of MODEL.md section 5.
+/// (N s/m) of docs/model.md section 5.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Support {
     pub shaft_mass: f64,
@@ -52,7 +52,7 @@ pub struct Support {
 }
 
 impl Default for Support {
-    /// The Sawalhi-Randall style rig of MODEL.md section 7.
+    /// The Sawalhi-Randall style rig of docs/model.md section 7.
     fn default() -> Self {
         Self {
             shaft_mass: 1.0,
@@ -86,7 +86,7 @@ pub struct Operating {
     pub axial_load: f64,
 }
 
-/// What is recorded: MODEL.md section 6.
+/// What is recorded: docs/model.md section 6.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Recording {
     /// Time integrated before recording starts (s).

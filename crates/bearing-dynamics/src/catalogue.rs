@@ -4,7 +4,7 @@
 //! The data sets publish ball count, ball and pitch diameters and contact
 //! angle. Groove radius ratios, clearance and steel are not published, so
 //! every entry assumes the same values (`f_i = f_o = 0.52`, `P_d = 10 um`,
-//! `E = 200 GPa`, `nu = 0.3`, those of MODEL.md section 7); a case can
+//! `E = 200 GPa`, `nu = 0.3`, those of docs/model.md section 7); a case can
 //! override any of them. `is_estimate` marks geometry that is not from a
 //! maker's sheet or a data set's documentation.
 

@@ -1,5 +1,5 @@
 //! Hertz point-contact stiffness by the Hamrock-Brewe approximations
-//! (MODEL.md section 2), so that a ball's load is `Q = K delta^1.5`.
+//! (docs/model.md section 2), so that a ball's load is `Q = K delta^1.5`.
 //!
 //! The approximations replace the complete elliptic integrals and the
 //! ellipticity by closed forms; the test suite holds them against the exact

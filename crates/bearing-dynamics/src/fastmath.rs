@@ -79,7 +79,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 pub const SMALL_ANGLE: f64 = 1.0 / 16.0;
 
 /// Up to this `|x|` [`small_angle_sin_cos`] takes three terms fewer: the
-/// turns inside a step of the MODEL.md cases (a cage at 75-120 rad/s,
+/// turns inside a step of the docs/model.md cases (a cage at 75-120 rad/s,
 /// steps under 100 us) stay below it.
 const TINY_ANGLE: f64 = 1.0 / 64.0;
 

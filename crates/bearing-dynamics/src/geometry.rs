@@ -1,9 +1,9 @@
-//! Bearing geometry (MODEL.md section 1).
+//! Bearing geometry (docs/model.md section 1).
 //!
 //! Geometry is kept as the handful of numbers a maker's sheet or a data set's
 //! documentation gives, and everything else is derived on demand, so there is
 //! one source of truth for a case and a reader can check each formula against
-//! MODEL.md.
+//! docs/model.md.
 
 use serde::{Deserialize, Serialize};
 

@@ -1,4 +1,4 @@
-//! Kinematic (fault) frequencies, MODEL.md section 1: outer ring fixed, inner
+//! Kinematic (fault) frequencies, docs/model.md section 1: outer ring fixed, inner
 //! ring turning, pure rolling at the nominal contact angle.
 
 use crate::geometry::BearingGeometry;

@@ -1,5 +1,5 @@
 //! The dynamics core of bearing-sweep: rolling-bearing models with
-//! localized defects (the rigid-ring 6-DOF model of `MODEL.md`, and the
+//! localized defects (the rigid-ring 6-DOF model of `docs/model.md`, and the
 //! ball-resolved model beside it), their static equilibrium, an adaptive
 //! Runge-Kutta integrator with dense output, and the streaming statistics
 //! and envelope spectrum of the recorded vibration.
@@ -19,7 +19,7 @@
 //!
 //! # Layout
 //!
-//! The modules follow `MODEL.md`'s sections, in layers; each uses only the
+//! The modules follow `docs/model.md`'s sections, in layers; each uses only the
 //! layers above it, and no module imports one that imports it back:
 //!
 //! 1. the bearing and its inputs: [`geometry`], [`catalogue`] and

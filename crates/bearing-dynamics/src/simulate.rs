@@ -1,6 +1,6 @@
 //! One simulation, end to end, through one entry point, [`simulate`]:
 //! the case checked, the static start of its model, the integration and
-//! sampling, the statistics and the envelope spectrum (MODEL.md section 6).
+//! sampling, the statistics and the envelope spectrum (docs/model.md section 6).
 //! Everything else in the crate is a part this assembles; nothing in it
 //! calls back here.
 //!

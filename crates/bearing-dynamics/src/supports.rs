@@ -1,4 +1,4 @@
-//! The bodies around the bearing and their equations of motion, MODEL.md
+//! The bodies around the bearing and their equations of motion, docs/model.md
 //! section 5: the shaft with the inner ring (`x_s, y_s, z_s`), the pedestal
 //! with the outer ring (`x_p, y_p`) and the resonator on the pedestal
 //! (`y_r`), on their springs and dampers, under the case's loads. A bearing

@@ -13,7 +13,7 @@ use bearing_table::{Stat, Statistic};
 pub const KIND: &str = bearing_table::DEFECT_KIND;
 pub const SIZE: &str = bearing_table::SIZE_MM;
 
-/// Under these a value counts as zero (MODEL.md section 6): a healthy
+/// Under these a value counts as zero (docs/model.md section 6): a healthy
 /// bearing with every ball loaded vibrates at round-off level.
 pub fn floor(quantity: Quantity) -> f64 {
     bearing_dynamics::record::comparison_floor(quantity)

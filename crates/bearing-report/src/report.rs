@@ -227,8 +227,8 @@ pub fn write_report(
         w.md,
         "\nUnits: velocity in mm/s, acceleration in mm/s², as the seed paper prints them \
          (the table and the CSV files keep SI: m/s, m/s²). \"Pedestal\" is the outer ring \
-         and its housing (MODEL.md section 6). A value under the round-off floor of \
-         MODEL.md section 6 (1e-9 m/s, 1e-6 m/s²) counts as zero.\n"
+         and its housing (docs/model.md section 6). A value under the round-off floor of \
+         docs/model.md section 6 (1e-9 m/s, 1e-6 m/s²) counts as zero.\n"
     );
 
     axes_section(&mut w, table, &swept)?;

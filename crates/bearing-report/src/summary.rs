@@ -6,7 +6,7 @@
 //! ones (`defect_kind`, `size_mm`, `defect{i}_*`): same speed, load,
 //! bearing, support. A group's ratio is its mean over the mean of the
 //! healthy twins of its rows. A healthy value under the round-off floor
-//! (MODEL.md section 6) is zero for this purpose, and the ratio is then
+//! (docs/model.md section 6) is zero for this purpose, and the ratio is then
 //! reported as such instead of as a meaningless huge number.
 
 use crate::axes::{self, RowGroup};

@@ -4,7 +4,7 @@
 use bearing_case::units::{self, Unit};
 use bearing_dynamics::{Channel, ChannelStats, Quantity, SimulationReport};
 
-/// A statistic of a series (MODEL.md section 6).
+/// A statistic of a series (docs/model.md section 6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Stat {
     /// `max |s|`.

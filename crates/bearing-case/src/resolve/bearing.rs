@@ -52,7 +52,7 @@ pub(super) fn resolve_bearing(
         (None, None) => return Err(missing("pitch_diameter_mm")),
     };
     // Properties no data set publishes default to the catalogue's
-    // assumptions, which are the MODEL.md section 7 values.
+    // assumptions, which are the docs/model.md section 7 values.
     let filled = BearingSpec {
         name: entry.map(|e| e.name.to_string()),
         ball_count: Some(ball_count),

@@ -1,6 +1,6 @@
 //! From a [`CaseFile`] as written to a validated SI [`Case`].
 //!
-//! Resolution fills every gap (catalogue geometry, MODEL.md section 7
+//! Resolution fills every gap (catalogue geometry, docs/model.md section 7
 //! defaults, defect defaults), checks each value in the user's own units so
 //! the message can say "got -500 N", and only then builds the core's
 //! [`Case`]. The core's `Case::validate` runs last as a backstop

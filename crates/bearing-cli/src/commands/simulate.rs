@@ -118,7 +118,7 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
         },
         "static": {
             "max_ball_load_n": statics.max_ball_load,
-            // The inner ring (shaft) relative to the outer ring, MODEL.md's
+            // The inner ring (shaft) relative to the outer ring, docs/model.md's
             // (dx, dy, dz); absolute body positions follow.
             "shaft_displacement_m": statics.relative,
             "shaft_position_m": [p[0], p[1], p[2]],

@@ -1,7 +1,7 @@
-//! The equations of motion of the ball-resolved model: rings as in MODEL.md
+//! The equations of motion of the ball-resolved model: rings as in docs/model.md
 //! section 5, and for each ball `j` a radial offset `u_j` from the pitch
 //! circle and an axial position `z_j`, in the plane of its orbital angle
-//! `theta_j(t)` (imposed, MODEL.md section 1).
+//! `theta_j(t)` (imposed, docs/model.md section 1).
 //!
 //! In that plane (radial `rho` along `(cos theta_j, sin theta_j)` from the
 //! orbit centre `O`, axial `z`, both measured from the pitch circle) the
@@ -12,7 +12,7 @@
 //! inner raceway by `delta_i = |B - C_i| - (f_i - 1/2) D - lambda_i`, on the
 //! outer one by `delta_o = |B - C_o| - (f_o - 1/2) D - lambda_o`; with `B` on
 //! the line between the two centres, `delta_i + delta_o` is exactly
-//! MODEL.md's `delta = A - A0 - lambda`. Each contact pushes the ball
+//! docs/model.md's `delta = A - A0 - lambda`. Each contact pushes the ball
 //! towards its curvature centre with `Q = K delta^1.5` (plus the contact
 //! dashpot) and the ring the other way.
 //!
@@ -75,7 +75,7 @@ pub struct BallResolvedModel {
     pub(super) restraint_stiffness: f64,
     restraint_damping: f64,
     pub(super) defects: Vec<ResolvedDefect>,
-    /// The shaft, pedestal and resonator the rings sit in (MODEL.md
+    /// The shaft, pedestal and resonator the rings sit in (docs/model.md
     /// section 5, shared with the rigid-ring model).
     pub(super) supports: SupportEquations,
     pub(super) options: BallResolvedOptions,
@@ -258,7 +258,7 @@ impl BallResolvedModel {
     }
 
     /// Coordinates of the state: the six ring and resonator coordinates of
-    /// MODEL.md, then `w_j = B_j - M_j` (radial, axial) of every ball.
+    /// docs/model.md, then `w_j = B_j - M_j` (radial, axial) of every ball.
     pub fn position_count(&self) -> usize {
         DOF + 2 * self.ball_count
     }

@@ -2,13 +2,13 @@
 //! formulation with ball inertia. Each ball is a body with a radial and an
 //! axial degree of freedom in its own orbital plane, between the two rings,
 //! with its own Hertz contact against each raceway (`K_i`, `K_o` of
-//! MODEL.md section 2, not the series `K_n`), its mass, and the centrifugal
+//! docs/model.md section 2, not the series `K_n`), its mass, and the centrifugal
 //! force of its orbit. Orbit and spin are imposed by cage kinematics, as in
-//! MODEL.md section 1. The derivation, with every assumption, is
+//! docs/model.md section 1. The derivation, with every assumption, is
 //! `docs/ball-resolved-model.md`.
 //!
 //! It sits beside the rigid-ring model of [`crate::rigid_ring`] and shares its
-//! ring equations (MODEL.md section 5), its recorded channels and its
+//! ring equations (docs/model.md section 5), its recorded channels and its
 //! defect profiles; with massless balls it reduces to that model exactly,
 //! and the test suite holds the two together at low speed and small ball
 //! mass.

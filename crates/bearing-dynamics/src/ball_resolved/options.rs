@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct BallResolvedOptions {
     /// Ball density (kg/m^3): the ball mass is `rho pi D^3 / 6`. Lowering
-    /// it approaches MODEL.md's massless ball.
+    /// it approaches docs/model.md's massless ball.
     pub ball_density: f64,
     /// Damping ratio `zeta_c` of each contact: a Kelvin-Voigt dashpot
     /// `c = 2 zeta_c sqrt(k m)` beside the contact's tangent stiffness

@@ -1,5 +1,5 @@
 //! Static equilibrium of rings and balls of the healthy bearing at `t = 0`:
-//! Newton's method on the five ring equations of MODEL.md section 6 and the
+//! Newton's method on the five ring equations of docs/model.md section 6 and the
 //! two equations of every ball, with an analytic Jacobian (faer LU) and a
 //! backtracking line search.
 //!

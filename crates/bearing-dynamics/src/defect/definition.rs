@@ -1,4 +1,4 @@
-//! What a localized defect is (MODEL.md section 4: kind and place, width,
+//! What a localized defect is (docs/model.md section 4: kind and place, width,
 //! depth, profile), as plain data in SI units, and the checks it must pass
 //! against the bearing it sits in.
 

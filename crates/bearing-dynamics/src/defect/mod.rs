@@ -1,4 +1,4 @@
-//! Localized defects (MODEL.md section 4): the extra clearance `lambda` a
+//! Localized defects (docs/model.md section 4): the extra clearance `lambda` a
 //! ball meets when its contact crosses a pit.
 //!
 //! - `definition`: what a defect is and the checks it must pass against

@@ -1,4 +1,4 @@
-//! The clearance `lambda` a ball meets across a defect (MODEL.md section
+//! The clearance `lambda` a ball meets across a defect (docs/model.md section
 //! 4), for each profile, as a function of the arc length `u` from the
 //! defect's centre along the surface the ball rolls on.
 
@@ -46,7 +46,7 @@ pub(super) fn clearance_if_inside(
     (u.abs() <= 0.5 * width).then(|| profile_clearance(profile, width, depth, rho_rel, u))
 }
 
-/// `wrap` of MODEL.md: an angle mapped to `(-pi, pi]`.
+/// `wrap` of docs/model.md: an angle mapped to `(-pi, pi]`.
 #[inline]
 pub fn wrap_angle(angle: f64) -> f64 {
     // A multiplication by 1/(2 pi) rather than a division: the quotient

@@ -1,5 +1,5 @@
 //! A defect resolved against its bearing: the clearance it gives a ball at
-//! an instant, for the ball's two contacts apart and summed (MODEL.md
+//! an instant, for the ball's two contacts apart and summed (docs/model.md
 //! section 4), and the fast lookup the rigid-ring kernel takes of the one
 //! ball it can hold, tested against the plain clearance.
 
@@ -219,7 +219,7 @@ impl ResolvedDefect {
 
     /// Clearance `lambda` added to ball `ball` at orbital angle `theta` (rad)
     /// and time `t` (s), with the shaft at speed `shaft_speed` (rad/s): the
-    /// two contacts' clearances added, as MODEL.md's massless ball, with
+    /// two contacts' clearances added, as docs/model.md's massless ball, with
     /// one deflection, takes them.
     #[inline]
     pub fn clearance(&self, ball: usize, theta: f64, t: f64, shaft_speed: f64) -> f64 {

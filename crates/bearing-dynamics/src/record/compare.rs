@@ -1,11 +1,11 @@
-//! Comparing two reports the way MODEL.md section 6 does: values under a
+//! Comparing two reports the way docs/model.md section 6 does: values under a
 //! quantity's floor count as zero, and the convergence rule looks at the
 //! pedestal's peaks and rms.
 
 use super::channels::{Channel, Quantity};
 use super::report::SimulationReport;
 
-/// Floors of MODEL.md section 6: a value under its quantity's floor counts
+/// Floors of docs/model.md section 6: a value under its quantity's floor counts
 /// as zero in comparisons (m, m/s, m/s^2).
 pub fn comparison_floor(quantity: Quantity) -> f64 {
     match quantity {
@@ -18,7 +18,7 @@ pub fn comparison_floor(quantity: Quantity) -> f64 {
 /// Which pedestal statistics [`pedestal_deviation`] compares.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PedestalStatistics {
-    /// Peak and rms: MODEL.md's convergence rule.
+    /// Peak and rms: docs/model.md's convergence rule.
     PeakAndRms,
     /// Peak, rms, peak-to-peak, crest factor and kurtosis.
     All,
@@ -27,7 +27,7 @@ pub enum PedestalStatistics {
 /// The largest relative difference of a pedestal statistic (`x_p`, `y_p`;
 /// displacement, velocity, acceleration) of `a` from `b`, and a description
 /// of it. Series whose rms is under the floor in both runs are left out, and
-/// so is a peak or peak-to-peak under the floor in both: MODEL.md counts
+/// so is a peak or peak-to-peak under the floor in both: docs/model.md counts
 /// those as zero.
 pub fn pedestal_deviation(
     a: &SimulationReport,

@@ -1,6 +1,6 @@
 //! What a simulation records and reports, as plain data: the recorded
 //! series and the sink they are pushed to, the report of one simulation,
-//! and how two reports are compared (MODEL.md section 6). Everything that
+//! and how two reports are compared (docs/model.md section 6). Everything that
 //! produces these (the models, the integrator, the noise pass) depends on
 //! this module; it depends on none of them.
 

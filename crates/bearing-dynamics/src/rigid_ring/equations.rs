@@ -1,4 +1,4 @@
-//! The rigid-ring model as MODEL.md section 3 writes it: each ball's
+//! The rigid-ring model as docs/model.md section 3 writes it: each ball's
 //! deflection from its own angle, `delta_j = A_j - A0 - lambda_j`, its load
 //! `Q_j = K_n delta_j^1.5`, and the forces on the inner ring summed ball by
 //! ball. This is the readable form: the statics' Jacobian and the per-ball

@@ -49,7 +49,7 @@ impl RigidRingModel {
     }
 
     /// Ball 0's angle's sine and cosine at time `t`, turned from the ones at
-    /// the start of `step` (MODEL.md's `theta_j` is linear in `t`, so the
+    /// the start of `step` (docs/model.md's `theta_j` is linear in `t`, so the
     /// turn is `omega_c (t - t_start)`); a full sine and cosine if the turn
     /// is too large for the short series.
     #[inline(always)]
@@ -85,7 +85,7 @@ impl RigidRingModel {
         self.touched_balls(self.ball_angle(0, t), t).1 > 0
     }
 
-    /// Contact forces on the inner ring, MODEL.md section 3.
+    /// Contact forces on the inner ring, docs/model.md section 3.
     ///
     /// With ball 0 at angle `theta_0` and ball `j` at `theta_0 + phi_j`, the
     /// radial distance is `A_r = A0 - P_d/2 + p cos(phi_j) + q sin(phi_j)`

@@ -1,4 +1,4 @@
-//! The rigid-ring 6-DOF model of MODEL.md (`rigid-ring-6dof`), sections 3
+//! The rigid-ring 6-DOF model of docs/model.md (`rigid-ring-6dof`), sections 3
 //! and 5: balls are massless springs between two rigid rings. Each one's
 //! load follows from the rings' relative displacement, its orbital angle
 //! and any defect clearance it meets, so the whole bearing reduces to three

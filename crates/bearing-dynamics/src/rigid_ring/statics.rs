@@ -1,4 +1,4 @@
-//! Static equilibrium of the healthy bearing at `t = 0` (MODEL.md section 6),
+//! Static equilibrium of the healthy bearing at `t = 0` (docs/model.md section 6),
 //! the state every simulation starts from.
 //!
 //! Newton's method on the five static equations (the resonator sits where

@@ -57,7 +57,7 @@ impl RigidRingSystem<'_> {
     /// `CONTACT_STIFFENING`: Hertz stiffness rises as `Q^(1/3)`, so a ball
     /// carrying several times its static load at a defect's exit stiffens
     /// its mode. The supports and the resonator are linear and need no such
-    /// allowance; on the MODEL.md rigs the resonator's mode sets the limit.
+    /// allowance; on the docs/model.md rigs the resonator's mode sets the limit.
     pub fn stable_step(&self) -> f64 {
         let stiffened = self.model.with_contact_stiffness_scaled(CONTACT_STIFFENING);
         let system = RigidRingSystem {

@@ -11,7 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Summary of one recorded channel (MODEL.md definitions, population
+/// Summary of one recorded channel (docs/model.md definitions, population
 /// moments: a sine has kurtosis 1.5, Gaussian noise 3).
 ///
 /// Degenerate inputs give zeros rather than NaN (`crest = 0` when
