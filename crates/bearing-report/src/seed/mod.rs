@@ -1,7 +1,7 @@
 //! The seed paper's study, side by side with ours.
 //!
 //! The seed paper ("Dynamic analysis of localized defects in rolling
-//! bearing systems", `shared/seeds/000_*.txt`) simulates a 6307 at
+//! bearing systems") simulates a 6307 at
 //! 3000 rpm under 2000 N radial and 3000 N axial load with outer-ring and
 //! rolling-element defects of radius 0.2, 0.4 and 0.6 mm, and reports the
 //! maximum outer-ring velocity and acceleration in x and y. It prints

@@ -9,7 +9,8 @@ use crate::table::Table;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-const INTRO_STUDY: &str = "The seed paper simulates a 6307 deep-groove ball bearing at \
+const INTRO_STUDY: &str = "The seed paper, *Dynamic analysis of localized defects in \
+rolling bearing systems*, simulates a 6307 deep-groove ball bearing at \
 3000 rpm under 2000 N radial and 3000 N axial load, with localized defects of radius \
 0.2, 0.4 and 0.6 mm on the outer ring and on a rolling element, and reports the maximum \
 velocity and acceleration of the outer ring in x and y.";
@@ -23,7 +24,7 @@ adjusted to approach the seed's numbers.";
 /// A model as the introduction names it, with where it is described.
 fn model_phrase(model: &str) -> String {
     match model {
-        "rigid-ring-6dof" => "the `rigid-ring-6dof` model of MODEL.md".to_string(),
+        "rigid-ring-6dof" => "the `rigid-ring-6dof` model of docs/model.md".to_string(),
         "ball-resolved" => "the `ball-resolved` model (every ball a body with its own inner and \
                             outer Hertz contacts, docs/ball-resolved-model.md)"
             .to_string(),
@@ -202,7 +203,7 @@ pub fn discussion(c: &SeedComparison, t: &Labelled) -> String {
             md,
             "**What we simulate.** The seed gives neither the defects' depth nor their \
              shape, nor the support of the bearing. Our sweep uses pits {depth} mm deep with \
-             the `{profile}` profile{}, on the MODEL.md section 7 rig (a 6 kg pedestal on \
+             the `{profile}` profile{}, on the docs/model.md section 7 rig (a 6 kg pedestal on \
              1.5e7 N/m with a 4.7 kHz resonator). With the `pivot` profile the ball centre \
              drops into a pit only as far as the pit's edges let it, (w/2)² ρ/2 for width w \
              and relative curvature ρ: for these narrow pits that is a few micrometres, \
@@ -239,7 +240,7 @@ pub fn discussion(c: &SeedComparison, t: &Labelled) -> String {
         if !at_floor.is_empty() {
             let _ = write!(
                 md,
-                " In {} that is under the round-off floor of MODEL.md section 6 (1e-9 m/s, \
+                " In {} that is under the round-off floor of docs/model.md section 6 (1e-9 m/s, \
                  1e-6 m/s²), which counts it as zero. Under 3000 N of axial load every ball \
                  of the 6307 is in contact all the way round, so in the `{}` model the \
                  bearing's force on the ring barely changes as the cage turns.",
