@@ -16,13 +16,9 @@
 //! BEARING_UPDATE_GOLDEN=1 cargo test -p bearing-cli --test golden
 //! ```
 //!
-//! "Exactly" is a comparison of text as well as of values: the binary
-//! prints each number in its shortest form that reads back to the same
-//! `f64` (one text per value), and the stored file keeps those texts as
-//! printed, only laid out one member a line. Parsed values alone would not
-//! do: serde_json's default float parser is best-effort, and may read two
-//! neighbouring shortest forms as one `f64`. On a mismatch the parsed
-//! objects are walked to name each member that moved, from what to what.
+//! "Exactly" is f64 equality of every number: serde_json reads numbers
+//! back exactly as printed (the workspace enables its `float_roundtrip`),
+//! and the stored files are the objects as serde_json lays them out.
 //!
 //! The numbers depend on the platform's floating point only through the
 //! system's `sin`, `cos`, `powf`, `exp` and the FFT's choice of kernels
@@ -43,75 +39,18 @@ fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// `"wall_s":NUMBER` taken out of the compact object, with the comma that
-/// joined it to its neighbours.
-fn without_wall_time(compact: &str) -> String {
-    const KEY: &str = "\"wall_s\":";
-    assert_eq!(
-        compact.matches(KEY).count(),
-        1,
-        "the --json object has one solver.wall_s: {compact}"
+/// The `--json` object less `solver.wall_s`, the one value that differs
+/// between runs.
+fn without_wall_time(mut object: Value) -> Value {
+    let removed = object
+        .get_mut("solver")
+        .and_then(Value::as_object_mut)
+        .and_then(|solver| solver.remove("wall_s"));
+    assert!(
+        removed.is_some(),
+        "the --json object has a solver.wall_s: {object}"
     );
-    let start = compact.find(KEY).unwrap();
-    let value_start = start + KEY.len();
-    let value_end = value_start
-        + compact[value_start..]
-            .find(|c: char| !(c.is_ascii_digit() || "+-.eE".contains(c)))
-            .expect("the object goes on after wall_s");
-    if compact[..start].ends_with(',') {
-        format!("{}{}", &compact[..start - 1], &compact[value_end..])
-    } else {
-        let after = value_end + usize::from(compact[value_end..].starts_with(','));
-        format!("{}{}", &compact[..start], &compact[after..])
-    }
-}
-
-/// A compact JSON text laid out one member or element a line, indented by
-/// two spaces a level, its strings and numbers as they are.
-fn one_member_a_line(compact: &str) -> String {
-    let mut out = String::with_capacity(2 * compact.len());
-    let (mut depth, mut in_string, mut escaped) = (0usize, false, false);
-    let newline = |out: &mut String, depth: usize| {
-        out.push('\n');
-        out.extend(std::iter::repeat_n(' ', 2 * depth));
-    };
-    for c in compact.chars() {
-        if in_string {
-            out.push(c);
-            match (escaped, c) {
-                (true, _) => escaped = false,
-                (false, '\\') => escaped = true,
-                (false, '"') => in_string = false,
-                _ => {}
-            }
-            continue;
-        }
-        match c {
-            '"' => {
-                in_string = true;
-                out.push(c);
-            }
-            '{' | '[' => {
-                out.push(c);
-                depth += 1;
-                newline(&mut out, depth);
-            }
-            '}' | ']' => {
-                depth -= 1;
-                newline(&mut out, depth);
-                out.push(c);
-            }
-            ',' => {
-                out.push(c);
-                newline(&mut out, depth);
-            }
-            ':' => out.push_str(": "),
-            c if c.is_whitespace() => {}
-            c => out.push(c),
-        }
-    }
-    out.push('\n');
-    out
+    object
 }
 
 /// Every member of `now` that differs from `golden`, as `path: golden A,
@@ -151,30 +90,10 @@ fn differences(path: &str, golden: &Value, now: &Value, found: &mut Vec<String>)
     }
 }
 
-/// What moved between two laid-out objects: the members by value, or,
-/// where the values read back equal (see the module doc), the lines.
-fn describe_changes(golden: &str, now: &str) -> Vec<String> {
+/// What moved between two objects, member by member.
+fn describe_changes(golden: &Value, now: &Value) -> Vec<String> {
     let mut found = Vec::new();
-    match (
-        serde_json::from_str::<Value>(golden),
-        serde_json::from_str::<Value>(now),
-    ) {
-        (Ok(g), Ok(n)) => differences("", &g, &n, &mut found),
-        (g, n) => found.push(format!(
-            "not both JSON: golden {:?}, now {:?}",
-            g.err(),
-            n.err()
-        )),
-    }
-    if found.is_empty() {
-        found.extend(
-            golden
-                .lines()
-                .zip(now.lines())
-                .filter(|(g, n)| g != n)
-                .map(|(g, n)| format!("golden `{}`, now `{}`", g.trim(), n.trim())),
-        );
-    }
+    differences("", golden, now, &mut found);
     found
 }
 
@@ -206,26 +125,28 @@ fn check(name: &str, case: &str, model: &str) {
         "{case} ({model}): {}",
         String::from_utf8_lossy(&output.stderr)
     );
-    let stdout = String::from_utf8(output.stdout).unwrap();
-    let now = one_member_a_line(&without_wall_time(stdout.trim()));
+    let now = without_wall_time(serde_json::from_slice(&output.stdout).unwrap());
     let golden_file = format!("tests/golden/{name}.{model}.json");
     let golden_path = root.join(&golden_file);
-    let golden = std::fs::read_to_string(&golden_path);
+    let golden: Option<Value> = std::fs::read_to_string(&golden_path)
+        .ok()
+        .map(|text| serde_json::from_str(&text).unwrap());
     let update = std::env::var_os(UPDATE_VARIABLE).is_some_and(|v| v == "1");
     if update {
         match &golden {
-            Ok(golden) if *golden == now => {}
-            Ok(golden) => eprintln!(
+            Some(golden) if *golden == now => {}
+            Some(golden) => eprintln!(
                 "{golden_file}: updated; moved:\n  {}",
                 describe_changes(golden, &now).join("\n  ")
             ),
-            Err(_) => eprintln!("{golden_file}: written"),
+            None => eprintln!("{golden_file}: written"),
         }
-        std::fs::write(&golden_path, &now).unwrap();
+        let text = serde_json::to_string_pretty(&now).unwrap() + "\n";
+        std::fs::write(&golden_path, text).unwrap();
         return;
     }
-    let golden = golden.unwrap_or_else(|e| {
-        panic!("{golden_file}: {e}; `{UPDATE_VARIABLE}=1 cargo test -p bearing-cli --test golden` writes it")
+    let golden = golden.unwrap_or_else(|| {
+        panic!("{golden_file}: missing; `{UPDATE_VARIABLE}=1 cargo test -p bearing-cli --test golden` writes it")
     });
     if golden != now {
         panic!(
@@ -278,19 +199,4 @@ fn cwru_6205_ball_rigid_ring() {
 #[test]
 fn cwru_6205_ball_ball_resolved() {
     check("cwru-6205-ball", CWRU_6205_BALL, "ball-resolved");
-}
-
-#[test]
-fn the_layout_keeps_every_number_as_printed() {
-    let compact =
-        r#"{"a":{"b":[1,2.5e-7,-0.1]},"s":"x,{y}:\"z\"","solver":{"steps":3,"wall_s":1.25e-3}}"#;
-    let laid_out = one_member_a_line(&without_wall_time(compact));
-    assert_eq!(
-        laid_out,
-        "{\n  \"a\": {\n    \"b\": [\n      1,\n      2.5e-7,\n      -0.1\n    ]\n  },\n  \"s\": \"x,{y}:\\\"z\\\"\",\n  \"solver\": {\n    \"steps\": 3\n  }\n}\n"
-    );
-    let reread: Value = serde_json::from_str(&laid_out).unwrap();
-    let mut original: Value = serde_json::from_str(compact).unwrap();
-    original["solver"].as_object_mut().unwrap().remove("wall_s");
-    assert_eq!(reread, original);
 }
