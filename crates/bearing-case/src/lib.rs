@@ -37,6 +37,7 @@
 //! );
 //! ```
 
+mod catalogue;
 mod error;
 pub mod fields;
 mod resolve;
@@ -44,6 +45,7 @@ mod schema;
 pub mod spans;
 pub mod units;
 
+pub use catalogue::catalogue_json;
 pub use error::{FieldError, LoadError};
 pub use fields::{ColumnValue, flatten_user_columns};
 pub use resolve::{CUSTOM_BEARING, CaseLabels, ResolvedCase};

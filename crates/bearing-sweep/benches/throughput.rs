@@ -29,7 +29,7 @@
 
 use bearing_dynamics::{Case, NoSink, SimulationOptions, Workspace, simulate};
 use bearing_sweep::progress::{Bar, Progress};
-use bearing_sweep::{Plan, RunOptions, Shard, SpecSource, run_sweep};
+use bearing_sweep::{Cancel, Plan, RunOptions, Shard, SpecSource, run_sweep};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -316,6 +316,7 @@ fn time_sweep(plan: &Plan, dir: &Path, threads: usize, repeat: usize) -> Run {
         shard: Shard::ALL,
         resume: false,
         force: true,
+        cancel: Cancel::default(),
     };
     let mut watch = Watch::new(Bar::new(), 0);
     let cpu = cpu_seconds();
@@ -421,6 +422,7 @@ fn flatness(spec: &Path, dir: &Path) {
         shard: Shard::ALL,
         resume: false,
         force: true,
+        cancel: Cancel::default(),
     };
     reset_peak();
     let (rss_before, heap_before) = (vm_rss(), heap_mib());

@@ -45,6 +45,17 @@ pub enum SweepError {
     /// A file that could not be written, with what was being written.
     #[error("{0}")]
     Write(String),
+    /// The run was cancelled: `done` of the `total` cases of its shard are
+    /// on disk, the ones of this run in the part files of `parts`.
+    #[error(
+        "cancelled: {done} of {total} cases are on disk in {}; --resume continues the sweep",
+        parts.display()
+    )]
+    Cancelled {
+        parts: PathBuf,
+        done: u64,
+        total: u64,
+    },
 }
 
 impl SweepError {

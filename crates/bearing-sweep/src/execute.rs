@@ -10,6 +10,14 @@
 //!
 //! Cases are computed independently and deterministically, so every column
 //! but `wall_s` is the same whatever the thread count or shard layout.
+//!
+//! A [`Cancel`] (Ctrl-C in a caller that catches it, the Python package's
+//! `KeyboardInterrupt`) stops a run between cases rather than in the middle
+//! of a batch: the workers take no new case, the ones running finish, and
+//! their rows are written to a part before the run returns
+//! [`SweepError::Cancelled`]. The parts folder stays, as after a `kill -9`
+//! but with nothing lost, so `--resume` continues from there; the table
+//! itself is only written once every case is done.
 
 use crate::case_id::CaseId;
 use crate::combine::CombinePlan;
@@ -29,7 +37,7 @@ use bearing_table::STATUS_OK;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc;
+use std::sync::{Arc, mpsc};
 use std::time::{Duration, Instant};
 
 /// How to run a plan.
@@ -44,6 +52,24 @@ pub struct RunOptions {
     pub resume: bool,
     /// Discard an existing `out` and parts folder.
     pub force: bool,
+    /// Stops the run between cases when set (from any thread).
+    pub cancel: Cancel,
+}
+
+/// A flag that asks a running sweep to stop; clones share it. The default
+/// one is never set unless a clone of it is.
+#[derive(Debug, Clone, Default)]
+pub struct Cancel(Arc<AtomicBool>);
+
+impl Cancel {
+    /// Asks the run to stop: no case starts after this.
+    pub fn cancel(&self) {
+        self.0.store(true, Ordering::SeqCst);
+    }
+
+    pub fn is_cancelled(&self) -> bool {
+        self.0.load(Ordering::SeqCst)
+    }
 }
 
 /// What a run did.
@@ -163,14 +189,23 @@ pub fn run_sweep_with(
             batch_cases: plan.spec().output.batch_cases as usize,
             batch_seconds: Duration::from_secs_f64(plan.spec().output.batch_seconds),
         };
-        run_cases(
+        let written = run_cases(
             &todo,
             options.threads,
             &workers,
             &writer,
             &mut next_seq,
+            &options.cancel,
             progress,
         )?;
+        if written < todo.len() {
+            progress.finish();
+            return Err(SweepError::Cancelled {
+                parts,
+                done: already_done + written as u64,
+                total: shard_cases.len() as u64,
+            });
+        }
     }
     progress.finish();
 
@@ -229,14 +264,17 @@ impl Writer<'_> {
     }
 }
 
+/// Runs `todo` and writes its rows; returns how many were written, all of
+/// them unless `cancel` was set.
 fn run_cases(
     todo: &[PlannedCase],
     threads: usize,
     workers: &Workers<'_>,
     writer: &Writer<'_>,
     seq: &mut u64,
+    cancel: &Cancel,
     progress: &mut dyn Progress,
-) -> Result<(), SweepError> {
+) -> Result<usize, SweepError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .thread_name(|i| format!("sweep-worker-{i}"))
@@ -257,7 +295,7 @@ fn run_cases(
                     .series
                     .as_ref()
                     .map(|s| SeriesRecorder::new(&s.selected));
-                while !abort.load(Ordering::Relaxed) {
+                while !abort.load(Ordering::Relaxed) && !cancel.is_cancelled() {
                     let k = next.fetch_add(1, Ordering::Relaxed);
                     let Some(case) = todo.get(k) else { break };
                     let message = workers.run(case, &mut workspace, recorder.as_mut());
@@ -271,6 +309,7 @@ fn run_cases(
         });
 
         let mut pending: Vec<CaseRow> = Vec::new();
+        let mut received = 0;
         // When the oldest unwritten row arrived: no row waits longer than
         // `batch_seconds` to reach disk.
         let mut oldest: Option<Instant> = None;
@@ -281,6 +320,7 @@ fn run_cases(
             });
             match receiver.recv_timeout(wait) {
                 Ok(Message::Row(row)) => {
+                    received += 1;
                     progress.case_done(!row.is_ok());
                     oldest.get_or_insert_with(Instant::now);
                     pending.push(row);
@@ -310,7 +350,7 @@ fn run_cases(
         drop(receiver);
         match (fatal, last) {
             (Some(e), _) | (None, Err(e)) => Err(e),
-            (None, Ok(())) => Ok(()),
+            (None, Ok(())) => Ok(received),
         }
     })
 }

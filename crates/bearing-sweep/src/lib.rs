@@ -53,6 +53,7 @@ mod error;
 mod execute;
 mod lock;
 mod merge;
+pub mod one_case;
 mod path;
 mod plan;
 pub mod progress;
@@ -71,7 +72,9 @@ pub use case_id::CaseId;
 pub use columns::{ParamColumn, ParamKind};
 pub use design::{latin_hypercube, random_points};
 pub use error::SweepError;
-pub use execute::{CoreSimulator, RunOptions, Simulator, SweepSummary, run_sweep, run_sweep_with};
+pub use execute::{
+    Cancel, CoreSimulator, RunOptions, Simulator, SweepSummary, run_sweep, run_sweep_with,
+};
 pub use merge::{MergeReport, merge};
 pub use path::{FieldPath, Step};
 pub use plan::{Plan, PlannedCase, PreparedCase};

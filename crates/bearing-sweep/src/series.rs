@@ -63,6 +63,26 @@ impl SeriesRecorder {
             .map(|i| self.columns[i].as_slice())
     }
 
+    /// The recorded series as one record batch: `t_s`, then each series,
+    /// SI, with its unit in the field metadata and `metadata` in the
+    /// schema's. The values move into the batch; nothing is copied.
+    pub fn into_batch(self, metadata: &[(String, String)]) -> Result<RecordBatch, SeriesError> {
+        let mut fields = vec![unit_field("t_s", bearing_case::units::S.symbol)];
+        let mut arrays: Vec<ArrayRef> = vec![Arc::new(Float64Array::from(self.time))];
+        for (&(channel, quantity), values) in self.selected.iter().zip(self.columns) {
+            fields.push(unit_field(
+                &series_column(channel, quantity),
+                bearing_table::quantity_unit(quantity).symbol,
+            ));
+            arrays.push(Arc::new(Float64Array::from(values)));
+        }
+        // In the Arrow schema too: pyarrow and polars show that one.
+        let schema = Arc::new(
+            Schema::new(fields).with_metadata(metadata.iter().cloned().collect::<HashMap<_, _>>()),
+        );
+        Ok(RecordBatch::try_new(schema, arrays)?)
+    }
+
     /// Writes `t_s` and every recorded series to a Parquet file; `metadata`
     /// goes into the file's key-value metadata.
     pub fn write_parquet(
@@ -70,20 +90,8 @@ impl SeriesRecorder {
         path: &Path,
         metadata: &[(String, String)],
     ) -> Result<(), SeriesError> {
-        let mut fields = vec![unit_field("t_s", bearing_case::units::S.symbol)];
-        let mut arrays: Vec<ArrayRef> = vec![Arc::new(Float64Array::from(self.time.clone()))];
-        for (&(channel, quantity), values) in self.selected.iter().zip(&self.columns) {
-            fields.push(unit_field(
-                &series_column(channel, quantity),
-                bearing_table::quantity_unit(quantity).symbol,
-            ));
-            arrays.push(Arc::new(Float64Array::from(values.clone())));
-        }
-        // In the Arrow schema too: pyarrow and polars show that one.
-        let schema = Arc::new(
-            Schema::new(fields).with_metadata(metadata.iter().cloned().collect::<HashMap<_, _>>()),
-        );
-        let batch = RecordBatch::try_new(schema.clone(), arrays)?;
+        let batch = self.clone().into_batch(metadata)?;
+        let schema = batch.schema();
         let key_values = metadata
             .iter()
             .map(|(k, v)| KeyValue::new(k.clone(), v.clone()))
@@ -136,6 +144,23 @@ pub fn parse_series(name: &str) -> Option<Vec<(Channel, Quantity)>> {
         Channel::from_name(channel)?,
         Quantity::from_name(quantity)?,
     )])
+}
+
+/// Series named as `bearing simulate --channels` takes them, each by
+/// [`parse_series`], in the order given; an unknown name is an error that
+/// says which names are known.
+pub fn parse_series_list(names: &[impl AsRef<str>]) -> Result<Vec<(Channel, Quantity)>, String> {
+    let mut selected = Vec::new();
+    for name in names {
+        let name = name.as_ref();
+        selected.extend(parse_series(name).ok_or_else(|| {
+            format!(
+                "unknown series `{name}`; use a channel ({}) optionally followed by _displacement, _velocity or _acceleration",
+                Channel::ALL.map(|c| c.name()).join(", ")
+            )
+        })?);
+    }
+    Ok(selected)
 }
 
 fn unit_field(name: &str, unit: &str) -> Field {

@@ -76,8 +76,19 @@ impl SpecSource {
     /// base case file it names, relative to the spec's folder.
     pub fn load(path: &Path) -> Result<Self, SweepError> {
         let text = std::fs::read_to_string(path).map_err(SweepError::io(path))?;
-        let format = Format::of_path(path);
-        let spec_error = |error: FieldError| SweepError::Spec(error.in_file(path));
+        let dir = path.parent().unwrap_or(Path::new(""));
+        Self::from_text(path.display().to_string(), text, Format::of_path(path), dir)
+    }
+
+    /// A spec given as text, named `name` in messages, and the base case
+    /// file it names read relative to `dir`.
+    pub fn from_text(
+        name: String,
+        text: String,
+        format: Format,
+        dir: &Path,
+    ) -> Result<Self, SweepError> {
+        let spec_error = |error: FieldError| SweepError::Spec(error.in_file(&name));
         let located = document(&text, format).map_err(spec_error)?;
         let root: toml::Table = toml::from_str(&located.toml).map_err(|e| {
             spec_error(FieldError::new(
@@ -87,7 +98,7 @@ impl SpecSource {
         })?;
         let base = match root.get("base") {
             Some(toml::Value::String(base_path)) => {
-                let file = path.parent().unwrap_or(Path::new("")).join(base_path);
+                let file = dir.join(base_path);
                 let base_text = std::fs::read_to_string(&file).map_err(|e| {
                     spec_error(located.locate(FieldError::new(
                         "base",
@@ -106,7 +117,7 @@ impl SpecSource {
             _ => None,
         };
         Ok(Self {
-            name: path.display().to_string(),
+            name,
             text,
             format,
             base,

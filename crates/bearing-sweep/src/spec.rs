@@ -358,7 +358,7 @@ fn base_case(
                     located.locate(FieldError::new(
                         "base",
                         format!(
-                            "the base case `{path}` was not read; load the spec from its file (SpecSource::load)"
+                            "the base case `{path}` was not read; load the spec from its file (SpecSource::load) or name its folder (SpecSource::from_text)"
                         ),
                     ))
                 })?;

@@ -2,8 +2,9 @@
 //! axis values are set in the base case.
 
 use crate::support::{plan, spec};
-use bearing_sweep::{FieldPath, Plan, Shard};
+use bearing_sweep::{FieldPath, Format, Plan, Shard, SpecSource};
 use std::collections::HashSet;
+use std::path::Path;
 
 const FACTORIAL: &str = r#"
 [[axes]]
@@ -365,5 +366,27 @@ values = [-90.0, 0.0]
     assert_eq!(
         describe(&plan, 2),
         "defects[0].kind=\"ball\" defects[0].angle_deg=(dropped)"
+    );
+}
+
+/// A spec given as text reads its base case relative to the folder it is
+/// given, as a spec file does relative to its own, and is the same sweep.
+#[test]
+fn a_spec_given_as_text_reads_its_base_from_the_folder_given() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let sweeps = root.join("sweeps");
+    let from_file = SpecSource::load(&sweeps.join("smoke.toml")).unwrap();
+    let text = std::fs::read_to_string(sweeps.join("smoke.toml")).unwrap();
+    let given =
+        SpecSource::from_text("<inline>".into(), text.clone(), Format::Toml, &sweeps).unwrap();
+    assert_eq!(given.base, from_file.base);
+    assert!(given.base.is_some());
+    assert_eq!(given.sha256(), from_file.sha256());
+    let e = SpecSource::from_text("<inline>".into(), text, Format::Toml, &root).unwrap_err();
+    assert!(
+        e.to_string().starts_with(
+            "<inline>: line 13: base: cannot read the base case `cases/cwru-6205-outer.toml`"
+        ),
+        "{e}"
     );
 }

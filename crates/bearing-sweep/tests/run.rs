@@ -7,7 +7,8 @@ use bearing_dynamics::{Case, SampleSink, SimulationReport, Workspace};
 use bearing_sweep::progress::Quiet;
 use bearing_sweep::store::{parts_dir, write_table};
 use bearing_sweep::{
-    CoreSimulator, Plan, RunOptions, Shard, Simulator, SweepError, merge, run_sweep, run_sweep_with,
+    Cancel, CoreSimulator, Plan, RunOptions, Shard, Simulator, SweepError, merge, run_sweep,
+    run_sweep_with,
 };
 use bearing_table::keys;
 use std::collections::HashSet;
@@ -39,6 +40,7 @@ fn options(out: &Path, threads: usize, shard: Shard) -> RunOptions {
         shard,
         resume: false,
         force: false,
+        cancel: Cancel::default(),
     }
 }
 
@@ -268,6 +270,81 @@ fn resume_computes_only_what_is_missing() {
     let counting = Counting(AtomicUsize::new(0));
     let summary = run_sweep_with(&plan, &resume, &mut Quiet, &counting).unwrap();
     assert_eq!((counting.0.load(Ordering::Relaxed), summary.rows), (0, 14));
+}
+
+/// Cancels the run it belongs to while its `after`-th case runs.
+struct CancelAt {
+    cancel: Cancel,
+    after: usize,
+    runs: AtomicUsize,
+}
+
+impl Simulator for CancelAt {
+    fn simulate(
+        &self,
+        case: &Case,
+        workspace: &mut Workspace,
+        sink: &mut dyn SampleSink,
+    ) -> Result<SimulationReport, String> {
+        if self.runs.fetch_add(1, Ordering::SeqCst) + 1 == self.after {
+            self.cancel.cancel();
+        }
+        CoreSimulator.simulate(case, workspace, sink)
+    }
+}
+
+/// A cancelled run finishes the case it is in, starts no other, writes
+/// every finished row to a part and leaves no table; a resume computes the
+/// rest and ends with the table an uninterrupted run writes.
+#[test]
+fn a_cancelled_run_keeps_what_finished_and_resumes() {
+    let plan = plan("", SWEEP);
+    let dir = tempfile::tempdir().unwrap();
+    let whole = dir.path().join("whole.parquet");
+    run(&plan, &options(&whole, 2, Shard::ALL));
+
+    let out = dir.path().join("cut.parquet");
+    let first = options(&out, 1, Shard::ALL);
+    let cancelling = CancelAt {
+        cancel: first.cancel.clone(),
+        after: 4,
+        runs: AtomicUsize::new(0),
+    };
+    let e = run_sweep_with(&plan, &first, &mut Quiet, &cancelling).unwrap_err();
+    match &e {
+        SweepError::Cancelled { parts, done, total } => {
+            assert_eq!((parts, *done, *total), (&parts_dir(&out), 4, 14), "{e}");
+        }
+        other => panic!("expected a cancellation, got {other}"),
+    }
+    assert!(
+        e.to_string()
+            .ends_with("cut.parquet.parts; --resume continues the sweep"),
+        "{e}"
+    );
+    assert_eq!(cancelling.runs.load(Ordering::SeqCst), 4);
+    assert!(!out.exists(), "no table before every case is done");
+    let kept = dir.path().join("kept.parquet");
+    assert_eq!(merge(&[parts_dir(&out)], &kept).unwrap().rows, 4);
+
+    let counting = Counting(AtomicUsize::new(0));
+    let mut resume = options(&out, 2, Shard::ALL);
+    resume.resume = true;
+    let summary = run_sweep_with(&plan, &resume, &mut Quiet, &counting).unwrap();
+    assert_eq!(counting.0.load(Ordering::Relaxed), 10);
+    assert_eq!(
+        (summary.already_done, summary.computed, summary.rows),
+        (4, 10, 14)
+    );
+    assert_eq!(comparable(&out), comparable(&whole));
+
+    // Cancelled before it starts: nothing runs.
+    let early = options(&dir.path().join("early.parquet"), 2, Shard::ALL);
+    early.cancel.cancel();
+    let counting = Counting(AtomicUsize::new(0));
+    let e = run_sweep_with(&plan, &early, &mut Quiet, &counting).unwrap_err();
+    assert!(matches!(e, SweepError::Cancelled { done: 0, .. }), "{e}");
+    assert_eq!(counting.0.load(Ordering::Relaxed), 0);
 }
 
 /// Runs every case, the first one only once `release` is set, and says

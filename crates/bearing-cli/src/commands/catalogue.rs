@@ -1,9 +1,8 @@
 //! `bearing catalogue`: the named bearings and what the catalogue assumes.
 
-use bearing_dynamics::FaultFrequencies;
 use bearing_dynamics::catalogue::{
     ASSUMED_DIAMETRAL_CLEARANCE, ASSUMED_ELASTIC_MODULUS, ASSUMED_GROOVE_RATIO,
-    ASSUMED_POISSON_RATIO, CATALOGUE,
+    ASSUMED_POISSON_RATIO,
 };
 use std::process::ExitCode;
 
@@ -15,24 +14,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let rows: Vec<serde_json::Value> = CATALOGUE
-        .iter()
-        .map(|entry| {
-            let geometry = entry.geometry();
-            // Orders: frequencies per unit shaft frequency.
-            let orders = FaultFrequencies::new(&geometry, 2.0 * std::f64::consts::PI);
-            serde_json::json!({
-                "name": entry.name,
-                "source": entry.source,
-                "is_estimate": entry.is_estimate,
-                "ball_count": entry.ball_count,
-                "ball_diameter_mm": entry.ball_diameter * 1e3,
-                "pitch_diameter_mm": entry.pitch_diameter * 1e3,
-                "contact_angle_deg": entry.contact_angle.to_degrees(),
-                "orders": {"ftf": orders.ftf, "bpfo": orders.bpfo, "bpfi": orders.bpfi, "bsf": orders.bsf},
-            })
-        })
-        .collect();
+    let rows = bearing_case::catalogue_json();
     if args.json {
         println!("{}", serde_json::to_string_pretty(&rows)?);
         return Ok(ExitCode::SUCCESS);

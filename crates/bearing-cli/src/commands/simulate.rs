@@ -1,18 +1,13 @@
 //! `bearing simulate CASE`: one case, a readable summary or one JSON
 //! object, and optionally its time series as Parquet.
 
-use anyhow::Context;
+use anyhow::{Context, anyhow};
 use bearing_case::load_case;
-use bearing_dynamics::{
-    AppliedNoise, Channel, NoSink, Quantity, SampleSink, SimulationOptions, SimulationReport,
-    Workspace, simulate,
-};
-use bearing_sweep::series::{SeriesRecorder, parse_series};
-use bearing_table::{Stat, keys};
-use serde_json::{Value, json};
+use bearing_dynamics::{Channel, Quantity, SimulationReport};
+use bearing_sweep::one_case::{report_json, run_case, series_metadata};
+use bearing_sweep::series::parse_series_list;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Instant;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -32,159 +27,23 @@ pub struct Args {
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let resolved = load_case(&args.case)?;
-    let mut selected = Vec::new();
-    for name in &args.channels {
-        selected.extend(parse_series(name).with_context(|| {
-            format!(
-                "--channels: unknown series `{name}`; use a channel ({}) optionally followed by _displacement, _velocity or _acceleration",
-                Channel::ALL.map(|c| c.name()).join(", ")
-            )
-        })?);
-    }
-    let mut recorder = args.series.as_ref().map(|_| SeriesRecorder::new(&selected));
-    let sink: &mut dyn SampleSink = match recorder.as_mut() {
-        Some(recorder) => recorder,
-        None => &mut NoSink,
-    };
-    let start = Instant::now();
-    let report = simulate(
-        &resolved.case,
-        SimulationOptions::default(),
-        &mut Workspace::new(),
-        sink,
-    )
-    .with_context(|| format!("{}: simulation failed", args.case.display()))?;
-    let wall_s = start.elapsed().as_secs_f64();
-    if let (Some(path), Some(recorder)) = (&args.series, &recorder) {
-        let labels = serde_json::to_string(&resolved.labels)?;
-        let case_json = serde_json::to_string(&resolved.user)?;
+    let selected = parse_series_list(&args.channels).map_err(|e| anyhow!("--channels: {e}"))?;
+    let run = run_case(&resolved, args.series.as_ref().map(|_| selected.as_slice()))
+        .with_context(|| format!("{}: simulation failed", args.case.display()))?;
+    if let (Some(path), Some(recorder)) = (&args.series, &run.series) {
         recorder
-            .write_parquet(
-                path,
-                &[
-                    (keys::LABELS.into(), labels),
-                    (keys::CASE.into(), case_json),
-                    (keys::MODEL.into(), report.model.name().into()),
-                    (keys::VERSION.into(), env!("CARGO_PKG_VERSION").into()),
-                ],
-            )
+            .write_parquet(path, &series_metadata(&resolved, &run.report))
             .with_context(|| format!("writing {}", path.display()))?;
     }
     if args.json {
-        println!("{}", serde_json::to_string(&report_json(&report, wall_s))?);
+        println!(
+            "{}",
+            serde_json::to_string(&report_json(&run.report, run.wall_s))?
+        );
     } else {
-        print_summary(&args, &report, wall_s);
+        print_summary(&args, &run.report, run.wall_s);
     }
     Ok(ExitCode::SUCCESS)
-}
-
-fn stats_json(report: &SimulationReport, channel: Channel) -> Value {
-    let mut quantities = serde_json::Map::new();
-    for quantity in Quantity::ALL {
-        let s = report.channels.get(channel, quantity);
-        let stats: serde_json::Map<String, Value> = Stat::ALL
-            .into_iter()
-            .map(|stat| (stat.name().to_string(), json!(stat.of(s))))
-            .collect();
-        quantities.insert(quantity.name().into(), Value::Object(stats));
-    }
-    Value::Object(quantities)
-}
-
-/// The `--json` object: SI units throughout.
-pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
-    let f = &report.frequencies;
-    let statics = &report.statics;
-    let p = &statics.positions;
-    let mut channels = serde_json::Map::new();
-    for channel in [
-        Channel::PedestalX,
-        Channel::PedestalY,
-        Channel::ShaftX,
-        Channel::ShaftY,
-        Channel::ShaftZ,
-        Channel::ResonatorY,
-    ] {
-        channels.insert(channel.name().into(), stats_json(report, channel));
-    }
-    let e = &report.envelope;
-    let mut object = json!({
-        "model": report.model.name(),
-        "frequencies_hz": {"shaft": f.shaft, "ftf": f.ftf, "bpfo": f.bpfo, "bpfi": f.bpfi, "bsf": f.bsf},
-        "stiffness": {
-            "inner": report.stiffness.inner,
-            "outer": report.stiffness.outer,
-            "combined": report.stiffness.combined,
-        },
-        "static": {
-            "max_ball_load_n": statics.max_ball_load,
-            // The inner ring (shaft) relative to the outer ring, docs/model.md's
-            // (dx, dy, dz); absolute body positions follow.
-            "shaft_displacement_m": statics.relative,
-            "shaft_position_m": [p[0], p[1], p[2]],
-            "pedestal_position_m": [p[3], p[4]],
-            "resonator_position_m": p[5],
-            "ball_loads_n": statics.ball_loads,
-            "newton_iterations": statics.iterations,
-        },
-        "channels": channels,
-        "envelope": {
-            "signal": "resonator_y_acceleration",
-            "band_hz": [report.envelope_band.0, report.envelope_band.1],
-            "peak_frequency_hz": e.peak_frequency_hz,
-            "median": e.median,
-            "ftf": e.ftf,
-            "bpfo": e.bpfo,
-            "bpfi": e.bpfi,
-            "bsf": e.bsf,
-            "bsf2": e.bsf2,
-        },
-        "samples": report.sample_count,
-        "solver": {
-            "steps": report.solver.steps,
-            "rejected_steps": report.solver.rejected_steps,
-            "rhs_evals": report.solver.rhs_evals,
-            "wall_s": wall_s,
-        },
-    });
-    if let Some(noise) = &report.noise {
-        object["noise"] = noise_json(noise);
-    }
-    without_negative_zeros(&mut object);
-    object
-}
-
-/// Every `-0.0` in `value` written as `0.0`: a pure axial load's pedestal
-/// position, `-F_y / k_p` with `F_y = 0`, is no displacement, and a reader
-/// that compares text or signs should not see one.
-fn without_negative_zeros(value: &mut Value) {
-    match value {
-        Value::Number(n) if n.as_f64().is_some_and(|x| x == 0.0 && x.is_sign_negative()) => {
-            *value = json!(0.0);
-        }
-        Value::Array(items) => items.iter_mut().for_each(without_negative_zeros),
-        Value::Object(fields) => fields.values_mut().for_each(without_negative_zeros),
-        _ => {}
-    }
-}
-
-/// `noise` {`seed`, `stream_key` (16 hex digits), `levels` {channel
-/// {quantity: standard deviation, SI}}}: present only for a case with
-/// `[noise]`.
-fn noise_json(noise: &AppliedNoise) -> Value {
-    let mut levels = serde_json::Map::new();
-    for channel in Channel::ALL {
-        let quantities: serde_json::Map<String, Value> = Quantity::ALL
-            .into_iter()
-            .map(|q| (q.name().to_string(), json!(noise.level(channel, q))))
-            .collect();
-        levels.insert(channel.name().into(), Value::Object(quantities));
-    }
-    json!({
-        "seed": noise.seed,
-        "stream_key": format!("{:016x}", noise.stream_key),
-        "levels": levels,
-    })
 }
 
 /// `x`, with a negative zero (a pure axial load's `-F_y / k_p`) printed as

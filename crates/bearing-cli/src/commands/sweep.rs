@@ -5,7 +5,7 @@
 
 use anyhow::Context;
 use bearing_sweep::progress::{self, format_duration};
-use bearing_sweep::{Plan, RunOptions, Shard, SpecSource, SweepSummary, run_sweep};
+use bearing_sweep::{Cancel, Plan, RunOptions, Shard, SpecSource, SweepSummary, run_sweep};
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
@@ -74,6 +74,9 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         shard,
         resume: args.resume,
         force: args.force,
+        // Ctrl-C ends the process: the parts written so far stay for
+        // --resume, as after a kill.
+        cancel: Cancel::default(),
     };
     let mut reporter = progress::for_stderr(args.quiet);
     let summary = run_sweep(&plan, &options, reporter.as_mut())

@@ -1,0 +1,124 @@
+"""`simulate`: the report is `bearing simulate --json`, the series are
+its `--series` file, and the case may be a path, TOML text or a dict."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from pathlib import Path
+
+import bearing_sweep as bs
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+from conftest import assert_same_table, run_cli
+
+CASE = "sweeps/cases/cwru-6205-outer.toml"
+
+
+def without_wall_time(report: dict) -> dict:
+    report = json.loads(json.dumps(report))
+    del report["solver"]["wall_s"]
+    return report
+
+
+def test_the_report_is_the_cli_json(bearing):
+    result = bs.simulate(CASE)
+    cli = run_cli(bearing, "simulate", CASE, "--json")
+    assert cli.returncode == 0, cli.stderr
+    assert without_wall_time(result.report) == without_wall_time(json.loads(cli.stdout))
+    # The README's one-liner: the result reads as the report.
+    assert result["envelope"]["peak_frequency_hz"] == result.report["envelope"]["peak_frequency_hz"]
+    assert set(result) == set(result.report)
+    assert result.series is None
+
+
+def test_the_series_are_the_cli_series_file(bearing, tmp_path):
+    channels = ["pedestal_y", "resonator_y_acceleration"]
+    result = bs.simulate(CASE, series=True, channels=channels)
+    path = tmp_path / "series.parquet"
+    cli = run_cli(bearing, "simulate", CASE, "--series", str(path), "--channels", ",".join(channels))
+    assert cli.returncode == 0, cli.stderr
+    assert result.series.column_names == [
+        "t_s",
+        "pedestal_y_displacement",
+        "pedestal_y_velocity",
+        "pedestal_y_acceleration",
+        "resonator_y_acceleration",
+    ]
+    assert_same_table(result.series, pq.read_table(path), ignore=())
+    labels = json.loads(result.series.schema.metadata[b"bearing_sweep.labels"])
+    assert labels == result.labels and labels["defect_kind"] == "outer"
+    # numpy gets the engine's buffer as it is.
+    t = result.series.column("t_s").chunk(0).to_numpy(zero_copy_only=True)
+    assert t.dtype == np.float64 and t.size == result.report["samples"]
+    # All 18 when none are named.
+    assert bs.simulate(CASE, series=True).series.num_columns == 19
+
+
+def test_the_envelope_spectrum_has_the_reported_peak():
+    result = bs.simulate(CASE)
+    spectrum = result.envelope_spectrum
+    frequency = spectrum.column("frequency_hz").to_numpy()
+    amplitude = spectrum.column("squared_envelope_m2_per_s4").to_numpy()
+    searched = (frequency >= 20.0) & (frequency <= 500.0)
+    peak = frequency[searched][np.argmax(amplitude[searched])]
+    assert abs(peak - result["envelope"]["peak_frequency_hz"]) <= frequency[1]
+
+
+def test_a_path_toml_text_and_a_dict_are_one_case():
+    text = Path(CASE).read_text()
+    from_path = bs.simulate(CASE)
+    from_text = bs.simulate(text)
+    assert from_text.case_id == from_path.case_id == bs.case_id(CASE)
+    as_dict = from_path.case
+    assert bs.case_id(as_dict) == from_path.case_id
+    assert without_wall_time(bs.simulate(as_dict).report) == without_wall_time(from_path.report)
+    short = {
+        "bearing": {"name": "6205"},
+        "operating": {"speed_rpm": 1797, "radial_load_n": 500},
+        "defects": [{"kind": "inner", "width_mm": np.float64(0.5), "depth_mm": 0.1}],
+        "simulation": {"record_s": 0.05, "settle_s": 0.01},
+    }
+    result = bs.simulate(short)
+    assert result.labels["defect_kind"] == "inner" and result.labels["size_mm"] == 0.5
+
+
+def test_an_unknown_channel_is_named():
+    with pytest.raises(ValueError, match="unknown series `pedestal_q`"):
+        bs.simulate(CASE, channels=["pedestal_q"])
+
+
+def test_simulate_releases_the_gil():
+    # A record long enough to take a while.
+    long = bs.simulate(CASE).case
+    long["simulation"]["record_s"] = 10.0
+    counts = []
+    stop = threading.Event()
+
+    def count():
+        n = 0
+        while not stop.is_set():
+            n += 1
+            if n % 1000 == 0:
+                counts.append(n)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    try:
+        time.sleep(0.1)
+        rate = len(counts) / 0.1  # entries a second, counting alone
+        before = len(counts)
+        started = time.perf_counter()
+        bs.simulate(long)
+        elapsed = time.perf_counter() - started
+        during = len(counts) - before
+    finally:
+        stop.set()
+        counter.join()
+    # The other thread counts on at a good part of its own pace while the
+    # call runs; a held GIL would let it count only between calls (one
+    # switch interval, 5 ms).
+    assert elapsed > 0.1
+    assert during > 0.3 * rate * elapsed, (during, rate, elapsed)
