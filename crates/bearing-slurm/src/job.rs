@@ -268,8 +268,8 @@ mod tests {
     fn job() -> ArrayJob {
         ArrayJob {
             bearing: "/opt/bearing/bin/bearing".into(),
-            spec: "/home/me/sweeps/big.toml".into(),
-            dir: "/scratch/me/big".into(),
+            spec: "/projects/bearings/sweeps/big.toml".into(),
+            dir: "/scratch/bearings/big".into(),
             shards: 4,
             resources: Resources::default(),
             command: None,

@@ -26,8 +26,8 @@
 //!
 //! let job = ArrayJob {
 //!     bearing: "/opt/bearing/bin/bearing".into(),
-//!     spec: "/home/me/sweeps/big.toml".into(),
-//!     dir: "/scratch/me/big".into(),
+//!     spec: "/projects/bearings/sweeps/big.toml".into(),
+//!     dir: "/scratch/bearings/big".into(),
 //!     shards: 8,
 //!     resources: Resources { cpus_per_task: 4, time: Some("1:00:00".into()), ..Resources::default() },
 //!     command: None,
@@ -36,7 +36,7 @@
 //! assert!(scripts.array.contains("#SBATCH --array=0-7\n"));
 //! assert!(scripts.array.contains("#SBATCH --cpus-per-task=4\n"));
 //! assert!(scripts.array.contains(
-//!     "sweep /home/me/sweeps/big.toml --shard \"$shard/8\" --threads \"$threads\" --resume"
+//!     "sweep /projects/bearings/sweeps/big.toml --shard \"$shard/8\" --threads \"$threads\" --resume"
 //! ));
 //! assert!(scripts.merge.contains("--out \"$dir/results.parquet\""));
 //!

@@ -207,14 +207,14 @@ mod tests {
     fn job() -> ArrayJob {
         ArrayJob {
             bearing: "/opt/bearing/bin/bearing".into(),
-            spec: "/home/me/sweeps/big.toml".into(),
-            dir: "/scratch/me/big".into(),
+            spec: "/projects/bearings/sweeps/big.toml".into(),
+            dir: "/scratch/bearings/big".into(),
             shards: 4,
             resources: Resources {
                 job_name: "bearing-big".into(),
                 ..Resources::default()
             },
-            command: Some("bearing slurm big.toml --shards 4 --out /scratch/me/big".into()),
+            command: Some("bearing slurm big.toml --shards 4 --out /scratch/bearings/big".into()),
         }
     }
 
@@ -234,13 +234,13 @@ mod tests {
             [
                 "#SBATCH --job-name=bearing-big",
                 "#SBATCH --array=0-3",
-                "#SBATCH --output=/scratch/me/big/logs/part-%a.out",
+                "#SBATCH --output=/scratch/bearings/big/logs/part-%a.out",
                 "#SBATCH --open-mode=append",
                 "#SBATCH --cpus-per-task=1",
                 "set -euo pipefail",
                 "shard=${SLURM_ARRAY_TASK_ID:?submit this script with sbatch: it is a Slurm array task}",
                 "threads=${SLURM_CPUS_PER_TASK:-1}",
-                "dir=/scratch/me/big",
+                "dir=/scratch/bearings/big",
                 "echo \"bearing slurm: shard $shard/4, job ${SLURM_JOB_ID:-?} on $(hostname), $threads threads, $(date -u +%FT%TZ)\"",
                 "exec 9>>\"$dir/logs/part-$shard.lock\"",
                 "if command -v flock >/dev/null && ! flock --nonblock 9; then",
@@ -248,7 +248,7 @@ mod tests {
                 "    exit 0",
                 "fi",
                 "status=0",
-                "/opt/bearing/bin/bearing sweep /home/me/sweeps/big.toml --shard \"$shard/4\" --threads \"$threads\" --resume --out \"$dir/part-$shard.parquet\" || status=$?",
+                "/opt/bearing/bin/bearing sweep /projects/bearings/sweeps/big.toml --shard \"$shard/4\" --threads \"$threads\" --resume --out \"$dir/part-$shard.parquet\" || status=$?",
                 "if ((status == 1)); then",
                 "    echo \"bearing slurm: shard $shard/4 is complete, with failed cases: see its error column\"",
                 "    exit 0",
@@ -260,7 +260,7 @@ mod tests {
         assert!(
             scripts
                 .array
-                .contains("# with: bearing slurm big.toml --shards 4 --out /scratch/me/big\n")
+                .contains("# with: bearing slurm big.toml --shards 4 --out /scratch/bearings/big\n")
         );
     }
 
@@ -271,12 +271,12 @@ mod tests {
             code(&scripts.merge),
             [
                 "#SBATCH --job-name=bearing-big-merge",
-                "#SBATCH --output=/scratch/me/big/logs/merge.out",
+                "#SBATCH --output=/scratch/bearings/big/logs/merge.out",
                 "#SBATCH --open-mode=append",
                 "#SBATCH --kill-on-invalid-dep=yes",
                 "#SBATCH --cpus-per-task=1",
                 "set -euo pipefail",
-                "dir=/scratch/me/big",
+                "dir=/scratch/bearings/big",
                 "parts=()",
                 "for ((k = 0; k < 4; k++)); do parts+=(\"$dir/part-$k.parquet\"); done",
                 "exec 9>>\"$dir/logs/merge.lock\"",
@@ -330,11 +330,11 @@ mod tests {
             code(&scripts.submit),
             [
                 "set -euo pipefail",
-                "script=/scratch/me/big/array.sh",
+                "script=/scratch/bearings/big/array.sh",
                 "earlier=$(squeue --me --noheader --array --format='%i|%o' | awk -F'|' -v s=\"$script\" '$2 == s { printf \":%s\", $1 }')",
                 "array=$(sbatch --parsable \"$@\" \"$script\")",
                 "array=${array%%;*}",
-                "merge=$(sbatch --parsable --dependency=afterok:\"$array$earlier\" /scratch/me/big/merge.sh)",
+                "merge=$(sbatch --parsable --dependency=afterok:\"$array$earlier\" /scratch/bearings/big/merge.sh)",
                 "merge=${merge%%;*}",
                 "echo \"array job $array\"",
                 "echo \"merge job $merge (afterok:$array$earlier)\"",
@@ -345,11 +345,11 @@ mod tests {
     #[test]
     fn paths_with_spaces_or_quotes_are_quoted_for_the_shell() {
         let mut job = job();
-        job.spec = "/home/me/my sweeps/it's big.toml".into();
+        job.spec = "/projects/bearings/my sweeps/it's big.toml".into();
         job.bearing = "/opt/bearing $HOME/bearing".into();
         let scripts = job.render().unwrap();
         assert!(scripts.array.contains(
-            "\n'/opt/bearing $HOME/bearing' sweep '/home/me/my sweeps/it'\\''s big.toml' --shard"
+            "\n'/opt/bearing $HOME/bearing' sweep '/projects/bearings/my sweeps/it'\\''s big.toml' --shard"
         ));
     }
 
