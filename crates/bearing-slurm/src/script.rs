@@ -258,9 +258,9 @@ mod tests {
         );
         assert!(scripts.array.starts_with("#!/usr/bin/env bash\n"));
         assert!(
-            scripts
-                .array
-                .contains("# with: bearing slurm big.toml --shards 4 --out /scratch/bearings/big\n")
+            scripts.array.contains(
+                "# with: bearing slurm big.toml --shards 4 --out /scratch/bearings/big\n"
+            )
         );
     }
 
