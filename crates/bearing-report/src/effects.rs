@@ -128,12 +128,14 @@ impl MainEffect {
     }
 }
 
-/// A logarithmic axis when the values span more than a factor of 20.
+/// A logarithmic axis when the values span more than two decades (a
+/// linear one reads better below that), or when some are under the floor.
 pub fn log_floor(values: &[f64], floor: f64) -> Option<f64> {
     let clamped = values.iter().map(|v| v.abs().max(floor));
     let lo = clamped.clone().fold(f64::INFINITY, f64::min);
     let hi = clamped.fold(0.0, f64::max);
-    (lo > 0.0 && hi / lo > 20.0).then_some(floor)
+    let under = values.iter().any(|v| v.abs() < floor);
+    (lo > 0.0 && (hi / lo > 100.0 || (under && hi > floor))).then_some(floor)
 }
 
 pub fn value_cell(value: &Value) -> Cell {
@@ -181,6 +183,7 @@ pub fn heat_map(table: &Table, x: &str, y: &str, stat: &StatColumn) -> HeatMap {
         cells,
         scale,
         floor: stat.floor(),
+        unit: unit.to_string(),
     }
 }
 

@@ -31,6 +31,8 @@ fn expected_size(path: &Path) -> (u32, u32) {
         (900, 450)
     } else if name.starts_with("envelope-") {
         (900, 500)
+    } else if name.starts_with("series-") {
+        (1000, 1000)
     } else {
         (900, 600)
     }

@@ -1,6 +1,8 @@
 //! A heat map of one statistic over two axes. Cells are coloured by the
-//! logarithm of the value (defect responses span decades) and carry the
-//! value itself, so the figure reads without a colour bar.
+//! logarithm of the value (defect responses span decades), carry the value
+//! itself, and a colour bar beside the map gives the scale in the table's
+//! display unit. Values under the round-off floor get a colour outside the
+//! scale and say so.
 
 use super::{FAMILY, Figure, text_error};
 use crate::format::number;
@@ -32,7 +34,12 @@ pub struct HeatMap {
     pub scale: f64,
     /// Values under this are at round-off and coloured as the floor.
     pub floor: f64,
+    /// The display unit of the values, for the colour bar.
+    pub unit: String,
 }
+
+/// Width in pixels of the colour bar's strip, labels included.
+const BAR_STRIP: u32 = 120;
 
 /// Viridis, by linear interpolation between five of its colours.
 fn viridis(u: f64) -> RGBColor {
@@ -70,7 +77,12 @@ impl Figure for HeatMap {
         let hi = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let span = if hi > lo { hi - lo } else { 1.0 };
 
-        let mut chart = ChartBuilder::on(root)
+        let (width, _) = root.dim_in_pixel();
+        let (map_area, bar_area) = root.split_horizontally(width.saturating_sub(BAR_STRIP));
+        if lo.is_finite() {
+            self.draw_bar(&bar_area, lo, lo + span)?;
+        }
+        let mut chart = ChartBuilder::on(&map_area)
             .caption(&self.title, (FAMILY, 18))
             .margin(12)
             .x_label_area_size(45)
@@ -130,5 +142,90 @@ impl Figure for HeatMap {
             }
         }
         Ok(())
+    }
+}
+
+/// Where a colour bar from `10^lo` to `10^hi` is labelled: the whole
+/// decades, or 1-2-5 steps when it spans less than about two decades, or
+/// its two ends when even those miss it. Base-10 logarithms.
+fn bar_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let decades = (lo.floor() as i32)..=(hi.ceil() as i32);
+    let steps: &[f64] = if hi - lo >= 2.0 {
+        &[1.0]
+    } else {
+        &[1.0, 2.0, 5.0]
+    };
+    let ticks: Vec<f64> = decades
+        .flat_map(|d| steps.iter().map(move |m| (m * 10f64.powi(d)).log10()))
+        .filter(|t| *t >= lo - 1e-9 && *t <= hi + 1e-9)
+        .collect();
+    if ticks.len() >= 2 {
+        ticks
+    } else {
+        vec![lo, hi]
+    }
+}
+
+impl HeatMap {
+    /// A vertical colour bar from `10^lo` to `10^hi` (SI), labelled in the
+    /// display unit.
+    fn draw_bar<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        lo: f64,
+        hi: f64,
+    ) -> Result<(), String> {
+        let shift = self.scale.log10();
+        let (lo, hi) = (lo + shift, hi + shift);
+        let mut chart = ChartBuilder::on(area)
+            .margin_top(40)
+            .margin_bottom(57)
+            .margin_left(10)
+            .margin_right(80)
+            .caption(self.unit.as_str(), (FAMILY, 13))
+            .build_cartesian_2d(0.0..1.0, lo..hi)
+            .map_err(text_error)?;
+        let steps = 64;
+        chart
+            .draw_series((0..steps).map(|i| {
+                let a = lo + (hi - lo) * i as f64 / steps as f64;
+                let b = lo + (hi - lo) * (i + 1) as f64 / steps as f64;
+                let u = (i as f64 + 0.5) / steps as f64;
+                Rectangle::new([(0.0, a), (1.0, b)], viridis(u).filled())
+            }))
+            .map_err(text_error)?;
+        let style = TextStyle::from((FAMILY, 12).into_font())
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Left, VPos::Center));
+        chart
+            .draw_series(bar_ticks(lo, hi).into_iter().map(|t| {
+                EmptyElement::at((1.0, t))
+                    + PathElement::new(vec![(0, 0), (5, 0)], BLACK.stroke_width(1))
+                    + Text::new(number(10f64.powf(t)), (8, 0), style.clone())
+            }))
+            .map_err(text_error)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::bar_ticks;
+
+    #[test]
+    fn a_colour_bar_has_labels_at_any_span() {
+        let at = |lo: f64, hi: f64| -> Vec<f64> {
+            bar_ticks(lo.log10(), hi.log10())
+                .into_iter()
+                .map(|t| (10f64.powf(t) * 1e6).round() / 1e6)
+                .collect()
+        };
+        assert_eq!(
+            at(31_000.0, 352_000.0),
+            vec![50_000.0, 100_000.0, 200_000.0]
+        );
+        assert_eq!(at(0.9, 2_000.0), vec![1.0, 10.0, 100.0, 1000.0]);
+        // Less than a 1-2-5 step: the two ends.
+        assert_eq!(at(1.1, 1.9), vec![1.1, 1.9]);
     }
 }
