@@ -5,7 +5,7 @@
 //! print and the file, line and field as attributes.
 
 use bearing_case::{FieldError, LoadError};
-use bearing_sweep::SweepError;
+use bearing_sweep::{SweepError, panic_message};
 use pyo3::exceptions::{PyOSError, PyRuntimeError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -99,17 +99,6 @@ fn spec_error(py: Python<'_>, error: &FieldError) -> PyErr {
 /// `SimulationError` for a case that resolved but did not simulate.
 pub fn simulation_error(py: Python<'_>, message: String) -> PyErr {
     raise(py, "SimulationError", message, |_| Ok(()))
-}
-
-/// The text of a caught panic.
-pub fn panic_message(panic: &Box<dyn Any + Send>) -> String {
-    if let Some(s) = panic.downcast_ref::<&str>() {
-        s.to_string()
-    } else if let Some(s) = panic.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "a panic without a message".to_string()
-    }
 }
 
 /// A panic caught at the boundary: a bug, reported as one.

@@ -60,7 +60,7 @@ pub fn simulate(
                     py,
                     format!(
                         "the simulation panicked: {}",
-                        crate::errors::panic_message(&p)
+                        bearing_sweep::panic_message(&p)
                     ),
                 )
             })?

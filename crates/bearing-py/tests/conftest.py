@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import os
 import subprocess
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -61,3 +63,34 @@ def assert_same_table(ours: pa.Table, theirs: pa.Table, ignore: tuple = ("wall_s
             assert np.array_equal(bits_a, bits_b), name
         else:
             assert a.equals(b), name
+
+
+def assert_releases_the_gil(call) -> None:
+    """`call()` lets another Python thread run while it works: the other
+    thread counts on at a good part of its own pace during the call; a held
+    GIL would let it count only between calls (one switch interval, 5 ms)."""
+    counts = []
+    stop = threading.Event()
+
+    def count():
+        n = 0
+        while not stop.is_set():
+            n += 1
+            if n % 1000 == 0:
+                counts.append(n)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    try:
+        time.sleep(0.1)
+        rate = len(counts) / 0.1  # entries a second, counting alone
+        before = len(counts)
+        started = time.perf_counter()
+        call()
+        elapsed = time.perf_counter() - started
+        during = len(counts) - before
+    finally:
+        stop.set()
+        counter.join()
+    assert elapsed > 0.1
+    assert during > 0.3 * rate * elapsed, (during, rate, elapsed)

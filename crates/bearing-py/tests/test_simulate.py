@@ -4,15 +4,13 @@ its `--series` file, and the case may be a path, TOML text or a dict."""
 from __future__ import annotations
 
 import json
-import threading
-import time
 from pathlib import Path
 
 import bearing_sweep as bs
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
-from conftest import assert_same_table, run_cli
+from conftest import assert_releases_the_gil, assert_same_table, run_cli
 
 CASE = "sweeps/cases/cwru-6205-outer.toml"
 
@@ -94,31 +92,4 @@ def test_simulate_releases_the_gil():
     # A record long enough to take a while.
     long = bs.simulate(CASE).case
     long["simulation"]["record_s"] = 10.0
-    counts = []
-    stop = threading.Event()
-
-    def count():
-        n = 0
-        while not stop.is_set():
-            n += 1
-            if n % 1000 == 0:
-                counts.append(n)
-
-    counter = threading.Thread(target=count)
-    counter.start()
-    try:
-        time.sleep(0.1)
-        rate = len(counts) / 0.1  # entries a second, counting alone
-        before = len(counts)
-        started = time.perf_counter()
-        bs.simulate(long)
-        elapsed = time.perf_counter() - started
-        during = len(counts) - before
-    finally:
-        stop.set()
-        counter.join()
-    # The other thread counts on at a good part of its own pace while the
-    # call runs; a held GIL would let it count only between calls (one
-    # switch interval, 5 ms).
-    assert elapsed > 0.1
-    assert during > 0.3 * rate * elapsed, (during, rate, elapsed)
+    assert_releases_the_gil(lambda: bs.simulate(long))

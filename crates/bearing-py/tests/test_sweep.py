@@ -14,7 +14,7 @@ from pathlib import Path
 import bearing_sweep as bs
 import pyarrow.parquet as pq
 import pytest
-from conftest import assert_same_table, run_cli
+from conftest import assert_releases_the_gil, assert_same_table, run_cli
 
 SMOKE = "sweeps/smoke.toml"
 
@@ -102,35 +102,10 @@ def test_failed_cases_are_rows_and_a_warning():
     assert table.column("status").to_pylist().count("failed") == 2
 
 
-def test_a_sweep_releases_the_gil(tmp_path):
-    counts = []
-    stop = threading.Event()
-
-    def count():
-        n = 0
-        while not stop.is_set():
-            n += 1
-            if n % 1000 == 0:
-                counts.append(n)
-
-    counter = threading.Thread(target=count)
-    counter.start()
-    try:
-        time.sleep(0.1)
-        rate = len(counts) / 0.1  # entries a second, counting alone
-        before = len(counts)
-        started = time.perf_counter()
-        bs.sweep(short_spec(6, record_s=4.0), threads=1, progress=False)
-        elapsed = time.perf_counter() - started
-        during = len(counts) - before
-    finally:
-        stop.set()
-        counter.join()
-    # The other thread counts on at a good part of its own pace while the
-    # call runs; a held GIL would let it count only between calls (one
-    # switch interval, 5 ms).
-    assert elapsed > 0.1
-    assert during > 0.3 * rate * elapsed, (during, rate, elapsed)
+def test_a_sweep_releases_the_gil():
+    assert_releases_the_gil(
+        lambda: bs.sweep(short_spec(6, record_s=4.0), threads=1, progress=False)
+    )
 
 
 @pytest.mark.parametrize("how", ["thread", "signal"])

@@ -85,3 +85,4 @@ pub use spec::{
     OutputOptions, SeriesOptions, SweepSpec,
 };
 pub use table::{CaseRow, Outcome, TableLayout};
+pub use worker::panic_message;
