@@ -36,6 +36,9 @@ enum Command {
     /// Write (and with --submit, submit) a Slurm job array of a sweep
     /// and the merge job after it.
     Slurm(commands::slurm::Args),
+    /// A sweep's series as a data set: the bearing-datasets layout with
+    /// windows and grouped splits, a manifest of the series files, CSV.
+    Dataset(commands::dataset::Args),
 }
 
 fn main() -> ExitCode {
@@ -47,6 +50,7 @@ fn main() -> ExitCode {
         Command::Merge(args) => commands::merge::run(args),
         Command::Report(args) => commands::report::run(args),
         Command::Slurm(args) => commands::slurm::run(args),
+        Command::Dataset(args) => commands::dataset::run(args),
     };
     match result {
         Ok(code) => code,

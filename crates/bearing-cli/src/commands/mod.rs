@@ -1,4 +1,5 @@
 pub mod catalogue;
+pub mod dataset;
 pub mod merge;
 pub mod report;
 pub mod simulate;

@@ -1,0 +1,270 @@
+//! A small noisy sweep run for real, then exported: the layout's rows and
+//! signals, replicates and severity ranks, grouped splits with windows,
+//! the same bytes twice, and CSV read back bit for bit.
+
+use bearing_dataset::frame::Values;
+use bearing_dataset::split::SplitOptions;
+use bearing_dataset::{ExportOptions, export, layout, read_sweep};
+use bearing_sweep::progress::Quiet;
+use bearing_sweep::{Cancel, Format, Plan, RunOptions, Shard, SpecSource, run_sweep};
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+/// 2 kinds x 2 speeds x 2 seeds = 8 short cases under a noise floor.
+const SPEC: &str = r#"
+name = "tiny"
+base = "cases/cwru-6205-outer.toml"
+
+[[axes]]
+path = "defects[0].kind"
+values = ["none", "outer"]
+
+[[axes]]
+path = "defects[0].width_mm"
+values = [0.3]
+
+[[axes]]
+path = "operating.speed_rpm"
+values = [1200, 2400]
+
+[[axes]]
+path = "simulation.record_s"
+values = [0.05]
+
+[[axes]]
+path = "simulation.settle_s"
+values = [0.02]
+
+[[axes]]
+path = "noise.acceleration_rms_m_per_s2"
+values = [0.5]
+
+[[axes]]
+path = "noise.seed"
+values = [3, 9]
+
+[series]
+channels = ["pedestal_y_acceleration", "pedestal_x_acceleration"]
+"#;
+
+fn sweep(dir: &Path) -> std::path::PathBuf {
+    let sweeps = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../sweeps");
+    let source =
+        SpecSource::from_text("tiny.toml".into(), SPEC.into(), Format::Toml, &sweeps).unwrap();
+    let plan = Plan::build(&source).unwrap();
+    let out = dir.join("tiny.parquet");
+    let options = RunOptions {
+        out: out.clone(),
+        threads: 2,
+        shard: Shard::ALL,
+        resume: false,
+        force: false,
+        cancel: Cancel::default(),
+    };
+    run_sweep(&plan, &options, &mut Quiet).unwrap();
+    out
+}
+
+fn texts<'a>(frame: &'a bearing_dataset::frame::Frame, name: &str) -> &'a [String] {
+    match &frame
+        .column(name)
+        .unwrap_or_else(|| panic!("no {name}"))
+        .values
+    {
+        Values::Text(v) => v,
+        other => panic!("{name} is not text: {other:?}"),
+    }
+}
+
+fn ints<'a>(frame: &'a bearing_dataset::frame::Frame, name: &str) -> &'a [i64] {
+    match &frame.column(name).unwrap().values {
+        Values::Int(v) => v,
+        other => panic!("{name} is not integer: {other:?}"),
+    }
+}
+
+#[test]
+fn a_sweep_exports_in_the_bearing_datasets_layout() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = sweep(dir.path());
+    let sweep = read_sweep(&table, None).unwrap();
+    assert_eq!(sweep.recordings.len(), 8);
+    assert_eq!(sweep.name.as_deref(), Some("tiny"));
+
+    let options = ExportOptions {
+        name: "tiny".into(),
+        window: None,
+        split: None,
+    };
+    let m = layout(&sweep, &options).unwrap().metadata;
+    assert_eq!(m.num_rows(), 16, "a signal a case and channel");
+    for required in [
+        "dataset",
+        "signal_id",
+        "recording_id",
+        "native_label",
+        "channel",
+        "sensor_location",
+        "fs",
+        "n_samples",
+        "fault_type",
+        "fault_location",
+        "sensor_at_fault",
+        "signal_file",
+        "signal_row_group",
+        "signal_row",
+    ] {
+        assert!(m.column(required).is_some(), "no {required}");
+    }
+    let faults: BTreeSet<&String> = texts(&m, "fault_type").iter().collect();
+    assert_eq!(
+        faults,
+        BTreeSet::from([&"normal".to_string(), &"outer".to_string()])
+    );
+    assert!(
+        ints(&m, "n_samples")
+            .iter()
+            .all(|&n| n == sweep.recordings[0].n_samples() as i64)
+    );
+    // Two seeds of a condition: replicates 0 and 1, one condition id.
+    let mut replicates: BTreeMap<&String, BTreeSet<i64>> = BTreeMap::new();
+    for (c, r) in texts(&m, "sim_condition_id")
+        .iter()
+        .zip(ints(&m, "repetition"))
+    {
+        replicates.entry(c).or_default().insert(*r);
+    }
+    assert_eq!(replicates.len(), 4);
+    assert!(
+        replicates.values().all(|r| r == &BTreeSet::from([0, 1])),
+        "{replicates:?}"
+    );
+    for (fault, level) in texts(&m, "fault_type")
+        .iter()
+        .zip(ints(&m, "fault_severity_level"))
+    {
+        assert_eq!(*level, i64::from(fault != "normal"));
+    }
+    assert!(m.column("sim_noise_seed").is_some());
+    let ids: BTreeSet<&String> = texts(&m, "signal_id").iter().collect();
+    assert_eq!(ids.len(), 16, "signal ids are unique");
+
+    let root = dir.path().join("datasets");
+    let exported = export(&sweep, &root, &options).unwrap();
+    assert_eq!((exported.n_recordings, exported.n_signals), (8, 16));
+    for file in [
+        "manifest.json",
+        "metadata.parquet",
+        "signals/part-float64.parquet",
+    ] {
+        assert!(root.join("tiny").join(file).exists(), "{file}");
+    }
+    let back = bearing_table::read_table(&root.join("tiny/metadata.parquet")).unwrap();
+    assert_eq!(back.num_rows(), 16);
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(root.join("tiny/manifest.json")).unwrap())
+            .unwrap();
+    assert_eq!(manifest["schema_version"], 2);
+    let described = manifest["columns"].as_object().unwrap();
+    assert!(m.columns.iter().all(|c| described.contains_key(&c.name)));
+    assert!(described.values().all(|d| !d.as_str().unwrap().is_empty()));
+}
+
+#[test]
+fn windows_split_by_condition_keep_groups_and_cases_whole_and_are_reproducible() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = sweep(dir.path());
+    let sweep = read_sweep(&table, None).unwrap();
+    let n = sweep.recordings[0].n_samples();
+    let window = n / 3;
+    let options = ExportOptions {
+        name: "tiny-windows".into(),
+        window: Some(window),
+        split: Some((
+            "condition".into(),
+            SplitOptions::new([0.5, 0.25, 0.25], 4).unwrap(),
+        )),
+    };
+    let m = layout(&sweep, &options).unwrap().metadata;
+    assert_eq!(m.num_rows(), 8 * 3 * 2);
+    assert!(ints(&m, "n_samples").iter().all(|&l| l == window as i64));
+    let splits = texts(&m, "sim_split");
+    for by in ["sim_condition_id", "sim_case_id"] {
+        let mut of: BTreeMap<&String, BTreeSet<&String>> = BTreeMap::new();
+        for (g, s) in texts(&m, by).iter().zip(splits) {
+            of.entry(g).or_default().insert(s);
+        }
+        assert!(of.values().all(|s| s.len() == 1), "{by}: {of:?}");
+    }
+    let used: BTreeSet<&String> = splits.iter().collect();
+    assert_eq!(used.len(), 3, "4 conditions over 3 splits: {used:?}");
+
+    let root = dir.path().join("datasets");
+    export(&sweep, &root, &options).unwrap();
+    let bytes = |f: &str| std::fs::read(root.join("tiny-windows").join(f)).unwrap();
+    let first = (
+        bytes("metadata.parquet"),
+        bytes("signals/part-float64.parquet"),
+        bytes("manifest.json"),
+    );
+    export(&sweep, &root, &options).unwrap();
+    let again = (
+        bytes("metadata.parquet"),
+        bytes("signals/part-float64.parquet"),
+        bytes("manifest.json"),
+    );
+    assert!(first == again, "the same export twice gives the same bytes");
+
+    let e = layout(
+        &sweep,
+        &ExportOptions {
+            split: Some((
+                "colour".into(),
+                SplitOptions::new([1.0, 0.0, 0.0], 0).unwrap(),
+            )),
+            ..options
+        },
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("--split-by colour: no such grouping"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_series_as_csv_reads_back_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = sweep(dir.path());
+    let sweep = read_sweep(&table, None).unwrap();
+    let recording = &sweep.recordings[1];
+    let csv = bearing_dataset::csv::series_csv(&recording.time_s, &recording.signals);
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t_s,pedestal_y_acceleration_m_per_s2,pedestal_x_acceleration_m_per_s2"
+    );
+    let mut rows = 0;
+    for (i, line) in lines.enumerate() {
+        let cells: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+        assert_eq!(cells[0].to_bits(), recording.time_s[i].to_bits());
+        for (cell, signal) in cells[1..].iter().zip(&recording.signals) {
+            assert_eq!(cell.to_bits(), signal.values[i].to_bits());
+        }
+        rows += 1;
+    }
+    assert_eq!(rows, recording.n_samples());
+
+    let manifest = bearing_dataset::manifest::series_manifest(&sweep);
+    assert_eq!(manifest.num_rows(), 8);
+    assert_eq!(
+        ints(&manifest, "n_samples")[0],
+        recording.n_samples() as i64
+    );
+    assert!(
+        texts(&manifest, "path")
+            .iter()
+            .all(|p| p.starts_with("series/"))
+    );
+}
