@@ -314,3 +314,69 @@ fn json_output_says_the_noise_and_the_summary_prints_it() {
     let (_, v) = simulate_json(&clean);
     assert!(v.get("noise").is_none());
 }
+
+/// `--series x.csv` writes CSV, the same values as the Parquet file; an
+/// extension it does not write is refused before anything is simulated.
+#[test]
+fn series_csv_equals_the_parquet_and_other_extensions_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = short_case(dir.path(), "");
+    let parquet = dir.path().join("s.parquet");
+    let csv = dir.path().join("s.csv");
+    for out in [&parquet, &csv] {
+        bearing()
+            .args([
+                "simulate",
+                case.to_str().unwrap(),
+                "--series",
+                out.to_str().unwrap(),
+            ])
+            .args(["--channels", "pedestal_y_acceleration"])
+            .assert()
+            .success();
+    }
+    let table = bearing_table::read_table(&parquet).unwrap();
+    let column = |name: &str| -> Vec<f64> {
+        table
+            .batches
+            .iter()
+            .flat_map(|b| {
+                let a = b.column_by_name(name).unwrap();
+                let a = a
+                    .as_any()
+                    .downcast_ref::<arrow_array::Float64Array>()
+                    .unwrap();
+                a.values().to_vec()
+            })
+            .collect()
+    };
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t_s,pedestal_y_acceleration_m_per_s2"));
+    let (t, y) = (column("t_s"), column("pedestal_y_acceleration"));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), t.len());
+    for (i, row) in rows.iter().enumerate() {
+        let (a, b) = row.split_once(',').unwrap();
+        assert_eq!(a.parse::<f64>().unwrap().to_bits(), t[i].to_bits());
+        assert_eq!(b.parse::<f64>().unwrap().to_bits(), y[i].to_bits());
+    }
+
+    let wrong = dir.path().join("s.mat");
+    let output = bearing()
+        .args([
+            "simulate",
+            case.to_str().unwrap(),
+            "--series",
+            wrong.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("s.mat: writes .parquet or .csv files only"),
+        "{stderr}"
+    );
+    assert!(!wrong.exists());
+}

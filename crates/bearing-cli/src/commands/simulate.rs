@@ -3,9 +3,11 @@
 
 use anyhow::{Context, anyhow};
 use bearing_case::load_case;
+use bearing_dataset::csv::series_csv;
+use bearing_dataset::source::Signal;
 use bearing_dynamics::{Channel, Quantity, SimulationReport};
 use bearing_sweep::one_case::{report_json, run_case, series_metadata};
-use bearing_sweep::series::parse_series_list;
+use bearing_sweep::series::{all_series, parse_series_list};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -16,8 +18,9 @@ pub struct Args {
     /// Print exactly one JSON object on stdout, SI units.
     #[arg(long)]
     json: bool,
-    /// Write the recorded time series to this Parquet file.
-    #[arg(long, value_name = "FILE.parquet")]
+    /// Write the recorded time series to this file: Parquet (`.parquet`)
+    /// or CSV (`.csv`, docs/datasets.md); another extension is refused.
+    #[arg(long, value_name = "FILE.parquet|FILE.csv")]
     series: Option<PathBuf>,
     /// Series to write with --series, comma-separated (`pedestal_y`,
     /// `resonator_y_acceleration`, ...); all 18 by default.
@@ -28,12 +31,45 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let resolved = load_case(&args.case)?;
     let selected = parse_series_list(&args.channels).map_err(|e| anyhow!("--channels: {e}"))?;
+    let csv = match args
+        .series
+        .as_ref()
+        .map(|p| p.extension().and_then(|e| e.to_str()))
+    {
+        None | Some(Some("parquet")) => false,
+        Some(Some("csv")) => true,
+        Some(_) => anyhow::bail!(
+            "--series {}: writes .parquet or .csv files only",
+            args.series
+                .as_ref()
+                .map_or(String::new(), |p| p.display().to_string())
+        ),
+    };
     let run = run_case(&resolved, args.series.as_ref().map(|_| selected.as_slice()))
         .with_context(|| format!("{}: simulation failed", args.case.display()))?;
     if let (Some(path), Some(recorder)) = (&args.series, &run.series) {
-        recorder
-            .write_parquet(path, &series_metadata(&resolved, &run.report))
-            .with_context(|| format!("writing {}", path.display()))?;
+        if csv {
+            let signals: Vec<Signal> = (if selected.is_empty() {
+                all_series().collect()
+            } else {
+                selected.clone()
+            })
+            .into_iter()
+            .filter_map(|(channel, quantity)| {
+                Some(Signal {
+                    channel,
+                    quantity,
+                    values: recorder.series(channel, quantity)?.to_vec(),
+                })
+            })
+            .collect();
+            std::fs::write(path, series_csv(recorder.time(), &signals))
+                .with_context(|| format!("writing {}", path.display()))?;
+        } else {
+            recorder
+                .write_parquet(path, &series_metadata(&resolved, &run.report))
+                .with_context(|| format!("writing {}", path.display()))?;
+        }
     }
     if args.json {
         println!(
