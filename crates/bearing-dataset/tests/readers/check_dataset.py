@@ -96,7 +96,8 @@ def main():
             f"{row.signal_id}: samples differ from {row.sim_case_id}.parquet[{start}:]",
         )
 
-    spec = tomllib.load(open(args.spec, "rb"))
+    with open(args.spec, "rb") as f:
+        spec = tomllib.load(f)
     kinds = axis_values(spec, "defects[0].kind")
     if kinds is not None:
         want = sorted(FAULT_TYPE[k] for k in kinds)
