@@ -58,7 +58,7 @@ pub fn assign(keys: &[String], options: SplitOptions) -> Vec<&'static str> {
     let mut groups: Vec<&String> = keys.iter().collect::<BTreeSet<_>>().into_iter().collect();
     let mut rng = ChaCha8Rng::seed_from_u64(options.seed);
     for i in (1..groups.len()).rev() {
-        let j = (u128::from(rng.next_u64()) * (i as u128 + 1) >> 64) as usize;
+        let j = ((u128::from(rng.next_u64()) * (i as u128 + 1)) >> 64) as usize;
         groups.swap(i, j);
     }
     let n = groups.len() as f64;

@@ -8,7 +8,7 @@ use std::ops::Range;
 /// of `n_samples`; the whole record when `length` is `None`.
 pub fn windows(n_samples: usize, length: Option<usize>) -> Vec<Range<usize>> {
     match length {
-        None => vec![0..n_samples],
+        None => std::iter::once(0..n_samples).collect(),
         Some(0) => Vec::new(),
         Some(l) => (0..n_samples / l).map(|k| k * l..(k + 1) * l).collect(),
     }
@@ -23,6 +23,6 @@ mod tests {
         assert_eq!(windows(10, Some(4)), [0..4, 4..8]);
         assert_eq!(windows(8, Some(4)), [0..4, 4..8]);
         assert_eq!(windows(3, Some(4)), Vec::<Range<usize>>::new());
-        assert_eq!(windows(5, None), [0..5]);
+        assert_eq!(windows(5, None), std::iter::once(0..5).collect::<Vec<_>>());
     }
 }
