@@ -7,3 +7,4 @@ mod instruction_sets;
 mod kinematics_contact;
 mod measurement_noise;
 mod reference_path;
+mod surface;

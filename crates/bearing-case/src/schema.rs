@@ -37,6 +37,10 @@ pub struct CaseFile {
     /// existed.
     #[serde(default, skip_serializing_if = "NoiseSpec::is_empty")]
     pub noise: NoiseSpec,
+    /// Absent: perfect surfaces and a balanced shaft. Left out of the
+    /// written file when empty, so a case without it keeps its id.
+    #[serde(default, skip_serializing_if = "SurfaceSpec::is_empty")]
+    pub surface: SurfaceSpec,
 }
 
 /// `[bearing]`: a catalogue name, a full geometry, or a name with overrides.
@@ -258,5 +262,44 @@ impl NoiseSpec {
     /// No key given: no noise.
     pub fn is_empty(&self) -> bool {
         *self == NoiseSpec::default()
+    }
+}
+
+/// `[surface]`: waviness of the raceways and of one ball, one harmonic
+/// each, and a shaft unbalance (docs/model.md section 9). A harmonic is
+/// present when its order is given.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_waviness_order: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_waviness_um: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_waviness_phase_deg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_waviness_order: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_waviness_um: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_waviness_phase_deg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ball_waviness_order: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ball_waviness_um: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ball_waviness_phase_deg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ball_waviness_ball: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unbalance_g_mm: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unbalance_phase_deg: Option<f64>,
+}
+
+impl SurfaceSpec {
+    /// No key given: perfect surfaces, no unbalance.
+    pub fn is_empty(&self) -> bool {
+        *self == SurfaceSpec::default()
     }
 }

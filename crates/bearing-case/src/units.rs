@@ -66,6 +66,8 @@ pub const M_PER_S: Unit = unit("m/s", "m_per_s", Conversion::Same);
 pub const M_PER_S2: Unit = unit("m/s^2", "m_per_s2", Conversion::Same);
 /// A squared envelope spectrum of an acceleration.
 pub const M2_PER_S4: Unit = unit("m^2/s^4", "m2_per_s4", Conversion::Same);
+/// An unbalance, mass times radius: 1 g mm = 1e-6 kg m.
+pub const G_MM: Unit = unit("g mm", "g_mm", Conversion::Decimal(-6));
 /// A level ratio, as a signal-to-noise ratio is given.
 pub const DB: Unit = unit("dB", "db", Conversion::Same);
 

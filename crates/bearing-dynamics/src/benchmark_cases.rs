@@ -42,6 +42,7 @@ impl Case {
             solver: SolverOptions::default(),
             envelope: EnvelopeOptions::default(),
             noise: None,
+            surface: Default::default(),
         }
     }
 
@@ -116,6 +117,7 @@ impl Case {
             solver: SolverOptions::default(),
             envelope: EnvelopeOptions::default(),
             noise: None,
+            surface: Default::default(),
         }
     }
 }

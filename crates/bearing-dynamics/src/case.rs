@@ -4,6 +4,7 @@
 
 use crate::defect::{Defect, DefectError};
 use crate::geometry::{BearingGeometry, GeometryError};
+use crate::surface::SurfaceTerms;
 use serde::{Deserialize, Serialize};
 
 /// Which equations of motion to integrate.
@@ -221,6 +222,10 @@ pub struct Case {
     /// response as integrated.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub noise: Option<MeasurementNoise>,
+    /// Waviness and unbalance (docs/model.md section 9); empty leaves the
+    /// model of sections 1-6 as it is.
+    #[serde(default, skip_serializing_if = "SurfaceTerms::is_empty")]
+    pub surface: SurfaceTerms,
 }
 
 /// What is wrong with a case. `field` is a path into [`Case`] such as
@@ -398,6 +403,21 @@ impl Case {
             defect
                 .validate(&self.geometry)
                 .map_err(|e| defect_error(index, e))?;
+        }
+        self.surface
+            .validate(self.geometry.ball_count)
+            .map_err(|e| case_error(&format!("surface.{}", e.field), e.message))?;
+        if !self.surface.waviness.is_empty()
+            && self.geometry.ball_count > crate::surface::MAX_WAVY_BALLS
+        {
+            return Err(case_error(
+                "surface.waviness",
+                format!(
+                    "waviness is modelled for at most {} balls, got {}",
+                    crate::surface::MAX_WAVY_BALLS,
+                    self.geometry.ball_count
+                ),
+            ));
         }
         if let Some(noise) = &self.noise {
             match noise.level {

@@ -74,6 +74,7 @@ pub mod rigid_ring;
 pub mod signal;
 pub mod simulate;
 pub mod supports;
+pub mod surface;
 
 pub use case::{
     Case, CaseError, EnvelopeOptions, MeasurementNoise, ModelKind, NoiseLevel, Operating,
@@ -90,3 +91,4 @@ pub use record::{
 };
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{SimulationError, SimulationOptions, Workspace, simulate};
+pub use surface::{SurfaceTerms, Unbalance, Waviness, WavySurface};

@@ -10,10 +10,11 @@ use super::{Field, Rule};
 use crate::resolve::CUSTOM_BEARING;
 use crate::schema::{
     BearingSpec, CaseFile, DefectSpec, EnvelopeSpec, NoiseSpec, OperatingSpec, ProfileName,
-    SimulationSpec, SolverSpec, SupportSpec,
+    SimulationSpec, SolverSpec, SupportSpec, SurfaceSpec,
 };
 use crate::units::{
-    DB, DEG, GPA, HZ, KG, M, M_PER_S, M_PER_S2, MM, N, N_PER_M, NONE, NS_PER_M, ONE, RPM, S, UM,
+    DB, DEG, G_MM, GPA, HZ, KG, M, M_PER_S, M_PER_S2, MM, N, N_PER_M, NONE, NS_PER_M, ONE, RPM, S,
+    UM,
 };
 
 type Top = Field<CaseFile>;
@@ -306,4 +307,58 @@ pub const NOISE: &[Noise] = &[
         .rule(Rule::Other("a whole number, 0 to 2^64 - 1"))
         .default("0")
         .meaning("selects the noise, with the rest of the case"),
+];
+
+// `[surface]`: waviness and unbalance, docs/model.md section 9.
+type Surface = Field<SurfaceSpec>;
+const ORDER_RULE: Rule = Rule::Other("a whole number, at least 1");
+pub const SURFACE: &[Surface] = &[
+    Surface::int("outer_waviness_order", ONE, |s| s.outer_waviness_order)
+        .rule(ORDER_RULE)
+        .default("none (no outer-raceway waviness)")
+        .meaning("order `n` (waves per circumference) of the outer raceway's waviness harmonic `A cos(n phi + psi)`"),
+    Surface::float("outer_waviness_um", UM, |s| s.outer_waviness_um)
+        .rule(Rule::NonNegative)
+        .default("required with an order")
+        .meaning("its amplitude `A`, positive where material is missing"),
+    Surface::float("outer_waviness_phase_deg", DEG, |s| s.outer_waviness_phase_deg)
+        .rule(Rule::Finite)
+        .default("0")
+        .meaning("its phase `psi`; `phi` is the angle on the fixed ring"),
+    Surface::int("inner_waviness_order", ONE, |s| s.inner_waviness_order)
+        .rule(ORDER_RULE)
+        .default("none (no inner-raceway waviness)")
+        .meaning("order `n` of the inner raceway's waviness harmonic"),
+    Surface::float("inner_waviness_um", UM, |s| s.inner_waviness_um)
+        .rule(Rule::NonNegative)
+        .default("required with an order")
+        .meaning("its amplitude `A`"),
+    Surface::float("inner_waviness_phase_deg", DEG, |s| s.inner_waviness_phase_deg)
+        .rule(Rule::Finite)
+        .default("0")
+        .meaning("its phase `psi`; `phi` is the angle on the turning ring at `t = 0`"),
+    Surface::int("ball_waviness_order", ONE, |s| s.ball_waviness_order)
+        .rule(ORDER_RULE)
+        .default("none (no ball waviness)")
+        .meaning("order `n` of one ball's waviness harmonic (only even orders change its diameter)"),
+    Surface::float("ball_waviness_um", UM, |s| s.ball_waviness_um)
+        .rule(Rule::NonNegative)
+        .default("required with an order")
+        .meaning("its amplitude `A`"),
+    Surface::float("ball_waviness_phase_deg", DEG, |s| s.ball_waviness_phase_deg)
+        .rule(Rule::Finite)
+        .default("0")
+        .meaning("its phase `psi`; `phi` is the ball's spin phase at its outer contact"),
+    Surface::int("ball_waviness_ball", NONE, |s| s.ball_waviness_ball.map(|j| j as u64))
+        .rule(Rule::Other("below `ball_count`"))
+        .default("0")
+        .meaning("index of the wavy ball"),
+    Surface::float("unbalance_g_mm", G_MM, |s| s.unbalance_g_mm)
+        .rule(Rule::NonNegative)
+        .default("none")
+        .meaning("shaft unbalance `m e`: the force `m e omega_s^2` turning with the shaft"),
+    Surface::float("unbalance_phase_deg", DEG, |s| s.unbalance_phase_deg)
+        .rule(Rule::Finite)
+        .default("0")
+        .meaning("its angle `psi` at `t = 0`"),
 ];

@@ -19,7 +19,9 @@
 mod declared;
 pub mod markdown;
 
-pub use declared::{BEARING, DEFECT, ENVELOPE, NOISE, OPERATING, SIMULATION, SOLVER, SUPPORT, TOP};
+pub use declared::{
+    BEARING, DEFECT, ENVELOPE, NOISE, OPERATING, SIMULATION, SOLVER, SUPPORT, SURFACE, TOP,
+};
 
 use crate::error::FieldError;
 use crate::schema::{CaseFile, DefectSpec};
@@ -310,6 +312,7 @@ pub fn sections() -> Vec<Section> {
         section("solver", SOLVER),
         section("envelope", ENVELOPE),
         section("noise", NOISE),
+        section("surface", SURFACE),
     ]
 }
 
@@ -379,6 +382,7 @@ pub fn flatten_user_columns(user: &CaseFile) -> Vec<(String, ColumnValue)> {
     push(&mut out, "", SOLVER, &user.solver);
     push(&mut out, "", ENVELOPE, &user.envelope);
     push(&mut out, "", NOISE, &user.noise);
+    push(&mut out, "", SURFACE, &user.surface);
     out
 }
 

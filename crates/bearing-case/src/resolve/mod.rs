@@ -13,6 +13,7 @@ mod bearing;
 mod checks;
 mod defects;
 mod sections;
+mod surface;
 
 use crate::error::FieldError;
 use crate::schema::{CaseFile, DefectKind, DefectSpec, EnvelopeSpec};
@@ -70,6 +71,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
     let (simulation, recording, cage_angle) = sections::resolve_simulation(&file.simulation)?;
     let (solver_spec, solver) = sections::resolve_solver(&file.solver)?;
     let (noise_spec, noise) = sections::resolve_noise(&file.noise)?;
+    let (surface_spec, surface) = surface::resolve_surface(&file.surface, geometry.ball_count)?;
     let envelope = EnvelopeOptions {
         band_low: file.envelope.band_low_hz,
         band_high: file.envelope.band_high_hz,
@@ -86,6 +88,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
         solver,
         envelope,
         noise,
+        surface,
     };
     case.validate()
         .map_err(|e| backstop::map_core_error(e, &origins))?;
@@ -103,6 +106,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
             band_high_hz: file.envelope.band_high_hz,
         },
         noise: noise_spec,
+        surface: surface_spec,
     };
     let labels = labels(&user);
     Ok(ResolvedCase { case, user, labels })

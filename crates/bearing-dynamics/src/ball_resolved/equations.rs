@@ -34,6 +34,7 @@ use crate::rigid_ring::RigidRingModel;
 use crate::supports::{
     DOF, PEDESTAL_X, PEDESTAL_Y, RingForces, SHAFT_X, SHAFT_Y, SHAFT_Z, SupportEquations,
 };
+use crate::surface::SurfaceTerms;
 
 /// Position index of ball `j`'s offset `w_j = B_j - M_j` from the midpoint
 /// of its curvature centres, radial then axial.
@@ -75,6 +76,10 @@ pub struct BallResolvedModel {
     pub(super) restraint_stiffness: f64,
     restraint_damping: f64,
     pub(super) defects: Vec<ResolvedDefect>,
+    /// Waviness and unbalance (docs/model.md section 9).
+    pub(super) surface: SurfaceTerms,
+    /// `2 pi BSF` (rad/s).
+    spin_rate: f64,
     /// The shaft, pedestal and resonator the rings sit in (docs/model.md
     /// section 5, shared with the rigid-ring model).
     pub(super) supports: SupportEquations,
@@ -228,6 +233,8 @@ impl BallResolvedModel {
                 .iter()
                 .map(|d| ResolvedDefect::new(*d, g, spin_rate))
                 .collect(),
+            surface: case.surface.clone(),
+            spin_rate,
             supports: SupportEquations::new(case),
             options,
             orbit_centre: [0.0; 2],
@@ -360,6 +367,18 @@ impl BallResolvedModel {
             let du = 0.5 * (rate_s + rate_p) + offset_rate[0];
             let dz = 0.5 * vz_s + offset_rate[1];
             let (mut lambda_i, mut lambda_o) = (0.0, 0.0);
+            if with_defects && !self.surface.waviness.is_empty() {
+                let theta = self.ball_angle(ball, t);
+                let wavy = self.surface.raceway_clearances(
+                    ball,
+                    theta,
+                    t,
+                    self.orbit.shaft_speed,
+                    self.spin_rate,
+                );
+                lambda_i = wavy.inner;
+                lambda_o = wavy.outer;
+            }
             for &(touched_ball, inner, outer) in touched {
                 if touched_ball == ball {
                     lambda_i += inner;
@@ -445,6 +464,11 @@ impl BallResolvedModel {
                 a[2 * ball + 1] = f[1] * inverse_mass;
             }
         });
+        // The unbalance pulls on the shaft alone (section 9).
+        if let Some([ux, uy]) = self.surface.unbalance_force(t, self.orbit.shaft_speed) {
+            shaft[0] += ux;
+            shaft[1] += uy;
+        }
         let q: [f64; DOF] = std::array::from_fn(&pos);
         let v: [f64; DOF] = std::array::from_fn(&vel);
         let a = self

@@ -11,6 +11,7 @@ use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 use crate::supports::SupportEquations;
+use crate::surface::{SurfaceTerms, WavinessTable};
 
 /// Contact force components on the inner ring (N); the outer ring gets
 /// `-fx, -fy` and the axial reaction goes to ground.
@@ -38,6 +39,12 @@ pub struct RigidRingModel {
     pub(super) defects: Vec<ResolvedDefect>,
     /// The shaft, pedestal and resonator the rings sit in.
     pub(super) supports: SupportEquations,
+    /// Waviness and unbalance (docs/model.md section 9), as given.
+    pub(super) surface: SurfaceTerms,
+    /// The waviness as the kernel evaluates it; empty without waviness.
+    pub(super) waviness: WavinessTable,
+    /// `2 pi BSF` (rad/s), the balls' spin relative to the cage.
+    pub(super) spin_rate: f64,
 }
 
 /// Per-ball geometry of one contact evaluation.
@@ -65,14 +72,15 @@ impl RigidRingModel {
         let spin_rate = 2.0 * std::f64::consts::PI * frequencies.bsf;
         let ball_spacing = 2.0 * std::f64::consts::PI / geometry.ball_count as f64;
         let a0 = geometry.curvature_centre_distance();
+        let orbit = Orbit {
+            first_ball_angle: case.cage_angle,
+            cage_speed: cage_speed(geometry, shaft_speed),
+            ball_spacing,
+            shaft_speed,
+        };
         Self {
             ball_count: geometry.ball_count,
-            orbit: Orbit {
-                first_ball_angle: case.cage_angle,
-                cage_speed: cage_speed(geometry, shaft_speed),
-                ball_spacing,
-                shaft_speed,
-            },
+            orbit,
             a0,
             radial_offset: a0 - geometry.diametral_clearance / 2.0,
             stiffness: ContactStiffness::new(geometry).combined,
@@ -83,7 +91,21 @@ impl RigidRingModel {
                 .map(|d| ResolvedDefect::new(*d, geometry, spin_rate))
                 .collect(),
             supports: SupportEquations::new(case),
+            surface: case.surface.clone(),
+            waviness: WavinessTable::new(&case.surface, &orbit, geometry.ball_count),
+            spin_rate,
         }
+    }
+
+    /// Waviness and unbalance, as the case gives them.
+    pub fn surface(&self) -> &SurfaceTerms {
+        &self.surface
+    }
+
+    /// The unbalance force on the shaft at time `t` (N, x and y), if any.
+    #[inline(always)]
+    pub fn unbalance_force(&self, t: f64) -> Option<[f64; 2]> {
+        self.surface.unbalance_force(t, self.orbit.shaft_speed)
     }
 
     /// The same model with `K_n` multiplied by `factor`: for stability
@@ -177,12 +199,22 @@ impl RigidRingModel {
             // A_r = A0 - P_d/2 + dx cos(theta_j) + dy sin(theta_j), A_a = dz.
             let radial = self.radial_offset + dx * cos_theta + dy * sin_theta;
             let distance = (radial * radial + dz * dz).sqrt();
-            // lambda_j: the clearance every defect gives this ball.
+            // lambda_j: the clearance every defect gives this ball, and
+            // the waviness of its two contacts (section 9).
             let clearance = if with_defects {
-                self.defects
+                let defects: f64 = self
+                    .defects
                     .iter()
                     .map(|d| d.clearance(ball, theta, t, self.orbit.shaft_speed))
-                    .sum()
+                    .sum();
+                let wavy = self.surface.raceway_clearances(
+                    ball,
+                    theta,
+                    t,
+                    self.orbit.shaft_speed,
+                    self.spin_rate,
+                );
+                defects + wavy.inner + wavy.outer
             } else {
                 0.0
             };

@@ -18,6 +18,7 @@ use super::equations::{ContactForces, RigidRingModel};
 use super::lanes::{BallBlock, BallFrame, ForceSums, LANES};
 use crate::contact::hertz_load;
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
+use crate::surface::MAX_WAVY_BALLS;
 
 /// What the evaluations of one integrator step share, worked out once at
 /// the step's start: whether a defect can hold a ball during the step, and
@@ -118,7 +119,16 @@ impl RigidRingModel {
             q: dy * cos_first - dx * sin_first,
             dz,
         };
-        let mut sums = self.healthy_sums_with::<AVX2>(&frame);
+        let mut sums = if self.waviness.is_empty() {
+            self.healthy_sums_with::<AVX2>(&frame)
+        } else {
+            // Every ball's waviness clearance (section 9), padded with
+            // zeros to whole blocks.
+            let mut wavy = [0.0; MAX_WAVY_BALLS + LANES];
+            self.waviness
+                .clearances(&self.orbit, self.spin_rate, t, &mut wavy);
+            self.wavy_sums(&frame, &wavy)
+        };
         if step.with_defects {
             let theta_first = self.ball_angle(0, t);
             for (index, defect) in self.defects.iter().enumerate() {
@@ -133,6 +143,15 @@ impl RigidRingModel {
                     .filter(|(b, _)| *b == ball)
                     .map(|(_, l)| l)
                     .sum();
+                // And the ball's waviness, already in `sums`.
+                let earlier = if self.waviness.is_empty() {
+                    earlier
+                } else {
+                    earlier
+                        + self
+                            .waviness
+                            .clearance_of(ball, &self.orbit, self.spin_rate, t)
+                };
                 let before = self.ball_sums(ball, &frame, earlier);
                 let after = self.ball_sums(ball, &frame, earlier + lambda);
                 sums.along += after.along - before.along;
@@ -194,6 +213,42 @@ impl RigidRingModel {
                 let distance = (radial * radial + frame.dz * frame.dz).sqrt();
                 let load = hertz_load(weight[lane] * self.stiffness, distance - self.a0);
                 // Q cos(alpha) = Q A_r / A, Q sin(alpha) = Q A_a / A.
+                let per_distance = load / distance;
+                let radial_load = per_distance * radial;
+                along[lane] += radial_load * offset_cos[lane];
+                across[lane] += radial_load * offset_sin[lane];
+                axial[lane] += per_distance;
+            }
+        }
+        ForceSums {
+            along: along.iter().sum(),
+            across: across.iter().sum(),
+            axial: axial.iter().sum(),
+        }
+    }
+
+    /// [`Self::healthy_sums`] with ball `j`'s waviness clearance
+    /// `clearances[j]` (padding balls' entries zero, and weightless).
+    #[inline(always)]
+    fn wavy_sums(&self, frame: &BallFrame, clearances: &[f64]) -> ForceSums {
+        let (mut along, mut across, mut axial) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        for (
+            BallBlock {
+                offset_cos,
+                offset_sin,
+                weight,
+            },
+            lambda,
+        ) in self.ball_blocks.iter().zip(clearances.chunks_exact(LANES))
+        {
+            for lane in 0..LANES {
+                let radial =
+                    self.radial_offset + frame.p * offset_cos[lane] + frame.q * offset_sin[lane];
+                let distance = (radial * radial + frame.dz * frame.dz).sqrt();
+                let load = hertz_load(
+                    weight[lane] * self.stiffness,
+                    distance - self.a0 - lambda[lane],
+                );
                 let per_distance = load / distance;
                 let radial_load = per_distance * radial;
                 along[lane] += radial_load * offset_cos[lane];

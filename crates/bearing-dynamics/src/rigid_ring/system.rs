@@ -42,10 +42,15 @@ impl RigidRingSystem<'_> {
         let f = self.model.contact_forces_with::<AVX2>(step, t, relative);
         // The balls are massless: the outer ring gets the inner ring's
         // force back.
-        let contact = RingForces {
+        let mut contact = RingForces {
             shaft: [f.fx, f.fy, f.fz],
             pedestal: [-f.fx, -f.fy],
         };
+        // The unbalance pulls on the shaft alone (section 9).
+        if let Some([ux, uy]) = self.model.unbalance_force(t) {
+            contact.shaft[0] += ux;
+            contact.shaft[1] += uy;
+        }
         let a = self.model.supports().accelerations(&contact, &q, &v);
         (q, v, a)
     }
