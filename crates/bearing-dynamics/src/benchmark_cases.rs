@@ -43,6 +43,7 @@ impl Case {
             envelope: EnvelopeOptions::default(),
             noise: None,
             surface: Default::default(),
+            velocity_bands: Vec::new(),
         }
     }
 
@@ -118,6 +119,7 @@ impl Case {
             envelope: EnvelopeOptions::default(),
             noise: None,
             surface: Default::default(),
+            velocity_bands: Vec::new(),
         }
     }
 }

@@ -226,6 +226,10 @@ pub struct Case {
     /// model of sections 1-6 as it is.
     #[serde(default, skip_serializing_if = "SurfaceTerms::is_empty")]
     pub surface: SurfaceTerms,
+    /// Bands `[low, high)` (Hz) whose pedestal velocity rms is reported
+    /// after the three of ISO 15242 (`crate::signal::bands`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub velocity_bands: Vec<[f64; 2]>,
 }
 
 /// What is wrong with a case. `field` is a path into [`Case`] such as
@@ -418,6 +422,18 @@ impl Case {
                     self.geometry.ball_count
                 ),
             ));
+        }
+        for (k, &[low, high]) in self.velocity_bands.iter().enumerate() {
+            let field = format!("velocity_bands[{k}]");
+            if !(low.is_finite() && high.is_finite() && 0.0 <= low && low < high && high <= nyquist)
+            {
+                return Err(case_error(
+                    &field,
+                    format!(
+                        "a band must satisfy 0 <= low < high <= sample_rate / 2 = {nyquist} Hz, got [{low}, {high}]"
+                    ),
+                ));
+            }
         }
         if let Some(noise) = &self.noise {
             match noise.level {

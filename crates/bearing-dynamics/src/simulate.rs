@@ -16,11 +16,14 @@ use crate::contact::ContactStiffness;
 use crate::integrate::{FastPath, InstructionSet, IntegrationError, Integrator, Plain, integrate};
 use crate::kinematics::FaultFrequencies;
 use crate::record::{
-    AppliedNoise, ChannelTable, ENVELOPE_SERIES, SERIES_COUNT, Sample, SampleSink,
+    AppliedNoise, BAND_SERIES, ChannelTable, ENVELOPE_SERIES, SERIES_COUNT, Sample, SampleSink,
     SimulationReport, StaticSolution, series_index,
 };
 use crate::rigid_ring::{RigidRingModel, RigidRingSystem, StaticError, solve_static};
-use crate::signal::{BlockStats, EnvelopeAnalyzer, EnvelopeSummary, summarize};
+use crate::signal::{
+    BandAnalyzer, BandRms, BlockStats, EnvelopeAnalyzer, EnvelopeSummary, ISO_15242_BANDS_HZ,
+    summarize,
+};
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SimulationError {
@@ -41,6 +44,9 @@ pub struct Workspace {
     envelope_bin_width: f64,
     /// The samples of a record that gets measurement noise.
     noisy_samples: Vec<Sample>,
+    /// The band rms's transform, and the series it is taken of.
+    bands: Option<BandAnalyzer>,
+    band_signal: Vec<f64>,
     instruction_set: InstructionSet,
 }
 
@@ -52,6 +58,8 @@ impl Default for Workspace {
             envelope_spectrum: Vec::new(),
             envelope_bin_width: 0.0,
             noisy_samples: Vec::new(),
+            bands: None,
+            band_signal: Vec::new(),
             instruction_set: InstructionSet::detected(),
         }
     }
@@ -96,6 +104,41 @@ impl Workspace {
         }
         self.envelope.as_mut().expect("analyzer just set")
     }
+}
+
+/// Passes every sample on to `inner` and keeps [`BAND_SERIES`].
+struct KeepBandSeries<'a> {
+    inner: &'a mut dyn SampleSink,
+    kept: &'a mut Vec<f64>,
+}
+
+impl SampleSink for KeepBandSeries<'_> {
+    fn record(&mut self, index: usize, t: f64, sample: &Sample) {
+        self.kept
+            .push(sample.values[series_index(BAND_SERIES.0, BAND_SERIES.1)]);
+        self.inner.record(index, t, sample);
+    }
+}
+
+/// The rms of the workspace's band series in the ISO 15242 bands and the
+/// case's own.
+fn velocity_bands(case: &Case, workspace: &mut Workspace) -> Vec<BandRms> {
+    let len = workspace.band_signal.len();
+    let rate = case.recording.sample_rate;
+    let reusable = workspace
+        .bands
+        .as_ref()
+        .is_some_and(|a| a.len() == len && a.sample_rate_hz() == rate);
+    if !reusable {
+        workspace.bands = Some(BandAnalyzer::new(len, rate));
+    }
+    let analyzer = workspace.bands.as_mut().expect("analyzer just set");
+    let bands: Vec<[f64; 2]> = ISO_15242_BANDS_HZ
+        .iter()
+        .chain(&case.velocity_bands)
+        .copied()
+        .collect();
+    analyzer.band_rms(&workspace.band_signal, &bands)
 }
 
 /// How a case is simulated, beyond what the case itself says.
@@ -192,19 +235,23 @@ fn simulate_measured(
 
     let recording = case.recording;
     let envelope_series = series_index(ENVELOPE_SERIES.0, ENVELOPE_SERIES.1);
+    let band_series = series_index(BAND_SERIES.0, BAND_SERIES.1);
     let mut stats = BlockStats::<SERIES_COUNT>::new();
     workspace.envelope_signal.clear();
+    workspace.band_signal.clear();
     for (k, sample) in samples.iter().enumerate() {
         stats.push(&sample.values);
         workspace
             .envelope_signal
             .push(sample.values[envelope_series]);
+        workspace.band_signal.push(sample.values[band_series]);
         sink.record(k, recording.sample_time(k), sample);
     }
     report.channels = ChannelTable {
         stats: stats.summaries(),
     };
     report.envelope = envelope_of_signal(case, workspace);
+    report.velocity_bands = velocity_bands(case, workspace);
     report.noise = Some(AppliedNoise {
         seed: noise.seed,
         stream_key,
@@ -243,15 +290,23 @@ fn integrate_and_report<D: FastPath>(
     workspace: &mut Workspace,
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
+    let mut band_signal = std::mem::take(&mut workspace.band_signal);
+    band_signal.clear();
     let integrated = integrate(
         dynamics,
         case,
         integrator,
         workspace.instruction_set,
-        sink,
+        &mut KeepBandSeries {
+            inner: sink,
+            kept: &mut band_signal,
+        },
         &mut workspace.envelope_signal,
-    )?;
+    );
+    workspace.band_signal = band_signal;
+    let integrated = integrated?;
     let envelope = envelope_of_signal(case, workspace);
+    let velocity_bands = velocity_bands(case, workspace);
     Ok(SimulationReport {
         model: case.model,
         stiffness: ContactStiffness::new(&case.geometry),
@@ -261,6 +316,7 @@ fn integrate_and_report<D: FastPath>(
         envelope_band: case.envelope_band(),
         frequencies: FaultFrequencies::new(&case.geometry, case.operating.shaft_speed),
         sample_count: case.recording.sample_count(),
+        velocity_bands,
         solver: integrated.solver,
         noise: None,
     })

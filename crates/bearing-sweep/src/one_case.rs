@@ -142,6 +142,12 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
             "bsf": e.bsf,
             "bsf2": e.bsf2,
         },
+        // ISO 15242's low, medium and high bands, then the case's own.
+        "velocity_bands": {
+            "signal": "pedestal_y_velocity",
+            "bands_hz": report.velocity_bands.iter().map(|b| [b.low_hz, b.high_hz]).collect::<Vec<_>>(),
+            "rms_m_per_s": report.velocity_bands.iter().map(|b| b.rms).collect::<Vec<_>>(),
+        },
         "samples": report.sample_count,
         "solver": {
             "steps": report.solver.steps,

@@ -128,6 +128,19 @@ pub fn result_columns() -> Vec<ResultColumn> {
         output("envelope_bsf2", envelope, |r| r.envelope.bsf2),
         output("envelope_band_low", units::HZ, |r| r.envelope_band.0),
         output("envelope_band_high", units::HZ, |r| r.envelope_band.1),
+        // The pedestal's vertical velocity rms in the bands of ISO 15242
+        // (docs/model.md section 9).
+        output("pedestal_y_velocity_rms_50_300_hz", units::M_PER_S, |r| {
+            r.velocity_bands[0].rms
+        }),
+        output("pedestal_y_velocity_rms_300_1800_hz", units::M_PER_S, |r| {
+            r.velocity_bands[1].rms
+        }),
+        output(
+            "pedestal_y_velocity_rms_1800_10000_hz",
+            units::M_PER_S,
+            |r| r.velocity_bands[2].rms,
+        ),
         output("shaft", units::HZ, |r| r.frequencies.shaft),
         output("ftf", units::HZ, |r| r.frequencies.ftf),
         output("bpfo", units::HZ, |r| r.frequencies.bpfo),

@@ -89,6 +89,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
         envelope,
         noise,
         surface,
+        velocity_bands: Vec::new(),
     };
     case.validate()
         .map_err(|e| backstop::map_core_error(e, &origins))?;

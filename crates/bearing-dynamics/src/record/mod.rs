@@ -12,5 +12,6 @@ pub(crate) use channels::series_index;
 pub use channels::{Channel, NoSink, Quantity, SERIES_COUNT, Sample, SampleSink};
 pub use compare::{PedestalStatistics, comparison_floor, pedestal_deviation};
 pub use report::{
-    AppliedNoise, ChannelTable, ENVELOPE_SERIES, SimulationReport, SolverStats, StaticSolution,
+    AppliedNoise, BAND_SERIES, ChannelTable, ENVELOPE_SERIES, SimulationReport, SolverStats,
+    StaticSolution,
 };

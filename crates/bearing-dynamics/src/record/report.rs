@@ -5,7 +5,7 @@ use super::channels::{Channel, Quantity, SERIES_COUNT, series_index};
 use crate::case::ModelKind;
 use crate::contact::ContactStiffness;
 use crate::kinematics::FaultFrequencies;
-use crate::signal::{ChannelStats, EnvelopeSummary};
+use crate::signal::{BandRms, ChannelStats, EnvelopeSummary};
 use serde::{Deserialize, Serialize};
 
 /// Statistics of every recorded series.
@@ -43,6 +43,10 @@ pub struct SolverStats {
 /// acceleration, which rings at the structural resonance a sensor sees.
 pub const ENVELOPE_SERIES: (Channel, Quantity) = (Channel::ResonatorY, Quantity::Acceleration);
 
+/// The series whose band rms is reported: the pedestal's vertical
+/// velocity, the radial velocity of the outer ring that ISO 15242 measures.
+pub const BAND_SERIES: (Channel, Quantity) = (Channel::PedestalY, Quantity::Velocity);
+
 /// Everything one simulation reports.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimulationReport {
@@ -56,6 +60,9 @@ pub struct SimulationReport {
     /// The band-pass used for the envelope (Hz).
     pub envelope_band: (f64, f64),
     pub sample_count: usize,
+    /// The rms of [`BAND_SERIES`] in the bands of ISO 15242 (low, medium,
+    /// high), then in the case's own `velocity_bands`.
+    pub velocity_bands: Vec<BandRms>,
     pub solver: SolverStats,
     /// The measurement noise in the statistics, the envelope and the
     /// samples sent to the sink; `None` for a clean record.

@@ -13,9 +13,11 @@
 //! the band and taking the spectrum of the envelope brings it back as a line
 //! at the fault frequency, which [`summarize`] reads off.
 
+pub mod bands;
 pub mod envelope;
 pub mod stats;
 
+pub use bands::{BandAnalyzer, BandRms, ISO_15242_BANDS_HZ};
 pub use envelope::{EnvelopeAnalyzer, EnvelopeSummary, SEARCH_BAND_HZ, amplitude_at, summarize};
 pub use stats::{BlockStats, ChannelStats, RunningStats};
 
