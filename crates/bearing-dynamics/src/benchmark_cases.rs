@@ -42,6 +42,8 @@ impl Case {
             solver: SolverOptions::default(),
             envelope: EnvelopeOptions::default(),
             noise: None,
+            surface: Default::default(),
+            velocity_bands: Vec::new(),
         }
     }
 
@@ -116,6 +118,8 @@ impl Case {
             solver: SolverOptions::default(),
             envelope: EnvelopeOptions::default(),
             noise: None,
+            surface: Default::default(),
+            velocity_bands: Vec::new(),
         }
     }
 }

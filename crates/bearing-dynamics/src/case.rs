@@ -4,6 +4,7 @@
 
 use crate::defect::{Defect, DefectError};
 use crate::geometry::{BearingGeometry, GeometryError};
+use crate::surface::SurfaceTerms;
 use serde::{Deserialize, Serialize};
 
 /// Which equations of motion to integrate.
@@ -221,6 +222,14 @@ pub struct Case {
     /// response as integrated.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub noise: Option<MeasurementNoise>,
+    /// Waviness and unbalance (docs/model.md section 9); empty leaves the
+    /// model of sections 1-6 as it is.
+    #[serde(default, skip_serializing_if = "SurfaceTerms::is_empty")]
+    pub surface: SurfaceTerms,
+    /// Bands `[low, high)` (Hz) whose pedestal velocity rms is reported
+    /// after the three of ISO 15242 (`crate::signal::bands`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub velocity_bands: Vec<[f64; 2]>,
 }
 
 /// What is wrong with a case. `field` is a path into [`Case`] such as
@@ -398,6 +407,33 @@ impl Case {
             defect
                 .validate(&self.geometry)
                 .map_err(|e| defect_error(index, e))?;
+        }
+        self.surface
+            .validate(self.geometry.ball_count)
+            .map_err(|e| case_error(&format!("surface.{}", e.field), e.message))?;
+        if !self.surface.waviness.is_empty()
+            && self.geometry.ball_count > crate::surface::MAX_WAVY_BALLS
+        {
+            return Err(case_error(
+                "surface.waviness",
+                format!(
+                    "waviness is modelled for at most {} balls, got {}",
+                    crate::surface::MAX_WAVY_BALLS,
+                    self.geometry.ball_count
+                ),
+            ));
+        }
+        for (k, &[low, high]) in self.velocity_bands.iter().enumerate() {
+            let field = format!("velocity_bands[{k}]");
+            if !(low.is_finite() && high.is_finite() && 0.0 <= low && low < high && high <= nyquist)
+            {
+                return Err(case_error(
+                    &field,
+                    format!(
+                        "a band must satisfy 0 <= low < high <= sample_rate / 2 = {nyquist} Hz, got [{low}, {high}]"
+                    ),
+                ));
+            }
         }
         if let Some(noise) = &self.noise {
             match noise.level {
