@@ -67,6 +67,7 @@ fn every_key_of_the_schema_is_declared_in_schema_order() {
         "solver",
         "envelope",
         "noise",
+        "surface",
     ];
     let top: Vec<&str> = keys_of::<CaseFile>()
         .into_iter()
