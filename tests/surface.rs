@@ -265,7 +265,9 @@ fn an_unbalance_gives_the_linearised_forced_response_at_1x() {
     let y = solve(m, rhs);
     let k = DOF + PEDESTAL_X;
     let linearised = y[k].hypot(y[n + k]);
-    println!("1x pedestal x velocity: simulated {simulated:.6e} m/s, linearised {linearised:.6e} m/s");
+    println!(
+        "1x pedestal x velocity: simulated {simulated:.6e} m/s, linearised {linearised:.6e} m/s"
+    );
     assert!(
         (simulated / linearised - 1.0).abs() <= 0.02,
         "the 1x line {simulated:.4e} m/s is not within 2 % of the linearised forced response {linearised:.4e} m/s"
