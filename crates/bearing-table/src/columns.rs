@@ -193,7 +193,9 @@ mod tests {
     #[test]
     fn result_columns_are_unique_and_have_units() {
         let columns = result_columns();
-        assert_eq!(columns.len(), 6 * 3 * 5 + 23);
+        // Six channels x three quantities x five statistics, 23 others and
+        // the three ISO 15242 band velocities.
+        assert_eq!(columns.len(), 6 * 3 * 5 + 23 + 3);
         let mut names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
         names.sort_unstable();
         names.dedup();
