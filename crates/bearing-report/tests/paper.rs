@@ -291,6 +291,8 @@ fn the_committed_figures_are_valid_and_the_folder_is_small() {
             (900, 450)
         } else if name.starts_with("envelope-") || name.starts_with("seed-comparison") {
             (900, 500)
+        } else if name.starts_with("series-") {
+            (1000, 1000)
         } else {
             (900, 600)
         };
