@@ -37,14 +37,34 @@ impl fmt::Display for FieldError {
     }
 }
 
+/// The most characters of a field or a message kept in an error: a value
+/// quoted in a message may be a 100 MB string.
+pub const MAX_MESSAGE_CHARS: usize = 1000;
+
+/// `text`, cut to [`MAX_MESSAGE_CHARS`] characters and saying how many
+/// more there were.
+pub(crate) fn cut(text: &str) -> std::borrow::Cow<'_, str> {
+    match text.char_indices().nth(MAX_MESSAGE_CHARS) {
+        None => text.into(),
+        Some((end, _)) => format!(
+            "{}... ({} more characters)",
+            &text[..end],
+            text[end..].chars().count()
+        )
+        .into(),
+    }
+}
+
 impl FieldError {
-    /// An error of `field`, without a line or a file yet.
+    /// An error of `field`, without a line or a file yet; a long field or
+    /// message is cut.
     pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
+        let (field, message) = (field.into(), message.into());
         Self {
             file: None,
             line: None,
-            field: field.into(),
-            message: message.into(),
+            field: cut(&field).into_owned(),
+            message: cut(&message).into_owned(),
         }
     }
 

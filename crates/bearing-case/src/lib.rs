@@ -40,19 +40,23 @@
 mod catalogue;
 mod error;
 pub mod fields;
+mod input;
 mod resolve;
 mod schema;
 pub mod spans;
+mod strict;
 pub mod units;
 
 pub use catalogue::catalogue_json;
 pub use error::{FieldError, LoadError};
 pub use fields::{ColumnValue, flatten_user_columns};
+pub use input::{MAX_INPUT_BYTES, read_input_file};
 pub use resolve::{CUSTOM_BEARING, CaseLabels, ResolvedCase};
 pub use schema::{
     BearingSpec, CaseFile, DefectKind, DefectSpec, EnvelopeSpec, NoiseSpec, OperatingSpec,
     ProfileName, SimulationSpec, SolverSpec, SupportSpec,
 };
+pub use strict::parse_json_strict;
 
 use serde::Deserialize;
 use std::path::Path;
@@ -70,6 +74,9 @@ pub fn parse_case_toml(text: &str) -> Result<ResolvedCase, FieldError> {
             FieldError::new(field, format!("not valid TOML: {}", syntax.message()))
                 .at_line(offset.map(|o| spans::line_of_offset(text, o))),
         );
+    }
+    if let Some(found) = strict::misplaced_array(table.get_ref()) {
+        return Err(strict::array_error(text, found));
     }
     let file = CaseFile::deserialize(toml::de::Deserializer::from(table.clone()))
         .map_err(|e| serde_error(text, table.get_ref(), &e))?;
@@ -114,7 +121,7 @@ pub fn resolve_case_value(value: &toml::Value) -> Result<ResolvedCase, FieldErro
 /// for JSON syntax errors, and for a field whose key occurs once in the
 /// text.
 pub fn parse_case_json(text: &str) -> Result<ResolvedCase, FieldError> {
-    let json: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+    let json: serde_json::Value = parse_json_strict(text).map_err(|e| {
         FieldError::new("", format!("not valid JSON: {}", strip_json_position(&e)))
             .at_line(Some(e.line()))
     })?;
@@ -127,7 +134,7 @@ pub fn parse_case_json(text: &str) -> Result<ResolvedCase, FieldError> {
 
 /// Reads a case file: `.json` as JSON, anything else as TOML.
 pub fn load_case(path: &Path) -> Result<ResolvedCase, LoadError> {
-    let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
+    let text = read_input_file(path).map_err(|source| LoadError::Io {
         path: path.to_path_buf(),
         source,
     })?;

@@ -5,5 +5,6 @@ mod columns;
 mod errors;
 mod fields;
 mod json;
+mod robust;
 mod shipped;
 mod util;

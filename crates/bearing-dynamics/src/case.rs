@@ -109,6 +109,17 @@ impl Default for Recording {
 }
 
 impl Recording {
+    /// The most samples a case may record: 10^7, 200 s at 50 kHz. A
+    /// recorded sample costs up to about 250 bytes (144 in the kept record
+    /// of a noisy case, the envelope's signal and FFT buffers, a series
+    /// recorder's 18 values), so this bounds one case's memory at a few
+    /// GB; `Case::validate` checks it before anything is allocated.
+    pub const MAX_SAMPLES: usize = 10_000_000;
+
+    /// The longest time a case may integrate, `t_settle + t_record`: one
+    /// hour of simulated time (a default case integrates 0.55 s).
+    pub const MAX_INTEGRATED_TIME: f64 = 3600.0;
+
     /// `N = t_record f_sample`, rounded to the nearest whole sample.
     pub fn sample_count(&self) -> usize {
         (self.record_time * self.sample_rate).round() as usize
@@ -333,6 +344,32 @@ impl Case {
             r.sample_rate > 0.0,
             "must be positive",
         )?;
+        // Before `sample_count`, whose `as usize` saturates: the product
+        // in f64 is what a user asked for.
+        let samples = (r.record_time * r.sample_rate).round();
+        if samples > Recording::MAX_SAMPLES as f64 {
+            return Err(case_error(
+                "recording.record_time",
+                format!(
+                    "records {samples:e} samples ({} s at {} Hz); at most {:e} are allowed (a case's memory grows with its samples)",
+                    r.record_time,
+                    r.sample_rate,
+                    Recording::MAX_SAMPLES as f64
+                ),
+            ));
+        }
+        let integrated = r.settle_time + r.record_time;
+        if integrated > Recording::MAX_INTEGRATED_TIME {
+            return Err(case_error(
+                "recording.settle_time",
+                format!(
+                    "integrates {integrated:e} s (settle {} s + record {} s); at most {} s are allowed",
+                    r.settle_time,
+                    r.record_time,
+                    Recording::MAX_INTEGRATED_TIME
+                ),
+            ));
+        }
         if r.sample_count() < 16 {
             return Err(case_error(
                 "recording.record_time",

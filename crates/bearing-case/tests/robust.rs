@@ -1,0 +1,73 @@
+//! Issue 21: inputs that must be refused rather than abort the process or
+//! be read as something the user did not write.
+
+use crate::util::shipped_case;
+use bearing_case::{parse_case_json, parse_case_toml};
+
+fn cwru() -> String {
+    std::fs::read_to_string(shipped_case("cwru-6205-outer.toml")).unwrap()
+}
+
+fn with_line(text: &str, start: &str, line: &str) -> String {
+    text.lines()
+        .map(|l| if l.starts_with(start) { line } else { l })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn a_record_beyond_the_sample_cap_is_a_field_error_before_any_allocation() {
+    for (record, samples) in [("1e6", "5e10"), ("1e300", "5e304")] {
+        let text = with_line(&cwru(), "record_s", &format!("record_s = {record}"));
+        let e = parse_case_toml(&text).unwrap_err();
+        assert_eq!(e.field, "simulation.record_s", "{e}");
+        assert_eq!(e.line, Some(48), "{e}");
+        assert!(
+            e.message.starts_with(&format!("records {samples} samples")),
+            "{e}"
+        );
+    }
+    let text = with_line(&cwru(), "record_s", "record_s = 100")
+        .replace("settle_s = 0.05", "settle_s = 1e5");
+    let e = parse_case_toml(&text).unwrap_err();
+    assert_eq!(e.field, "simulation.settle_s", "{e}");
+    assert!(e.message.contains("at most 3600 s"), "{e}");
+}
+
+#[test]
+fn an_array_where_a_table_or_a_value_is_expected_is_refused() {
+    let text = "[bearing]\nname = \"6205\"\n\noperating = [1797, 500]\n";
+    // TOML puts `operating` inside [bearing] here; at the top it is:
+    let top = "operating = [1797, 500]\n[bearing]\nname = \"6205\"\n";
+    let e = parse_case_toml(top).unwrap_err();
+    assert_eq!(e.field, "operating");
+    assert_eq!(e.line, Some(1));
+    assert!(e.message.contains("expected a table"), "{e}");
+    let e = parse_case_toml(text).unwrap_err();
+    assert_eq!(e.field, "bearing.operating", "{e}");
+    let e = parse_case_toml(&with_line(&cwru(), "speed_rpm", "speed_rpm = [1797]")).unwrap_err();
+    assert_eq!(e.field, "operating.speed_rpm", "{e}");
+    assert!(e.message.contains("got an array"), "{e}");
+    let json = r#"{"bearing": {"name": "6205"}, "operating": [1797, 500]}"#;
+    let e = parse_case_json(json).unwrap_err();
+    assert_eq!(e.field, "operating", "{e}");
+}
+
+#[test]
+fn a_json_key_given_twice_is_refused() {
+    let json =
+        r#"{"bearing": {"name": "6205"}, "operating": {"speed_rpm": 1797, "speed_rpm": 600}}"#;
+    let e = parse_case_json(json).unwrap_err();
+    assert!(e.message.contains("\"speed_rpm\" occurs twice"), "{e}");
+    assert_eq!(e.line, Some(1));
+}
+
+#[test]
+fn a_long_value_is_cut_in_the_message() {
+    let name = "x".repeat(1_000_000);
+    let text = format!("[bearing]\nname = \"{name}\"\n");
+    let e = parse_case_toml(&text).unwrap_err();
+    let message = e.to_string();
+    assert!(message.len() < 2_000, "{} bytes", message.len());
+    assert!(message.contains("more characters)"), "{}", &message[..200]);
+}
