@@ -348,6 +348,8 @@ impl Case {
         // in f64 is what a user asked for.
         let samples = (r.record_time * r.sample_rate).round();
         if samples > Recording::MAX_SAMPLES as f64 {
+            // Six significant digits: `5e304`, not `5.000000000000001e304`.
+            let samples: f64 = format!("{samples:.5e}").parse().unwrap_or(samples);
             return Err(case_error(
                 "recording.record_time",
                 format!(
