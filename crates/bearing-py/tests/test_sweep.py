@@ -113,6 +113,16 @@ def test_an_interrupted_sweep_keeps_what_finished_and_resumes(tmp_path, how):
     """`thread`: another thread raises KeyboardInterrupt in the main one
     while a progress callback runs there; `signal`: SIGINT arrives while
     the sweep waits, with no callback."""
+    # Python raises KeyboardInterrupt only where SIGINT is not ignored, and
+    # a shell starts background jobs with it ignored: handle it here.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        interrupt_and_resume(tmp_path, how)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def interrupt_and_resume(tmp_path, how):
     cases = 12 if how == "thread" else 24
     spec = short_spec(cases, record_s=2.0)
     out = tmp_path / "cut.parquet"
