@@ -86,7 +86,7 @@ impl BandAnalyzer {
                     })
                     .map(|(k, x)| {
                         // DC and (for even N) Nyquist have no twin.
-                        let twin = if k == 0 || (k == last && n % 2 == 0) {
+                        let twin = if k == 0 || (k == last && n.is_multiple_of(2)) {
                             1.0
                         } else {
                             2.0
