@@ -42,7 +42,7 @@ pub fn resolve_case(py: Python<'_>, given: &Given) -> PyResult<ResolvedCase> {
         Given::Path(path) => load_case(path).map_err(|e| load_error(py, &e)),
         Given::Toml(text) => parse_case_toml(text).map_err(|e| case_error(py, &e)),
         Given::Dict(json) => {
-            let value: serde_json::Value = serde_json::from_str(json).map_err(|e| {
+            let value: serde_json::Value = bearing_case::parse_json_strict(json).map_err(|e| {
                 PyValueError::new_err(format!("a case dict must be JSON data: {e}"))
             })?;
             let table = json_to_toml(&value, "").map_err(|e| case_error(py, &e))?;

@@ -133,7 +133,7 @@ parts=()
 for ((k = 0; k < {n}; k++)); do parts+=(\"$dir/part-$k.parquet\"); done
 exec 9>>\"$dir/logs/merge.lock\"
 if command -v flock >/dev/null; then flock 9; fi
-exec {bearing} merge \"${{parts[@]}}\" --out \"$dir/results.parquet\"
+exec {bearing} merge --force \"${{parts[@]}}\" --out \"$dir/results.parquet\"
 ",
             dir = quote(&self.dir),
             bearing = quote(&self.bearing),
@@ -281,7 +281,7 @@ mod tests {
                 "for ((k = 0; k < 4; k++)); do parts+=(\"$dir/part-$k.parquet\"); done",
                 "exec 9>>\"$dir/logs/merge.lock\"",
                 "if command -v flock >/dev/null; then flock 9; fi",
-                "exec /opt/bearing/bin/bearing merge \"${parts[@]}\" --out \"$dir/results.parquet\"",
+                "exec /opt/bearing/bin/bearing merge --force \"${parts[@]}\" --out \"$dir/results.parquet\"",
             ]
         );
     }

@@ -280,6 +280,13 @@ fn read_order_columns(
         index.push(column(CASE_INDEX)?);
         ids.push(column(CASE_ID)?);
     }
+    if index.is_empty() {
+        // A table without rows (a shard of fewer cases than shards).
+        return Ok((
+            UInt64Array::from(Vec::<u64>::new()),
+            StringArray::from(Vec::<&str>::new()),
+        ));
+    }
     let concat = |arrays: &[arrow_array::ArrayRef]| {
         let refs: Vec<&dyn Array> = arrays.iter().map(|a| a.as_ref()).collect();
         arrow_select::concat::concat(&refs).map_err(SweepError::arrow(path))

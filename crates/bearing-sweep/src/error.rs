@@ -36,6 +36,10 @@ pub enum SweepError {
         #[source]
         source: arrow_schema::ArrowError,
     },
+    /// A table or part file whose rows changed after it was written, or
+    /// that does not match its plan.
+    #[error("{}: corrupt: {message}", path.display())]
+    Corrupt { path: PathBuf, message: String },
     /// An output, a resume or a merge that does not fit: a different spec,
     /// an unreadable table, an output that already exists.
     #[error("{0}")]

@@ -25,7 +25,7 @@ use crate::error::SweepError;
 use crate::lock::OutputLock;
 use crate::plan::{Plan, PlannedCase};
 use crate::progress::Progress;
-use crate::resume::existing_tables;
+use crate::resume::{Existing, existing_tables};
 use crate::series::SeriesRecorder;
 use crate::shard::Shard;
 use crate::store::{list_parts, part_path, parts_dir, table_metadata, write_part};
@@ -91,7 +91,19 @@ pub struct SweepSummary {
     /// Where the time series went, if the spec asks for them.
     pub series_dir: Option<PathBuf>,
     pub elapsed: Duration,
+    /// The part files found corrupt by a resume (each error names its
+    /// file): set aside, never combined, their cases computed again.
+    pub corrupt: Vec<String>,
 }
+
+/// The most worker threads a run starts: more than any machine this runs
+/// on has cores (each worker owns a workspace of a few MB, and starting
+/// 100,000 threads took minutes). A run never starts more workers than it
+/// has cases.
+pub const MAX_THREADS: usize = 1024;
+
+/// How often the writer looks for a cancel while it waits for rows.
+const CANCEL_POLL: Duration = Duration::from_millis(200);
 
 /// How many failures a summary lists.
 const LISTED_FAILURES: usize = 20;
@@ -113,8 +125,11 @@ pub fn run_sweep_with(
     simulator: &dyn Simulator,
 ) -> Result<SweepSummary, SweepError> {
     let started = Instant::now();
-    if options.threads == 0 {
-        return Err(SweepError::Usage("--threads must be at least 1".into()));
+    if options.threads == 0 || options.threads > MAX_THREADS {
+        return Err(SweepError::Usage(format!(
+            "--threads must be 1 to {MAX_THREADS}, got {}",
+            options.threads
+        )));
     }
     let out = &options.out;
     // Held until the table is written, before anything on disk is read or
@@ -123,7 +138,10 @@ pub fn run_sweep_with(
     let parts = parts_dir(out);
     let layout = TableLayout::new(plan);
     let metadata = table_metadata(plan, options.shard);
-    let existing = existing_tables(plan, options, &parts)?;
+    let Existing {
+        tables: existing,
+        corrupt,
+    } = existing_tables(plan, options, &parts)?;
     let mut done: HashSet<CaseId> = HashSet::new();
     let mut done_failed = 0;
     for table in &existing {
@@ -160,11 +178,7 @@ pub fn run_sweep_with(
         .collect();
     let already_done = (shard_cases.len() - todo.len()) as u64;
 
-    let series_dir = plan
-        .spec()
-        .series
-        .as_ref()
-        .map(|s| out.parent().unwrap_or(Path::new("")).join(&s.dir));
+    let series_dir = plan.series_dir(out);
     if let Some(dir) = &series_dir {
         std::fs::create_dir_all(dir).map_err(SweepError::io(dir))?;
     }
@@ -234,6 +248,7 @@ pub fn run_sweep_with(
         failures: combined.failures,
         series_dir,
         elapsed: started.elapsed(),
+        corrupt: corrupt.iter().map(ToString::to_string).collect(),
     })
 }
 
@@ -275,6 +290,7 @@ fn run_cases(
     cancel: &Cancel,
     progress: &mut dyn Progress,
 ) -> Result<usize, SweepError> {
+    let threads = threads.min(todo.len()).max(1);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .thread_name(|i| format!("sweep-worker-{i}"))
@@ -315,9 +331,13 @@ fn run_cases(
         let mut oldest: Option<Instant> = None;
         let mut fatal = None;
         loop {
-            let wait = oldest.map_or(Duration::from_secs(3600), |t| {
-                writer.batch_seconds.saturating_sub(t.elapsed())
-            });
+            // Woken at least every `CANCEL_POLL`, so a cancel writes the
+            // finished rows at once rather than when the running cases end.
+            let wait = oldest
+                .map_or(CANCEL_POLL, |t| {
+                    writer.batch_seconds.saturating_sub(t.elapsed())
+                })
+                .min(CANCEL_POLL);
             match receiver.recv_timeout(wait) {
                 Ok(Message::Row(row)) => {
                     received += 1;
@@ -333,7 +353,8 @@ fn run_cases(
                 Err(mpsc::RecvTimeoutError::Disconnected) => break,
             }
             let due = pending.len() >= writer.batch_cases
-                || oldest.is_some_and(|t| t.elapsed() >= writer.batch_seconds);
+                || oldest.is_some_and(|t| t.elapsed() >= writer.batch_seconds)
+                || (cancel.is_cancelled() && !pending.is_empty());
             if due {
                 if let Err(e) = writer.flush(&mut pending, seq) {
                     fatal = Some(e);

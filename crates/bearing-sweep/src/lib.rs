@@ -45,6 +45,7 @@
 mod axis;
 mod case_id;
 mod checks;
+mod checksum;
 mod columns;
 mod combine;
 mod compose;
@@ -54,6 +55,7 @@ mod execute;
 mod lock;
 mod merge;
 pub mod one_case;
+mod owned;
 mod path;
 mod plan;
 pub mod progress;
@@ -73,7 +75,8 @@ pub use columns::{ParamColumn, ParamKind};
 pub use design::{latin_hypercube, random_points};
 pub use error::SweepError;
 pub use execute::{
-    Cancel, CoreSimulator, RunOptions, Simulator, SweepSummary, run_sweep, run_sweep_with,
+    Cancel, CoreSimulator, MAX_THREADS, RunOptions, Simulator, SweepSummary, run_sweep,
+    run_sweep_with,
 };
 pub use merge::{MergeReport, merge};
 pub use path::{FieldPath, Step};

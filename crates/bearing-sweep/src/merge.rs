@@ -6,14 +6,16 @@
 //! and the ones more than one input has (the first is kept), and writes one
 //! table sorted by `case_index`, the same table an unsharded run writes.
 
+use crate::checksum;
 use crate::combine::CombinePlan;
 use crate::error::SweepError;
+use crate::owned;
 use crate::plan::Plan;
 use crate::shard::Shard;
 use crate::store::{list_parts, table_metadata};
 use crate::table::TableLayout;
 use bearing_table::{TableFile, keys, read_table_columns};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
 /// What a merge found.
@@ -56,11 +58,15 @@ fn read_input(path: &Path) -> Result<Vec<TableFile>, SweepError> {
     }
 }
 
-/// Merges the tables (or parts folders) `inputs` into `out`.
-pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> {
+/// Merges the tables (or parts folders) `inputs` into `out`. An existing
+/// `out` is replaced only with `force`, and only if it is a table of this
+/// tool; `out` is never one of the inputs or inside an input folder.
+/// Nothing is removed from the inputs.
+pub fn merge(inputs: &[PathBuf], out: &Path, force: bool) -> Result<MergeReport, SweepError> {
     if inputs.is_empty() {
         return Err(SweepError::Usage("merge needs at least one input".into()));
     }
+    check_out(inputs, out, force)?;
     let mut tables = Vec::new();
     // Each input's first table and how many tables it has.
     let mut input_tables = Vec::new();
@@ -90,8 +96,17 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> 
     let plan = Plan::of_table(&first.path, &first.metadata)?;
     let layout = TableLayout::new(&plan);
     let schema = layout.schema();
-    let planned: HashSet<String> = plan.cases().iter().map(|c| c.id.to_string()).collect();
+    let places: HashMap<String, u64> = plan
+        .cases()
+        .iter()
+        .map(|c| (c.id.to_string(), c.index))
+        .collect();
     let paths: Vec<PathBuf> = tables.iter().map(|t| t.path.clone()).collect();
+    // A corrupt input stops the merge: its rows would go in unnoticed.
+    for path in &paths {
+        checksum::verify(path, &|id| places.get(id).copied())?;
+    }
+    let planned: HashSet<&str> = places.keys().map(String::as_str).collect();
     let order = CombinePlan::new(&schema, &paths, &|id| planned.contains(id))?;
     let counts: Vec<(PathBuf, u64)> = input_tables
         .iter()
@@ -126,4 +141,55 @@ pub fn merge(inputs: &[PathBuf], out: &Path) -> Result<MergeReport, SweepError> 
         failed: combined.failed,
         inputs: counts,
     })
+}
+
+/// `out` may be written: not an input, not in an input folder, and not an
+/// existing file unless `force` and a table of this tool.
+fn check_out(inputs: &[PathBuf], out: &Path, force: bool) -> Result<(), SweepError> {
+    let canonical = |p: &Path| std::fs::canonicalize(p).ok();
+    // The folder `out` goes in, as the inputs are compared in.
+    let out_dir = out
+        .parent()
+        .map(|p| {
+            if p.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                p
+            }
+        })
+        .and_then(canonical);
+    let out_path = out_dir
+        .as_ref()
+        .zip(out.file_name())
+        .map(|(dir, name)| dir.join(name));
+    for input in inputs {
+        let Some(input_path) = canonical(input) else {
+            continue;
+        };
+        let is_input = out_path.as_ref() == Some(&input_path);
+        let in_input =
+            input.is_dir() && out_dir.as_ref().is_some_and(|d| d.starts_with(&input_path));
+        if is_input || in_input {
+            return Err(SweepError::Refused(format!(
+                "--out {} is {} {}: write the merged table elsewhere",
+                out.display(),
+                if is_input {
+                    "the input"
+                } else {
+                    "inside the input folder"
+                },
+                input.display()
+            )));
+        }
+    }
+    if owned::exists(out) {
+        if !force {
+            return Err(SweepError::Refused(format!(
+                "--out {} already exists: --force replaces it (an earlier table of bearing only)",
+                out.display()
+            )));
+        }
+        owned::table_of_ours(out, "--force")?;
+    }
+    Ok(())
 }

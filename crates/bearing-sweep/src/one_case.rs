@@ -60,6 +60,13 @@ pub fn run_case(
     })
 }
 
+/// The first result column of `report` that is not finite, as `name is
+/// value`: a sweep records such a case as failed, and `bearing simulate`
+/// fails it the same way.
+pub fn first_non_finite(report: &SimulationReport) -> Option<String> {
+    crate::table::first_non_finite_of(&bearing_table::result_columns(), report)
+}
+
 /// The key-value metadata of one case's series: its labels and resolved
 /// case (JSON), model and the tool's version.
 pub fn series_metadata(

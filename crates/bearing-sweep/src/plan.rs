@@ -29,7 +29,7 @@ use bearing_table::{Metadata, keys};
 use rayon::prelude::*;
 use serde::Deserialize;
 use std::collections::HashSet;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// One case of the plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -221,6 +221,15 @@ impl Plan {
 
     pub fn spec(&self) -> &SweepSpec {
         &self.spec
+    }
+
+    /// Where the time series of a table at `out` go, if the spec asks for
+    /// them: `series.dir`, relative to the table's folder.
+    pub fn series_dir(&self, out: &Path) -> Option<PathBuf> {
+        self.spec
+            .series
+            .as_ref()
+            .map(|s| out.parent().unwrap_or(Path::new("")).join(&s.dir))
     }
 
     pub fn source(&self) -> &SpecSource {

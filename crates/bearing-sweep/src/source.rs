@@ -75,7 +75,7 @@ impl SpecSource {
     /// Reads a spec file (`.json` as JSON, anything else as TOML) and the
     /// base case file it names, relative to the spec's folder.
     pub fn load(path: &Path) -> Result<Self, SweepError> {
-        let text = std::fs::read_to_string(path).map_err(SweepError::io(path))?;
+        let text = bearing_case::read_input_file(path).map_err(SweepError::io(path))?;
         let dir = path.parent().unwrap_or(Path::new(""));
         Self::from_text(path.display().to_string(), text, Format::of_path(path), dir)
     }
@@ -99,7 +99,7 @@ impl SpecSource {
         let base = match root.get("base") {
             Some(toml::Value::String(base_path)) => {
                 let file = dir.join(base_path);
-                let base_text = std::fs::read_to_string(&file).map_err(|e| {
+                let base_text = bearing_case::read_input_file(&file).map_err(|e| {
                     spec_error(located.locate(FieldError::new(
                         "base",
                         format!(
@@ -191,7 +191,7 @@ pub(crate) fn document(text: &str, format: Format) -> Result<Located, FieldError
             })
         }
         Format::Json => {
-            let json: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+            let json: serde_json::Value = bearing_case::parse_json_strict(text).map_err(|e| {
                 FieldError::new("", format!("not valid JSON: {e}")).at_line(Some(e.line()))
             })?;
             let value = bearing_case::json_to_toml(&json, "")?;

@@ -8,6 +8,7 @@
 //! any earlier `OUT` are combined into `OUT` (sorted by `case_index`, one
 //! row per case id) in one rename, and the parts folder is removed.
 
+use crate::checksum::ContentHash;
 use crate::error::SweepError;
 use crate::plan::Plan;
 use crate::shard::Shard;
@@ -120,6 +121,8 @@ pub(crate) struct TableWriter {
     temporary: PathBuf,
     schema: SchemaRef,
     writer: ArrowWriter<File>,
+    /// Of the rows written, stored in the file's metadata at the end.
+    content: ContentHash,
 }
 
 impl TableWriter {
@@ -130,6 +133,13 @@ impl TableWriter {
         encoding: Encoding,
     ) -> Result<Self, SweepError> {
         let temporary = with_suffix(path, ".tmp");
+        // A file's own content hash is added at the end; one copied from
+        // another file's metadata would contradict it.
+        let metadata: Vec<(String, String)> = metadata
+            .iter()
+            .filter(|(k, _)| k != keys::CONTENT_SHA256)
+            .cloned()
+            .collect();
         let schema = Arc::new(
             schema
                 .as_ref()
@@ -162,6 +172,7 @@ impl TableWriter {
             temporary,
             schema,
             writer,
+            content: ContentHash::default(),
         })
     }
 
@@ -170,13 +181,21 @@ impl TableWriter {
             .clone()
             .with_schema(self.schema.clone())
             .map_err(SweepError::arrow(&self.path))?;
+        self.content
+            .update(&batch)
+            .map_err(|message| SweepError::Write(format!("{}: {message}", self.path.display())))?;
         self.writer
             .write(&batch)
             .map_err(SweepError::parquet(&self.temporary))
     }
 
-    /// Flushes, syncs and renames the file into place.
-    pub(crate) fn finish(self) -> Result<(), SweepError> {
+    /// Records the content hash, flushes, syncs and renames the file into
+    /// place.
+    pub(crate) fn finish(mut self) -> Result<(), SweepError> {
+        self.writer.append_key_value_metadata(KeyValue::new(
+            keys::CONTENT_SHA256.to_string(),
+            std::mem::take(&mut self.content).finish(),
+        ));
         let file = self
             .writer
             .into_inner()
@@ -210,8 +229,10 @@ pub fn read_batch(path: &Path) -> Result<RecordBatch, SweepError> {
         .map_err(SweepError::arrow(path))
 }
 
-/// The part files of a parts folder, by sequence number. Leftover temp
-/// files (a write cut short) are removed.
+/// The part files of a parts folder, by sequence number. Nothing is
+/// removed: `bearing merge` reads the folder of a sweep that may still be
+/// running, whose `*.tmp` files are parts being written (a run's own
+/// leftovers go with the folder at its end).
 pub fn list_parts(dir: &Path) -> Result<Vec<(u64, PathBuf)>, SweepError> {
     let mut parts = Vec::new();
     let entries = match std::fs::read_dir(dir) {
@@ -225,10 +246,6 @@ pub fn list_parts(dir: &Path) -> Result<Vec<(u64, PathBuf)>, SweepError> {
             .file_name()
             .and_then(|n| n.to_str())
             .unwrap_or_default();
-        if name.ends_with(".tmp") {
-            std::fs::remove_file(&path).map_err(SweepError::io(&path))?;
-            continue;
-        }
         let seq = name
             .strip_prefix("part-")
             .and_then(|rest| rest.strip_suffix(".parquet"))

@@ -210,14 +210,23 @@ impl TableLayout {
     /// The name of the first non-finite result of a report, if any: such a
     /// case is recorded as failed.
     pub fn first_non_finite(&self, report: &SimulationReport) -> Option<String> {
-        self.results.iter().find_map(|r| {
-            if matches!(r.value, ResultValue::Count(_)) {
-                return None;
-            }
-            let value = r.float(report);
-            (!value.is_finite()).then(|| format!("{} is {value}", r.name))
-        })
+        first_non_finite_of(&self.results, report)
     }
+}
+
+/// The first of `results` that is not finite in `report`, named with its
+/// value; counts are always finite.
+pub(crate) fn first_non_finite_of(
+    results: &[ResultColumn],
+    report: &SimulationReport,
+) -> Option<String> {
+    results.iter().find_map(|r| {
+        if matches!(r.value, ResultValue::Count(_)) {
+            return None;
+        }
+        let value = r.float(report);
+        (!value.is_finite()).then(|| format!("{} is {value}", r.name))
+    })
 }
 
 #[cfg(test)]

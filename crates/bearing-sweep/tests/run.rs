@@ -74,7 +74,7 @@ fn one_or_two_threads_and_two_shards_give_the_same_table() {
         })
         .collect();
     let merged = dir.path().join("merged.parquet");
-    let report = merge(&shards, &merged).unwrap();
+    let report = merge(&shards, &merged, false).unwrap();
     assert!(report.is_complete(), "{report:?}");
     assert_eq!((report.rows, report.plan_cases), (14, 14));
     assert_eq!(comparable(&merged), whole);
@@ -105,7 +105,7 @@ fn one_or_two_threads_and_two_shards_give_the_same_table() {
     // Merging one shard twice: the other's cases are missing, the
     // repeated ones are reported.
     let again = dir.path().join("again.parquet");
-    let report = merge(&[shards[0].clone(), shards[0].clone()], &again).unwrap();
+    let report = merge(&[shards[0].clone(), shards[0].clone()], &again, false).unwrap();
     assert_eq!(report.missing.len(), 7);
     assert!(report.missing.iter().all(|(i, _)| i % 2 == 1));
     assert_eq!(report.duplicates.len(), 7);
@@ -251,7 +251,7 @@ fn resume_computes_only_what_is_missing() {
 
     // A merge takes a parts folder too, and says what it lacks.
     let partial = dir.path().join("partial.parquet");
-    let report = merge(&[parts_dir(&cut)], &partial).unwrap();
+    let report = merge(&[parts_dir(&cut)], &partial, false).unwrap();
     assert_eq!((report.rows, report.missing.len()), (5, 9));
     assert_eq!(table(&partial).get(keys::SHARD), Some("partial"));
 
@@ -325,7 +325,7 @@ fn a_cancelled_run_keeps_what_finished_and_resumes() {
     assert_eq!(cancelling.runs.load(Ordering::SeqCst), 4);
     assert!(!out.exists(), "no table before every case is done");
     let kept = dir.path().join("kept.parquet");
-    assert_eq!(merge(&[parts_dir(&out)], &kept).unwrap().rows, 4);
+    assert_eq!(merge(&[parts_dir(&out)], &kept, false).unwrap().rows, 4);
 
     let counting = Counting(AtomicUsize::new(0));
     let mut resume = options(&out, 2, Shard::ALL);
@@ -536,7 +536,7 @@ fn rows_of_other_cases_are_refused_by_resume_and_left_out_by_merge() {
     );
 
     let merged = dir.path().join("merged.parquet");
-    let report = merge(&[parts_dir(&cut)], &merged).unwrap();
+    let report = merge(&[parts_dir(&cut)], &merged, false).unwrap();
     // Cases 0 and 2 (1200 rpm) are common to both plans; 1 and 3 are not.
     assert_eq!(report.unknown.len(), 2, "{report:?}");
     assert_eq!(report.rows, 2);

@@ -26,6 +26,10 @@ pub const PLAN_CASES: &str = "bearing_sweep.plan_cases";
 /// `all`, `K/N` for one shard, or `partial` for a merge with cases missing.
 pub const SHARD: &str = "bearing_sweep.shard";
 
+/// A results table or part file: the SHA-256 of its rows' values (see
+/// `bearing-sweep`'s `checksum.rs`), checked by `--resume` and `merge`.
+pub const CONTENT_SHA256: &str = "bearing_sweep.content_sha256";
+
 /// A series file: its case's id.
 pub const CASE_ID: &str = "bearing_sweep.case_id";
 /// A series file: its case's index in the plan.

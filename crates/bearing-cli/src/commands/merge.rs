@@ -15,6 +15,9 @@ pub struct Args {
     /// The merged table.
     #[arg(long, value_name = "FILE.parquet")]
     out: PathBuf,
+    /// Replace an existing --out (only a table written by bearing).
+    #[arg(long)]
+    force: bool,
     /// Print errors only.
     #[arg(long, short)]
     quiet: bool,
@@ -24,7 +27,7 @@ pub struct Args {
 const LISTED: usize = 20;
 
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let report = merge(&args.parts, &args.out)?;
+    let report = merge(&args.parts, &args.out, args.force)?;
     if !args.quiet {
         for (path, rows) in &report.inputs {
             eprintln!("input: {} ({rows} rows)", path.display());
