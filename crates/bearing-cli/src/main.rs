@@ -3,8 +3,11 @@
 //! dispatches, and turns an error into a message and an exit code.
 
 mod commands;
+mod output;
+mod signals;
 
 use clap::{Parser, Subcommand};
+use std::io::Write as _;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -52,11 +55,38 @@ fn main() -> ExitCode {
         Command::Slurm(args) => commands::slurm::run(args),
         Command::Dataset(args) => commands::dataset::run(args),
     };
+    let result = result.and_then(|code| Ok(output::flush().map(|()| code)?));
     match result {
         Ok(code) => code,
-        Err(error) => {
-            eprintln!("error: {error:#}");
-            ExitCode::from(2)
-        }
+        Err(error) => match error
+            .chain()
+            .find_map(|c| c.downcast_ref::<output::StdoutError>())
+        {
+            // `| head` closed the pipe: what was asked for was printed.
+            Some(e) if e.is_closed_pipe() => ExitCode::SUCCESS,
+            _ => {
+                // A closed stderr leaves only the exit code to tell.
+                let _ = writeln!(std::io::stderr(), "error: {}", message(&error));
+                ExitCode::from(2)
+            }
+        },
     }
+}
+
+/// The error and its causes, `: `-separated like `{:#}`, without a cause
+/// that its parent's message already ends with (`path: No such file`
+/// twice).
+fn message(error: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in error.chain() {
+        let part = cause.to_string();
+        if text.ends_with(&part) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&part);
+    }
+    text
 }

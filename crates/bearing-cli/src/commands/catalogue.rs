@@ -1,5 +1,6 @@
 //! `bearing catalogue`: the named bearings and what the catalogue assumes.
 
+use crate::output::outln;
 use bearing_dynamics::catalogue::{
     ASSUMED_DIAMETRAL_CLEARANCE, ASSUMED_ELASTIC_MODULUS, ASSUMED_GROOVE_RATIO,
     ASSUMED_POISSON_RATIO,
@@ -16,16 +17,23 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let rows = bearing_case::catalogue_json();
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
+        outln!("{}", serde_json::to_string_pretty(&rows)?);
         return Ok(ExitCode::SUCCESS);
     }
-    println!(
+    outln!(
         "{:<20} {:>2} {:>9} {:>9}  {:>7} {:>7} {:>7} {:>7}  source",
-        "name", "Z", "D mm", "d_m mm", "FTF", "BPFO", "BPFI", "BSF"
+        "name",
+        "Z",
+        "D mm",
+        "d_m mm",
+        "FTF",
+        "BPFO",
+        "BPFI",
+        "BSF"
     );
     for row in &rows {
         let o = &row["orders"];
-        println!(
+        outln!(
             "{:<20} {:>2} {:>9.4} {:>9.4}  {:>7.4} {:>7.4} {:>7.4} {:>7.4}  {}{}",
             row["name"].as_str().unwrap_or_default(),
             row["ball_count"],
@@ -43,7 +51,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             },
         );
     }
-    println!(
+    outln!(
         "\nOrders are multiples of the shaft frequency. Every entry assumes f_i = f_o = {ASSUMED_GROOVE_RATIO}, P_d = {} um, E = {} GPa, nu = {ASSUMED_POISSON_RATIO}: the data sets do not publish them; a case file can override each.",
         ASSUMED_DIAMETRAL_CLEARANCE * 1e6,
         ASSUMED_ELASTIC_MODULUS / 1e9

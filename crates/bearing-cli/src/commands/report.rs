@@ -7,6 +7,7 @@
 //! simulated, a `--series-case` file is simulated as it is. `--beside`
 //! tables are read and checked before any case is simulated.
 
+use crate::output::outln;
 use anyhow::{Context, bail};
 use bearing_case::{ResolvedCase, load_case};
 use bearing_report::series::simulate_series;
@@ -105,7 +106,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         let plan = Plan::of_table(&args.results, &table.metadata).context("--series: the cases are planned again from the spec in the table; use --series-case FILE.toml to draw a case file instead")?;
         for id in ids {
             let case = planned_case(&plan, &id)?;
-            eprintln!("simulating {id} for its figures");
+            eoutln!("simulating {id} for its figures");
             options.series.push(simulate_series(&id, &case)?);
         }
     }
@@ -116,7 +117,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .unwrap_or_default()
             .to_string_lossy()
             .to_string();
-        eprintln!("simulating {} for its figures", path.display());
+        eoutln!("simulating {} for its figures", path.display());
         options.series.push(simulate_series(&label, &case)?);
     }
     let output = write_report(&table, &options, &args.out)?;
@@ -127,7 +128,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 .with_context(|| format!("copying the table to {}", copy.display()))?;
         }
     }
-    println!(
+    outln!(
         "wrote {} ({} files)",
         args.out.join("report.md").display(),
         output.files.len()

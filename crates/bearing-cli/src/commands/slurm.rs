@@ -4,6 +4,7 @@
 //! cluster. Exit code 0, or 2 for a bad spec, bad options, an I/O error or
 //! a refused submission.
 
+use crate::output::outln;
 use anyhow::{Context, bail};
 use bearing_slurm::{ArrayJob, Programs, Resources, ScriptPaths, quote, submit, write_scripts};
 use bearing_sweep::{Plan, Shard, SpecSource};
@@ -107,10 +108,10 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     job.dir = std::fs::canonicalize(&job.dir)?;
     check_parts(&job, &plan)?;
     let paths = write_scripts(&job.render()?)?;
-    print_written(&job, &plan, &paths);
+    print_written(&job, &plan, &paths)?;
     if args.submit {
         let submitted = submit(&paths, &Programs::default(), &[])?;
-        println!(
+        outln!(
             "array job {}: {} tasks, logs in {}",
             submitted.array,
             job.shards,
@@ -124,14 +125,14 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 submitted.earlier.join(", ")
             )
         };
-        println!(
+        outln!(
             "merge job {}: after every task of {}{earlier} succeeded, writes {}",
             submitted.merge,
             submitted.array,
             job.results().display()
         );
     } else {
-        println!(
+        outln!(
             "review them, then submit with: bash {}   (or run this command with --submit)",
             quote(&paths.submit)
         );
@@ -200,7 +201,11 @@ fn check_parts(job: &ArrayJob, plan: &Plan) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn print_written(job: &ArrayJob, plan: &Plan, paths: &ScriptPaths) {
+fn print_written(
+    job: &ArrayJob,
+    plan: &Plan,
+    paths: &ScriptPaths,
+) -> Result<(), crate::output::StdoutError> {
     let n = job.shards as usize;
     let mut cases = vec![0u64; n];
     for case in plan.cases() {
@@ -212,7 +217,7 @@ fn print_written(job: &ArrayJob, plan: &Plan, paths: &ScriptPaths) {
     } else {
         format!("{fewest} or {most}")
     };
-    println!(
+    outln!(
         "plan: {} cases in {n} shards of {sizes} (case i in shard i mod {n})",
         plan.len()
     );
@@ -227,32 +232,33 @@ fn print_written(job: &ArrayJob, plan: &Plan, paths: &ScriptPaths) {
             }
         }
         let (low, high) = min_max(&seconds);
-        println!("cost: {low:.2} to {high:.2} simulated seconds per shard");
+        outln!("cost: {low:.2} to {high:.2} simulated seconds per shard");
         // Beyond what the case counts explain (14 cases in 4 shards are
         // 4, 4, 3, 3 whatever their cost).
         let counts = most as f64 / fewest.max(1) as f64;
         if low > 0.0 && high > 1.25 * low && high / low > 1.1 * counts {
-            println!(
+            outln!(
                 "note: the most expensive shard simulates {:.0}% more than the cheapest: an axis that sets the record length probably repeats with a period that shares a factor with {n}; another --shards spreads it",
                 100.0 * (high / low - 1.0)
             );
         }
     }
-    println!(
+    outln!(
         "wrote {}: {n} array tasks with --cpus-per-task={}, task K runs `bearing sweep --shard K/{n} --resume` into {}",
         paths.array.display(),
         job.resources.cpus_per_task,
         job.dir.join("part-K.parquet").display()
     );
-    println!(
+    outln!(
         "wrote {}: merges the parts into {}",
         paths.merge.display(),
         job.results().display()
     );
-    println!(
+    outln!(
         "wrote {}: submits the array, then the merge job after it",
         paths.submit.display()
     );
+    Ok(())
 }
 
 fn min_max<T: PartialOrd + Copy>(values: &[T]) -> (T, T) {

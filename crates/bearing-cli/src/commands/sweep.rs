@@ -7,7 +7,6 @@ use anyhow::Context;
 use bearing_sweep::progress::{self, format_duration};
 use bearing_sweep::{Cancel, Plan, RunOptions, Shard, SpecSource, SweepSummary, run_sweep};
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -19,8 +18,9 @@ pub struct Args {
     /// The results table [default: results/<spec name>.parquet].
     #[arg(long, value_name = "FILE.parquet")]
     out: Option<PathBuf>,
-    /// Worker threads [default: every core].
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    /// Worker threads, 1 to 1024 [default: every core]; never more than
+    /// the cases to run.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=bearing_sweep::MAX_THREADS as i64))]
     threads: Option<u64>,
     /// Continue an interrupted sweep from the table and its `.parts`
     /// folder: cases on disk are neither computed nor written again.
@@ -53,20 +53,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         Some(n) => n as usize,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let plan = Plan::build_with_threads(&source, threads)?;
+    // Planning is all computation: more threads than cores only costs.
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let plan = Plan::build_with_threads(&source, threads.min(cores))?;
     let out = args.out.clone().unwrap_or_else(|| default_out(&args.spec));
     let shard = args.shard.unwrap_or(Shard::ALL);
     if args.dry_run {
         let text = plan_text(&plan, &out, shard);
-        let mut stdout = std::io::stdout().lock();
-        // A closed pipe (`| head`) is not an error.
-        match stdout
-            .write_all(text.as_bytes())
-            .and_then(|_| stdout.flush())
-        {
-            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => return Err(e.into()),
-            _ => return Ok(ExitCode::SUCCESS),
-        }
+        crate::output::write(format_args!("{text}"))?;
+        return Ok(ExitCode::SUCCESS);
     }
     let options = RunOptions {
         out: out.clone(),
@@ -74,13 +69,18 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         shard,
         resume: args.resume,
         force: args.force,
-        // Ctrl-C ends the process: the parts written so far stay for
-        // --resume, as after a kill.
+        // Ctrl-C or SIGTERM stop the run between cases, with every
+        // finished row written (`signals.rs`).
         cancel: Cancel::default(),
     };
+    crate::signals::cancel_on_signal(&options.cancel);
     let mut reporter = progress::for_stderr(args.quiet);
     let summary = run_sweep(&plan, &options, reporter.as_mut())
         .with_context(|| format!("sweep {}", args.spec.display()))?;
+    // Said even with --quiet: a file on disk was damaged.
+    for corrupt in &summary.corrupt {
+        eprintln!("warning: {corrupt}; set aside, its cases were computed again");
+    }
     if !args.quiet {
         print_summary(&summary);
     }
