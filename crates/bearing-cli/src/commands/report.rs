@@ -106,7 +106,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         let plan = Plan::of_table(&args.results, &table.metadata).context("--series: the cases are planned again from the spec in the table; use --series-case FILE.toml to draw a case file instead")?;
         for id in ids {
             let case = planned_case(&plan, &id)?;
-            eoutln!("simulating {id} for its figures");
+            eprintln!("simulating {id} for its figures");
             options.series.push(simulate_series(&id, &case)?);
         }
     }
@@ -117,7 +117,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             .unwrap_or_default()
             .to_string_lossy()
             .to_string();
-        eoutln!("simulating {} for its figures", path.display());
+        eprintln!("simulating {} for its figures", path.display());
         options.series.push(simulate_series(&label, &case)?);
     }
     let output = write_report(&table, &options, &args.out)?;

@@ -20,7 +20,7 @@ pub struct Args {
     out: Option<PathBuf>,
     /// Worker threads, 1 to 1024 [default: every core]; never more than
     /// the cases to run.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=bearing_sweep::MAX_THREADS as i64))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=bearing_sweep::MAX_THREADS as u64))]
     threads: Option<u64>,
     /// Continue an interrupted sweep from the table and its `.parts`
     /// folder: cases on disk are neither computed nor written again.
