@@ -439,14 +439,23 @@ fn a_flipped_byte_in_a_part_is_caught_by_resume_and_merge() {
     // written as a sweep writes them.
     let table = read_table(&whole).unwrap();
     let batch = read_batch(&whole).unwrap();
-    let metadata: Vec<(String, String)> = table.metadata.clone().into_iter().collect();
+    // The table's own hash is not the parts'; the writer adds theirs.
+    let metadata: Vec<(String, String)> = table
+        .metadata
+        .clone()
+        .into_iter()
+        .filter(|(k, _)| k != bearing_table::keys::CONTENT_SHA256)
+        .collect();
+    let columns = std::sync::Arc::new(arrow_schema::Schema::new(table.schema.fields().clone()));
     let cut = dir.path().join("cut.parquet");
     let parts = parts_dir(&cut);
     std::fs::create_dir(&parts).unwrap();
     for (k, rows) in [(0, 0..4), (1, 4..8)] {
         let path = parts.join(format!("part-{k:06}.parquet"));
         let slice = batch.slice(rows.start, rows.len());
-        write_part(&path, table.schema.clone(), &[slice], &metadata).unwrap();
+        let slice =
+            arrow_array::RecordBatch::try_new(columns.clone(), slice.columns().to_vec()).unwrap();
+        write_part(&path, columns.clone(), &[slice], &metadata).unwrap();
     }
     // 2100 rpm, case 5, in part 1: one bit of its exponent flipped (a
     // valid value, 4200 rpm).

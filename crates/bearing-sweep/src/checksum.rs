@@ -9,12 +9,15 @@
 //! column fed in row order (a validity byte, then the value; a string with
 //! its length), then one over the row count and the column digests. It is
 //! the same however the rows are split into batches or encoded, so a
-//! reader recomputes it from the decoded batches.
+//! reader recomputes it from the decoded batches. `wall_s` is left out: it
+//! is a timing, not a result, and with it two runs of one plan (a resumed
+//! or merged table and a one-run table) would carry different hashes over
+//! equal results.
 
 use crate::error::SweepError;
 use arrow_array::{Array, Float64Array, Int64Array, RecordBatch, StringArray, UInt64Array};
 use arrow_schema::DataType;
-use bearing_table::{CASE_ID, CASE_INDEX, keys};
+use bearing_table::{CASE_ID, CASE_INDEX, WALL_S, keys};
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use sha2::{Digest, Sha256};
 use std::fs::File;
@@ -35,8 +38,16 @@ impl ContentHash {
         if self.columns.len() != batch.num_columns() {
             return Err("batches with different columns".into());
         }
-        for (hash, column) in self.columns.iter_mut().zip(batch.columns()) {
-            feed(hash, column.as_ref())?;
+        let schema = batch.schema();
+        for ((hash, column), field) in self
+            .columns
+            .iter_mut()
+            .zip(batch.columns())
+            .zip(schema.fields())
+        {
+            if field.name() != WALL_S {
+                feed(hash, column.as_ref())?;
+            }
         }
         self.rows += batch.num_rows() as u64;
         Ok(())
@@ -65,9 +76,14 @@ fn feed(hash: &mut Sha256, column: &dyn Array) -> Result<(), String> {
                 .as_any()
                 .downcast_ref::<$array>()
                 .ok_or("a column of another type")?;
+            // A null's slot in the value buffer is unspecified (the
+            // writer's leftover, the reader's zero): only its validity
+            // byte is hashed.
             for (i, value) in array.values().iter().enumerate() {
                 hash.update(valid(i));
-                hash.update(value.to_le_bytes());
+                if array.is_valid(i) {
+                    hash.update(value.to_le_bytes());
+                }
             }
         }};
     }
@@ -169,4 +185,38 @@ fn check_places(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use arrow_schema::{Field, Schema};
+    use std::sync::Arc;
+
+    fn hash_of(values: Vec<f64>, valid: Vec<bool>) -> String {
+        let column = Float64Array::new(values.into(), Some(valid.into()));
+        let schema = Arc::new(Schema::new(vec![Field::new("x", DataType::Float64, true)]));
+        let batch = RecordBatch::try_new(schema, vec![Arc::new(column)]).unwrap();
+        let mut hash = ContentHash::default();
+        hash.update(&batch).unwrap();
+        hash.finish()
+    }
+
+    /// What a null's buffer slot holds differs between the writer (a
+    /// leftover value) and the reader (zero); the hash must not see it, and
+    /// must see every valid value.
+    #[test]
+    fn nulls_hash_by_validity_alone() {
+        let written = hash_of(vec![1.0, 7.5, 3.0], vec![true, false, true]);
+        let read = hash_of(vec![1.0, 0.0, 3.0], vec![true, false, true]);
+        assert_eq!(written, read);
+        assert_ne!(
+            written,
+            hash_of(vec![1.0, 0.0, 3.5], vec![true, false, true])
+        );
+        assert_ne!(
+            written,
+            hash_of(vec![1.0, 0.0, 3.0], vec![true, true, true])
+        );
+    }
 }

@@ -35,6 +35,9 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     let resolved = load_case(&args.case)?;
     let selected = parse_series_list(&args.channels).map_err(|e| anyhow!("--channels: {e}"))?;
+    if let Some(series) = &args.series {
+        check_series_path(&args.case, series, args.force)?;
+    }
     let csv = match args
         .series
         .as_ref()
@@ -49,9 +52,6 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 .map_or(String::new(), |p| p.display().to_string())
         ),
     };
-    if let Some(series) = &args.series {
-        check_series_path(&args.case, series, args.force)?;
-    }
     let run = run_case(&resolved, args.series.as_ref().map(|_| selected.as_slice()))
         .with_context(|| format!("{}: simulation failed", args.case.display()))?;
     if let Some(what) = first_non_finite(&run.report) {
