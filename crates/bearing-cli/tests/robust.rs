@@ -494,13 +494,13 @@ fn a_flipped_byte_in_a_part_is_caught_by_resume_and_merge() {
     // rows from its bad ones.
     let good = std::fs::read(&cut).unwrap();
     let damaged = (8..good.len() / 2)
-        .find_map(|at| {
+        .find(|&at| {
             let mut bytes = good.clone();
             bytes[at] ^= 0x01;
             std::fs::write(&cut, &bytes).unwrap();
             // A byte whose flip changes what the table reads as.
             let read = std::panic::catch_unwind(|| comparable(&cut));
-            (read.is_err() || read.is_ok_and(|b| b != comparable(&whole))).then_some(at)
+            read.is_err() || read.is_ok_and(|b| b != comparable(&whole))
         })
         .expect("some byte matters");
     assert!(damaged > 0);
