@@ -71,6 +71,16 @@ pub const G_MM: Unit = unit("g mm", "g_mm", Conversion::Decimal(-6));
 /// A level ratio, as a signal-to-noise ratio is given.
 pub const DB: Unit = unit("dB", "db", Conversion::Same);
 
+/// An angular position (a defect's place, a phase, the cage's start) in
+/// degrees, in radians: reduced modulo 360 first, which `%` does exactly,
+/// so `1e17` is the angle it is equivalent to rather than a radian value
+/// whose `sin` has lost every digit; a value inside (-360, 360) is
+/// unchanged, bit for bit. Not for angles that are not positions (a
+/// contact angle of 370 degrees is an error, not 10 degrees).
+pub fn position_angle_to_si(degrees: f64) -> f64 {
+    DEG.to_si(degrees % 360.0)
+}
+
 impl Unit {
     /// A value in this unit, in SI.
     pub fn to_si(self, x: f64) -> f64 {

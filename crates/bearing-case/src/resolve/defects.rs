@@ -6,7 +6,7 @@ use super::checks::{err, short};
 use crate::error::FieldError;
 use crate::fields::{DEFECT, check_fields};
 use crate::schema::{DefectKind, DefectSpec, ProfileName};
-use crate::units::{DEG, MM};
+use crate::units::{MM, position_angle_to_si};
 use bearing_dynamics::{BearingGeometry, Defect, DefectLocation, DefectProfile};
 use std::f64::consts::PI;
 
@@ -133,7 +133,7 @@ fn resolve_defect(
                     ),
                 ));
             }
-            let angle = DEG.to_si(angle_deg);
+            let angle = position_angle_to_si(angle_deg);
             if spec.kind == DefectKind::Outer {
                 DefectLocation::Outer { angle }
             } else {
@@ -165,7 +165,7 @@ fn resolve_defect(
             }
             DefectLocation::Ball {
                 ball,
-                spin_phase: DEG.to_si(given.spin_phase_deg.unwrap_or_default()),
+                spin_phase: position_angle_to_si(given.spin_phase_deg.unwrap_or_default()),
             }
         }
         DefectKind::None => unreachable!("kind = none is dropped by the caller"),

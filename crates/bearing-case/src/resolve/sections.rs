@@ -6,7 +6,7 @@ use super::checks::err;
 use crate::error::FieldError;
 use crate::fields::{NOISE, OPERATING, SIMULATION, SOLVER, SUPPORT, check_fields};
 use crate::schema::{NoiseSpec, OperatingSpec, SimulationSpec, SolverSpec, SupportSpec};
-use crate::units::{DEG, RPM};
+use crate::units::{RPM, position_angle_to_si};
 use bearing_dynamics::{
     MeasurementNoise, NoiseLevel, Operating, Recording, SolverOptions, Support,
 };
@@ -93,7 +93,7 @@ pub(super) fn resolve_simulation(
         cage_angle_deg: Some(cage_angle_deg),
     };
     check_fields("simulation.", SIMULATION, &filled)?;
-    Ok((filled, recording, DEG.to_si(cage_angle_deg)))
+    Ok((filled, recording, position_angle_to_si(cage_angle_deg)))
 }
 
 pub(super) fn resolve_solver(spec: &SolverSpec) -> Result<(SolverSpec, SolverOptions), FieldError> {

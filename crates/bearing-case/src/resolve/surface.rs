@@ -8,7 +8,7 @@ use super::checks::err;
 use crate::error::FieldError;
 use crate::fields::{SURFACE, check_fields};
 use crate::schema::SurfaceSpec;
-use crate::units::{DEG, G_MM, UM};
+use crate::units::{G_MM, UM, position_angle_to_si};
 use bearing_dynamics::{SurfaceTerms, Unbalance, Waviness, WavySurface};
 
 /// One harmonic's keys as given.
@@ -114,7 +114,7 @@ pub(super) fn resolve_surface(
             surface,
             order: order as u32,
             amplitude: UM.to_si(amplitude_um),
-            phase: DEG.to_si(phase_deg),
+            phase: position_angle_to_si(phase_deg),
         });
     }
     if spec.ball_waviness_ball.is_some() && spec.ball_waviness_order.is_none() {
@@ -130,7 +130,7 @@ pub(super) fn resolve_surface(
             filled.unbalance_phase_deg = Some(phase_deg);
             Some(Unbalance {
                 mass_radius: G_MM.to_si(g_mm),
-                phase: DEG.to_si(phase_deg),
+                phase: position_angle_to_si(phase_deg),
             })
         }
         (None, Some(_)) => {
