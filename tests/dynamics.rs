@@ -45,6 +45,27 @@ fn stribeck_max_ball_load_under_pure_radial_load() {
     assert_eq!(bottom, solution.max_ball_load);
 }
 
+/// Loads that deflect the most loaded ball past the contact law's range
+/// are refused, naming the loads; the static load rating is far inside it.
+#[test]
+fn loads_beyond_the_contact_law_are_refused() {
+    let mut case = zero_clearance_radial_case();
+    // About the 6205's static load rating (C_0 = 7.8 kN): 0.7 % of D.
+    case.operating.radial_load = 7800.0;
+    let rated = solve_static(&RigidRingModel::new(&case)).unwrap();
+    let model = RigidRingModel::new(&case);
+    let deflection = (rated.max_ball_load / model.stiffness()).powf(2.0 / 3.0);
+    let share = deflection / case.geometry.ball_diameter;
+    assert!((0.004..0.01).contains(&share), "{share}");
+    case.operating.axial_load = 1e7;
+    let e = solve_static(&RigidRingModel::new(&case)).unwrap_err();
+    let message = e.to_string();
+    assert!(
+        message.contains("axial 10000000 N") && message.contains("beyond the contact law's range"),
+        "{message}"
+    );
+}
+
 #[test]
 fn dynamic_run_settles_onto_the_static_solution() {
     // Released from the unloaded position at rest, with the shaft not

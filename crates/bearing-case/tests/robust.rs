@@ -71,3 +71,34 @@ fn a_long_value_is_cut_in_the_message() {
     assert!(message.len() < 2_000, "{} bytes", message.len());
     assert!(message.contains("more characters)"), "{}", &message[..200]);
 }
+
+/// A position angle far outside one turn is the angle it is equivalent to
+/// (reduced exactly modulo 360), and one inside a turn is unchanged.
+#[test]
+fn a_position_angle_is_reduced_modulo_a_turn() {
+    let resolve = |angle: &str| {
+        let text = with_line(&cwru(), "angle_deg", &format!("angle_deg = {angle}"));
+        parse_case_toml(&text).unwrap().case.defects[0].location
+    };
+    let reference = resolve("-90.0");
+    // -90 + 360 * 2^40 is exact in f64, and its remainder is 270.
+    assert_eq!(
+        resolve(&format!("{}", -90.0 + 360.0 * 2f64.powi(40))),
+        resolve("270.0")
+    );
+    assert_eq!(resolve("-450.0"), reference);
+    let bearing_dynamics::DefectLocation::Outer { angle } = resolve("1e17") else {
+        panic!()
+    };
+    assert!((-2.0 * std::f64::consts::PI..2.0 * std::f64::consts::PI).contains(&angle));
+}
+
+/// A pit deeper than the ball, and loads beyond the contact law's range,
+/// are refused with the field that causes them.
+#[test]
+fn a_pit_deeper_than_the_ball_is_refused() {
+    let text = with_line(&cwru(), "depth_mm", "depth_mm = 8.0");
+    let e = parse_case_toml(&text).unwrap_err();
+    assert_eq!(e.field, "defects[0].depth_mm", "{e}");
+    assert!(e.message.contains("not shallower than the ball"), "{e}");
+}

@@ -186,7 +186,7 @@ pub const DEFECT: &[Defect] = &[
     Defect::float("depth_mm", MM, |d| d.depth_mm)
         .rule(Rule::Positive)
         .default("required")
-        .meaning("depth `H`")
+        .meaning("depth `H`; below the ball diameter `D`")
         .core("depth"),
     Defect::text("profile", |d| d.profile.map(ProfileName::name))
         .rule(Rule::Other("`rectangular`, `half_sine` or `pivot`"))
@@ -195,7 +195,7 @@ pub const DEFECT: &[Defect] = &[
     Defect::float("angle_deg", DEG, |d| d.angle_deg)
         .rule(Rule::Finite)
         .default("-90 (centre of the load zone)")
-        .meaning("outer and inner defects: centre angle `phi_d` (an inner defect's at `t = 0`; it turns with the shaft)")
+        .meaning("outer and inner defects: centre angle `phi_d` (an inner defect's at `t = 0`; it turns with the shaft), reduced modulo 360")
         .core("angle"),
     Defect::int("ball", NONE, |d| d.ball.map(|j| j as u64))
         .rule(Rule::Other("below `ball_count`"))
@@ -205,7 +205,7 @@ pub const DEFECT: &[Defect] = &[
     Defect::float("spin_phase_deg", DEG, |d| d.spin_phase_deg)
         .rule(Rule::Finite)
         .default("90")
-        .meaning("ball defects: spin phase `phi_b0` at `t = 0`; 0 faces the outer raceway, 180 the inner one")
+        .meaning("ball defects: spin phase `phi_b0` at `t = 0`, reduced modulo 360; 0 faces the outer raceway, 180 the inner one")
         .core("spin_phase"),
 ];
 
@@ -229,7 +229,7 @@ pub const SIMULATION: &[Simulation] = &[
     Simulation::float("cage_angle_deg", DEG, |m| m.cage_angle_deg)
         .rule(Rule::Finite)
         .default("0")
-        .meaning("`theta_0`, the angle of ball 0 at `t = 0`")
+        .meaning("`theta_0`, the angle of ball 0 at `t = 0`, reduced modulo 360")
         .core("cage_angle"),
 ];
 

@@ -91,6 +91,18 @@ impl Defect {
                 format!("must be positive, got {} m", self.depth),
             ));
         }
+        // A pit deeper than the ball is a unit slip (mm as um, say): the
+        // ball would fall through it; a race's section is not in the model,
+        // and the ball is the smaller of the two.
+        if self.depth >= geometry.ball_diameter {
+            return Err(err(
+                "depth",
+                format!(
+                    "{} m is not shallower than the ball's diameter ({} m)",
+                    self.depth, geometry.ball_diameter
+                ),
+            ));
+        }
         match self.location {
             DefectLocation::Outer { angle } | DefectLocation::Inner { angle } => {
                 if !angle.is_finite() {

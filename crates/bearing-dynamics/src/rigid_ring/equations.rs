@@ -45,7 +45,18 @@ pub struct RigidRingModel {
     pub(super) waviness: WavinessTable,
     /// `2 pi BSF` (rad/s), the balls' spin relative to the cage.
     pub(super) spin_rate: f64,
+    /// The largest static contact deflection the contact law is trusted
+    /// for: [`MAX_DEFLECTION_OF_BALL_DIAMETER`] of `D` (m).
+    pub(super) max_static_deflection: f64,
 }
+
+/// The static deflection of the most loaded ball, as a fraction of the
+/// ball diameter, beyond which a case is refused: Hertz's law assumes a
+/// contact small against the bodies, and a deep-groove ball at its static
+/// load rating (permanent deformation 1e-4 D) deflects about 0.7 % of D
+/// (6205: 59 um at 3.8 kN on one ball). Loads past this bound are input
+/// errors (a load in N typed as mN, say), not bearings.
+pub const MAX_DEFLECTION_OF_BALL_DIAMETER: f64 = 0.02;
 
 /// Per-ball geometry of one contact evaluation.
 #[derive(Debug, Clone, Copy)]
@@ -94,6 +105,7 @@ impl RigidRingModel {
             surface: case.surface.clone(),
             waviness: WavinessTable::new(&case.surface, &orbit, geometry.ball_count),
             spin_rate,
+            max_static_deflection: MAX_DEFLECTION_OF_BALL_DIAMETER * geometry.ball_diameter,
         }
     }
 

@@ -22,6 +22,17 @@ pub enum StaticError {
         "static equilibrium not found: Newton's method stalled after {iterations} iterations with a force residual of {residual:.3e} N"
     )]
     NotConverged { iterations: usize, residual: f64 },
+    #[error(
+        "the loads (radial {radial_load} N, axial {axial_load} N) deflect the most loaded ball by {deflection:.3e} m in static equilibrium ({max_ball_load:.4e} N on it), beyond the contact law's range: at most {limit:.3e} m ({percent} % of the ball diameter)"
+    )]
+    BeyondContactLaw {
+        radial_load: f64,
+        axial_load: f64,
+        max_ball_load: f64,
+        deflection: f64,
+        limit: f64,
+        percent: f64,
+    },
 }
 
 const MAX_ITERATIONS: usize = 200;
@@ -174,6 +185,18 @@ pub fn solve_static(model: &RigidRingModel) -> Result<StaticSolution, StaticErro
     let mut ball_loads = vec![0.0; model.ball_count()];
     model.ball_loads(0.0, rel, false, &mut ball_loads);
     let max_ball_load = ball_loads.iter().copied().fold(0.0, f64::max);
+    // The inverse of `Q = K_n delta^1.5`.
+    let deflection = (max_ball_load / model.stiffness).powf(2.0 / 3.0);
+    if !(deflection <= model.max_static_deflection) {
+        return Err(StaticError::BeyondContactLaw {
+            radial_load: model.radial_load(),
+            axial_load: model.axial_load(),
+            max_ball_load,
+            deflection,
+            limit: model.max_static_deflection,
+            percent: 100.0 * super::equations::MAX_DEFLECTION_OF_BALL_DIAMETER,
+        });
+    }
     let mut positions = [0.0; 6];
     positions[SHAFT_X] = u[0];
     positions[SHAFT_Y] = u[1];
