@@ -89,6 +89,18 @@ impl AxisValues {
             return fail("values", "the list is empty: give at least one value");
         }
         check_count("values", values.len() as u64, max)?;
+        let values = values
+            .into_iter()
+            .enumerate()
+            .map(|(j, v)| {
+                as_written(v).map_err(|x| AxisError {
+                    field: "values",
+                    message: format!(
+                        "values[{j}] holds {x}: an axis value must be a finite number"
+                    ),
+                })
+            })
+            .collect::<Result<_, _>>()?;
         Ok(AxisValues::Discrete(values))
     }
 
@@ -136,10 +148,8 @@ impl AxisValues {
             );
         }
         let count = steps as u64 + 1;
-        let values = (0..count)
-            .map(|k| toml::Value::Float(round12(a + k as f64 * h)))
-            .collect();
-        Ok(AxisValues::Discrete(values))
+        let values = (0..count).map(|k| round12(a + k as f64 * h)).collect();
+        generated("range", values)
     }
 
     /// `num` evenly spaced values from `start` to `stop`, both included.
@@ -177,6 +187,14 @@ impl AxisValues {
             return fail(
                 kind_high,
                 format!("the interval is empty: high = {high} is not above low = {low}"),
+            );
+        }
+        if !(high - low).is_finite() {
+            return fail(
+                kind_high,
+                format!(
+                    "the interval [{low}, {high}) is wider than floating point holds: its samples would overflow"
+                ),
             );
         }
         Ok(AxisValues::Continuous { low, high, log })
@@ -253,11 +271,48 @@ fn spaced(
             start + u * (stop - start)
         }
     };
+    generated(kind, (0..num).map(|k| round12(value(k))).collect())
+}
+
+/// A generated grid as axis values: refused if a value overflowed (a
+/// `linspace` from -1e308 to 1e308 steps through infinity), with `-0.0`
+/// folded into `0.0`, which is the same case.
+fn generated(kind: &'static str, values: Vec<f64>) -> Result<AxisValues, AxisError> {
+    if let Some(x) = values.iter().find(|x| !x.is_finite()) {
+        return fail(
+            kind,
+            format!("generates {x}: the ends are too far apart for floating point"),
+        );
+    }
     Ok(AxisValues::Discrete(
-        (0..num)
-            .map(|k| toml::Value::Float(round12(value(k))))
+        values
+            .into_iter()
+            .map(|x| toml::Value::Float(x + 0.0))
             .collect(),
     ))
+}
+
+/// A listed value as the plan takes it: `-0.0` folded into `0.0` (one
+/// case, not two), a non-finite number refused (the error is the number),
+/// inside tables and arrays too.
+fn as_written(value: toml::Value) -> Result<toml::Value, f64> {
+    Ok(match value {
+        toml::Value::Float(x) if !x.is_finite() => return Err(x),
+        toml::Value::Float(x) => toml::Value::Float(x + 0.0),
+        toml::Value::Array(items) => toml::Value::Array(
+            items
+                .into_iter()
+                .map(as_written)
+                .collect::<Result<_, _>>()?,
+        ),
+        toml::Value::Table(table) => toml::Value::Table(
+            table
+                .into_iter()
+                .map(|(k, v)| Ok::<_, f64>((k, as_written(v)?)))
+                .collect::<Result<_, _>>()?,
+        ),
+        other => other,
+    })
 }
 
 fn check_count(field: &'static str, count: u64, max: u64) -> Result<(), AxisError> {

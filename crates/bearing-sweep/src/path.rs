@@ -78,6 +78,35 @@ impl FieldPath {
         self.steps.starts_with(&prefix.steps)
     }
 
+    /// Whether this path and `other` set one quantity: one lies inside the
+    /// other (`defects[0]` and `defects[0].width_mm`), or they are two
+    /// spellings of one field of one table (`width_mm` and `radius_mm` of
+    /// one defect, which the case format declares with one core field).
+    pub fn overlaps(&self, other: &FieldPath) -> bool {
+        if self.starts_with(other) || other.starts_with(self) {
+            return true;
+        }
+        let (Some((Step::Key(a), parent_a)), Some((Step::Key(b), parent_b))) =
+            (self.steps.split_last(), other.steps.split_last())
+        else {
+            return false;
+        };
+        let section = match parent_a.first() {
+            None => "",
+            Some(Step::Key(name)) => name.as_str(),
+            Some(Step::Index(_)) => return false,
+        };
+        let core = |key: &str| {
+            bearing_case::fields::sections()
+                .into_iter()
+                .find(|s| s.name == section)
+                .and_then(|s| s.fields.into_iter().find(|f| f.key == key))
+                .map(|f| f.core)
+                .filter(|core| !core.is_empty())
+        };
+        parent_a == parent_b && core(a).is_some() && core(a) == core(b)
+    }
+
     /// The value at this path, if the table has it.
     pub fn get<'a>(&self, root: &'a toml::Value) -> Option<&'a toml::Value> {
         let mut value = root;

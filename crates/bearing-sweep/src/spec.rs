@@ -229,6 +229,15 @@ impl SweepSpec {
                     format!("`{}` is already swept by axes[{j}]", axis.path),
                 )));
             }
+            if let Some(j) = axes.iter().position(|a| a.path.overlaps(&axis.path)) {
+                return Err(at(FieldError::new(
+                    format!("axes[{i}].path"),
+                    format!(
+                        "`{}` sets what `{}` (axes[{j}]) sets: sweep one of them",
+                        axis.path, axes[j].path
+                    ),
+                )));
+            }
             axes.push(axis);
         }
         let design = design(&file.design, &axes, max_cases).map_err(at)?;

@@ -302,3 +302,54 @@ fn json_specs_say_where_too() {
     assert_eq!(e.field, "axes[0].range.step");
     assert_eq!(e.line, Some(line_of(&text, "\"step\"")), "{e}");
 }
+
+/// Issue 21: values the user never wrote (an overflowing grid, NaN) are
+/// refused at plan time, `-0.0` is the case `0.0` is, and two axes on one
+/// quantity are refused.
+#[test]
+fn values_the_user_never_wrote_and_two_axes_on_one_quantity() {
+    let axis = |body: &str| spec_text("", &format!("[[axes]]\n{body}\n"));
+    let text = axis("path = \"operating.speed_rpm\"\nvalues = [1000, nan]");
+    let e = refused(&text, "axes[0].values", "values =");
+    assert!(e.message.contains("values[1] holds NaN"), "{e}");
+    let text = axis("path = \"operating.speed_rpm\"\nvalues = [1000, -inf]");
+    refused(&text, "axes[0].values", "values =");
+    let text = axis(
+        "path = \"operating.speed_rpm\"\nlinspace = { start = -1e308, stop = 1e308, num = 3 }",
+    );
+    let e = refused(&text, "axes[0].linspace", "linspace =");
+    assert!(e.message.contains("too far apart"), "{e}");
+    let text = spec_text(
+        "",
+        "[design]\nkind = \"random\"\nsamples = 3\n[[axes]]\npath = \"operating.speed_rpm\"\nuniform = { low = -1e308, high = 1e308 }\n",
+    );
+    let e = refused(&text, "axes[0].uniform.high", "uniform =");
+    assert!(e.message.contains("overflow"), "{e}");
+
+    let text = axis("path = \"operating.radial_load_n\"\nvalues = [0.0, -0.0]");
+    let plan = Plan::build(&SpecSource::toml(text.as_str())).unwrap();
+    assert_eq!(plan.len(), 1, "0.0 and -0.0 are one case");
+
+    let text = axis(
+        "path = \"defects[0].width_mm\"\nvalues = [0.3]\n[[axes]]\npath = \"defects[0].radius_mm\"\nvalues = [0.2]",
+    );
+    let e = Plan::build(&SpecSource::toml(text.as_str())).unwrap_err();
+    assert_eq!(e.field, "axes[1].path", "{e}");
+    assert!(
+        e.message
+            .contains("`defects[0].radius_mm` sets what `defects[0].width_mm` (axes[0]) sets"),
+        "{e}"
+    );
+    let text = axis(
+        "path = \"defects[0]\"\nvalues = [{ kind = \"outer\", width_mm = 0.3, depth_mm = 0.1 }]\n[[axes]]\npath = \"defects[0].depth_mm\"\nvalues = [0.2]",
+    );
+    let e = Plan::build(&SpecSource::toml(text.as_str())).unwrap_err();
+    assert_eq!(e.field, "axes[1].path", "{e}");
+    // Two defects' widths are two quantities.
+    let text = axis(
+        "path = \"defects[0].width_mm\"\nvalues = [0.3]\n[[axes]]\npath = \"defects[1].radius_mm\"\nvalues = [0.2]",
+    );
+    if let Err(e) = Plan::build(&SpecSource::toml(text.as_str())) {
+        assert!(!e.message.contains("sets what"), "{e}");
+    }
+}
