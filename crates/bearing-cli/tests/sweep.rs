@@ -420,12 +420,17 @@ channels = ["pedestal_y_acceleration"]
     assert_ne!(rms[0], rms[1], "two seeds, two draws");
 
     // The last case again, as a single case file through `simulate`: the
-    // same noisy series, bit for bit.
-    let ids = case_ids(&table);
-    let series = dir
-        .path()
-        .join("series")
-        .join(format!("{}.parquet", ids[3]));
+    // same noisy series, bit for bit. Its file is the one its row names,
+    // in the table's own series folder.
+    let files = read_table(&table)
+        .unwrap()
+        .strings(bearing_table::SERIES_FILE);
+    assert!(
+        files[3].starts_with("noisy.series/outer-") && files[3].contains("-seed1-"),
+        "{}",
+        files[3]
+    );
+    let series = dir.path().join(&files[3]);
     let case_json = read_table(&series)
         .unwrap()
         .get(bearing_table::keys::CASE)

@@ -353,7 +353,7 @@ pub fn layout(sweep: &Sweep, options: &ExportOptions) -> Result<Layout, DatasetE
     // Ours, under `sim_`.
     m.push(
         "sim_case_id",
-        "bearing-sweep: the case's id (its series file is series/<sim_case_id>.parquet)",
+        "bearing-sweep: the case's id (its series file is the results table's series_file)",
         per_row(&|e| rec(e).case_id.clone()),
     );
     m.push(

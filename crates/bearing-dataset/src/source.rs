@@ -7,7 +7,7 @@ use arrow_array::{
     UInt32Array, UInt64Array,
 };
 use bearing_dynamics::{Channel, Quantity};
-use bearing_table::{CASE_ID, Role, STATUS, STATUS_OK, read_table, role};
+use bearing_table::{CASE_ID, Role, SERIES_FILE, STATUS, STATUS_OK, read_table, role};
 use std::path::{Path, PathBuf};
 
 /// One cell of a results table.
@@ -92,7 +92,8 @@ pub struct Sweep {
 }
 
 /// The folder of a table's series: `series_dir` if given, else the one its
-/// spec (stored in the table) names, beside the table.
+/// spec (stored in the table) gives it, beside the table
+/// (`bearing_sweep::series_name::series_dir`).
 pub fn series_dir_of(
     table: &Path,
     metadata: &bearing_table::Metadata,
@@ -104,16 +105,28 @@ pub fn series_dir_of(
             "its spec writes no series (add a [series] table, docs/sweep-spec.md)",
         )
     })?;
-    Ok(table.parent().unwrap_or(Path::new("")).join(&series.dir))
+    Ok(bearing_sweep::series_name::series_dir(table, series))
 }
 
-/// Reads the table at `table` and the series file of each of its ok cases.
+/// Reads the table at `table` and the series file of each of its ok cases,
+/// the one its `series_file` column names (relative to the table's folder;
+/// in `series_dir` when given, for a series folder that moved).
 pub fn read_sweep(table: &Path, series_dir: Option<&Path>) -> Result<Sweep, DatasetError> {
     let file = read_table(table)?;
+    if file.schema.field_with_name(SERIES_FILE).is_err() {
+        return Err(DatasetError::invalid(
+            table,
+            format!(
+                "it has no {SERIES_FILE} column: it was written without a [series] table, or by a bearing older than {SERIES_FILE}; run its sweep again"
+            ),
+        ));
+    }
+    let moved = series_dir.map(Path::to_path_buf);
     let series_dir = match series_dir {
         Some(dir) => dir.to_path_buf(),
         None => series_dir_of(table, &file.metadata)?,
     };
+    let table_dir = table.parent().unwrap_or(Path::new(""));
     let name = bearing_sweep::Plan::of_table(table, &file.metadata)
         .ok()
         .and_then(|plan| plan.spec().name.clone());
@@ -130,10 +143,19 @@ pub fn read_sweep(table: &Path, series_dir: Option<&Path>) -> Result<Sweep, Data
                 .text(CASE_ID)
                 .ok_or_else(|| DatasetError::invalid(table, format!("a row without {CASE_ID}")))?
                 .to_string();
-            let path = series_dir.join(format!("{case_id}.parquet"));
-            if !path.exists() {
+            let Some(relative) = row.text(SERIES_FILE).map(Path::new) else {
                 without_series += 1;
                 continue;
+            };
+            let path = match (&moved, relative.file_name()) {
+                (Some(dir), Some(name)) => dir.join(name),
+                _ => table_dir.join(relative),
+            };
+            if !path.exists() {
+                return Err(DatasetError::invalid(
+                    &path,
+                    format!("the series file of case {case_id} (its {SERIES_FILE}) does not exist"),
+                ));
             }
             let (time_s, signals) = read_series(&path)?;
             recordings.push(Recording {

@@ -265,6 +265,6 @@ fn a_series_as_csv_reads_back_bit_for_bit() {
     assert!(
         texts(&manifest, "path")
             .iter()
-            .all(|p| p.starts_with("series/"))
+            .all(|p| p.starts_with("tiny.series/"))
     );
 }

@@ -51,6 +51,7 @@ fn plan_table(plan: &Plan) -> Result<RecordBatch, ArrowError> {
             labels,
             params: prepared.params,
             wall_s: 0.0,
+            series_file: None,
         });
     }
     let whole = layout.batch(&rows)?;

@@ -35,12 +35,17 @@ def test_the_smoke_sweep_is_the_cli_table_bit_for_bit(cli_smoke, tmp_path):
     assert set(table.column("status").to_pylist()) == {"ok"}
     assert_same_table(table, bs.read_results(cli_smoke))
     assert_same_table(bs.read_results(out), table, ignore=())
-    # The labelled series files beside the table, every other case.
-    ours = sorted((tmp_path / "series").glob("*.parquet"))
-    theirs = sorted((cli_smoke.parent / "series").glob("*.parquet"))
-    assert [p.name for p in ours] == [p.name for p in theirs] and len(ours) == 7
-    for a, b in zip(ours, theirs):
-        assert_same_table(pq.read_table(a), pq.read_table(b), ignore=())
+    # The labelled series files of half the cases, in the table's own
+    # folder, each named in the table's series_file column.
+    ours = sorted(f for f in table.column("series_file").to_pylist() if f is not None)
+    theirs = sorted(f for f in bs.read_results(cli_smoke).column("series_file").to_pylist() if f is not None)
+    assert ours == theirs and len(ours) == 7
+    assert all(f.startswith("smoke.series/") for f in ours)
+    assert sorted(p.name for p in (tmp_path / "smoke.series").glob("*.parquet")) == sorted(
+        Path(f).name for f in ours
+    )
+    for name in ours:
+        assert_same_table(pq.read_table(tmp_path / name), pq.read_table(cli_smoke.parent / name), ignore=())
     # A unit on every result column, the spec in the metadata.
     field = table.schema.field("pedestal_y_acceleration_rms_m_per_s2")
     assert field.metadata[b"unit"] == b"m/s^2"

@@ -27,11 +27,12 @@ use crate::plan::{Plan, PlannedCase};
 use crate::progress::Progress;
 use crate::resume::{Existing, existing_tables};
 use crate::series::SeriesRecorder;
+use crate::series_name::{series_dir, series_dir_name};
 use crate::shard::Shard;
 use crate::store::{list_parts, part_path, parts_dir, table_metadata, write_part};
 use crate::table::{CaseRow, TableLayout};
 pub use crate::worker::{CoreSimulator, Simulator};
-use crate::worker::{Message, Workers};
+use crate::worker::{Message, SeriesFolder, Workers};
 use bearing_dynamics::Workspace;
 use bearing_table::STATUS_OK;
 use std::collections::HashSet;
@@ -178,9 +179,12 @@ pub fn run_sweep_with(
         .collect();
     let already_done = (shard_cases.len() - todo.len()) as u64;
 
-    let series_dir = plan.series_dir(out);
-    if let Some(dir) = &series_dir {
-        std::fs::create_dir_all(dir).map_err(SweepError::io(dir))?;
+    let series = plan.spec().series.as_ref().map(|s| SeriesFolder {
+        dir: series_dir(out, s),
+        name: series_dir_name(out, s),
+    });
+    if let Some(folder) = &series {
+        std::fs::create_dir_all(&folder.dir).map_err(SweepError::io(&folder.dir))?;
     }
     progress.start(shard_cases.len() as u64, already_done, done_failed);
 
@@ -194,7 +198,7 @@ pub fn run_sweep_with(
             plan,
             layout: &layout,
             simulator,
-            series_dir: series_dir.as_deref(),
+            series: series.as_ref(),
         };
         let writer = Writer {
             layout: &layout,
@@ -246,7 +250,7 @@ pub fn run_sweep_with(
         rows: combined.rows,
         failed: combined.failed,
         failures: combined.failures,
-        series_dir,
+        series_dir: series.map(|f| f.dir),
         elapsed: started.elapsed(),
         corrupt: corrupt.iter().map(ToString::to_string).collect(),
     })

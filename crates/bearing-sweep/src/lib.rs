@@ -61,6 +61,7 @@ mod plan;
 pub mod progress;
 mod resume;
 pub mod series;
+pub mod series_name;
 mod shard;
 mod source;
 mod spans;

@@ -6,6 +6,7 @@
 
 use crate::error::SweepError;
 use bearing_table::{CASE_ID, TableFile, keys, read_table_columns};
+use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 /// The files of an earlier run that `--force` removes.
@@ -54,10 +55,13 @@ impl PreviousRun {
             }
             run.parts = Some(parts.to_path_buf());
         }
-        if let Some(dir) = series_dir {
-            for id in ids {
-                let path = dir.join(format!("{id}.parquet"));
-                if is_series_of(&path, &id) {
+        if let Some(dir) = series_dir.filter(|d| d.is_dir()) {
+            // By metadata, not by name: whatever the files are called, a
+            // series file of one of the run's cases is ours.
+            let ids: HashSet<String> = ids.into_iter().collect();
+            for entry in std::fs::read_dir(dir).map_err(SweepError::io(dir))? {
+                let path = entry.map_err(SweepError::io(dir))?.path();
+                if path.extension().is_some_and(|e| e == "parquet") && is_series_of(&path, &ids) {
                     run.files.push(path);
                 }
             }
@@ -112,10 +116,11 @@ pub(crate) fn table_of_ours(path: &Path, flag: &str) -> Result<TableFile, SweepE
     Ok(table)
 }
 
-/// A series file of case `id`, by its metadata.
-fn is_series_of(path: &Path, id: &str) -> bool {
+/// A series file of one of the cases `ids`, by its metadata.
+fn is_series_of(path: &Path, ids: &HashSet<String>) -> bool {
     std::fs::symlink_metadata(path).is_ok_and(|m| m.is_file())
-        && read_table_columns(path, &[]).is_ok_and(|t| t.get(keys::CASE_ID) == Some(id))
+        && read_table_columns(path, &[])
+            .is_ok_and(|t| t.get(keys::CASE_ID).is_some_and(|id| ids.contains(id)))
 }
 
 fn not_ours(path: &Path, flag: &str, why: &str) -> SweepError {

@@ -20,6 +20,7 @@ use crate::columns::{ColumnUnion, ParamColumn};
 use crate::compose::build_case;
 use crate::design::{latin_hypercube, random_points};
 use crate::error::SweepError;
+use crate::series_name::{MIN_ID_DIGITS, id_digits};
 use crate::shard::Shard;
 use crate::source::SpecSource;
 use crate::spec::{DesignKind, SweepSpec};
@@ -67,6 +68,7 @@ pub struct Plan {
     columns: Vec<ParamColumn>,
     models: Vec<String>,
     series_ids: Option<HashSet<CaseId>>,
+    series_id_digits: usize,
 }
 
 /// Combinations resolved in parallel per chunk, merged in order.
@@ -107,9 +109,11 @@ impl Plan {
             columns: Vec::new(),
             models: Vec::new(),
             series_ids: None,
+            series_id_digits: MIN_ID_DIGITS,
         };
         plan.lay_out();
         plan.series_ids = plan.check_series_ids()?;
+        plan.series_id_digits = id_digits(plan.cases.iter().map(|c| &c.id));
         Ok(plan)
     }
 
@@ -224,12 +228,12 @@ impl Plan {
     }
 
     /// Where the time series of a table at `out` go, if the spec asks for
-    /// them: `series.dir`, relative to the table's folder.
+    /// them ([`crate::series_name::series_dir`]).
     pub fn series_dir(&self, out: &Path) -> Option<PathBuf> {
         self.spec
             .series
             .as_ref()
-            .map(|s| out.parent().unwrap_or(Path::new("")).join(&s.dir))
+            .map(|s| crate::series_name::series_dir(out, s))
     }
 
     pub fn source(&self) -> &SpecSource {
@@ -282,6 +286,13 @@ impl Plan {
             (Some(_), Some(ids)) => ids.contains(&case.id),
             (Some(series), None) => case.index.is_multiple_of(series.every),
         }
+    }
+
+    /// How many hex digits of its case id a series file name carries
+    /// ([`crate::series_name::series_file_name`]): enough to tell every
+    /// case of the plan apart.
+    pub fn series_id_digits(&self) -> usize {
+        self.series_id_digits
     }
 
     /// The value of every axis for a combination, in axis order.

@@ -8,7 +8,7 @@ use crate::owned::{self, PreviousRun};
 use crate::plan::Plan;
 use crate::shard::Shard;
 use crate::store::{list_parts, with_suffix};
-use bearing_table::{CASE_ID, STATUS, TableFile, keys, read_table_columns};
+use bearing_table::{CASE_ID, SERIES_FILE, STATUS, TableFile, keys, read_table_columns};
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -106,6 +106,14 @@ fn check_resumable(plan: &Plan, shard: Shard, table: &TableFile) -> Result<(), S
     if their_shard != shard.to_string() {
         return Err(SweepError::Refused(format!(
             "cannot resume {path}: it holds shard {their_shard} of the plan, and this run is shard {shard}"
+        )));
+    }
+    // An older table named its series files by case id alone and kept no
+    // path to them; the rows of this run would find theirs by another name.
+    if plan.spec().series.is_some() && table.schema.field_with_name(SERIES_FILE).is_err() {
+        return Err(SweepError::Refused(format!(
+            "cannot resume {path}: it has no {SERIES_FILE} column (written by bearing {}, whose series files were named <case_id>.parquet); start over with --force, or write to another --out",
+            table.get(keys::VERSION).unwrap_or("an older version")
         )));
     }
     Ok(())

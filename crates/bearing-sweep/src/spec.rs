@@ -175,8 +175,10 @@ pub struct SeriesOptions {
     pub every: u64,
     /// Only these cases, when given.
     pub case_ids: Option<Vec<String>>,
-    /// The folder of the series files, relative to the table's folder.
-    pub dir: String,
+    /// The folder of the series files, relative to the table's folder;
+    /// `None`: the table's own, `<table stem>.series` (see
+    /// [`crate::series_name::series_dir`]).
+    pub dir: Option<String>,
 }
 
 /// When results are written: after this many cases or seconds.
@@ -553,8 +555,8 @@ fn series_options(file: &SeriesFile) -> Result<SeriesOptions, FieldError> {
             "give either every or case_ids, not both",
         ));
     }
-    let dir = file.dir.clone().unwrap_or_else(|| "series".to_string());
-    if dir.is_empty() {
+    let dir = file.dir.clone();
+    if dir.as_deref() == Some("") {
         return Err(FieldError::new("series.dir", "must not be empty"));
     }
     Ok(SeriesOptions {

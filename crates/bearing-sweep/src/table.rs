@@ -4,7 +4,8 @@
 //! The columns and their order, names, units and roles are those of
 //! `bearing_table` (`docs/sweep-spec.md` documents each): the leading
 //! columns, the parameter columns of the plan (user units, declared in
-//! `bearing_case::fields`), the result columns (SI units) and `wall_s`.
+//! `bearing_case::fields`), the result columns (SI units), `wall_s` and,
+//! when the spec writes series, `series_file`.
 //! Every column that has a unit carries it in its field metadata under
 //! `unit`. Result columns are null in a failed row.
 
@@ -16,8 +17,8 @@ use arrow_schema::{ArrowError, DataType, Field, Schema, SchemaRef};
 use bearing_case::ColumnValue;
 use bearing_dynamics::SimulationReport;
 use bearing_table::{
-    CASE_ID, CASE_INDEX, DEFECT_KIND, ERROR, LEADING, ResultColumn, ResultValue, SIZE_MM, STATUS,
-    STATUS_FAILED, STATUS_OK, WALL_S, result_columns,
+    CASE_ID, CASE_INDEX, DEFECT_KIND, ERROR, LEADING, ResultColumn, ResultValue, SERIES_FILE,
+    SIZE_MM, STATUS, STATUS_FAILED, STATUS_OK, WALL_S, result_columns,
 };
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -39,6 +40,9 @@ pub struct CaseRow {
     pub labels: Option<(String, f64)>,
     pub params: Vec<(String, ColumnValue)>,
     pub wall_s: f64,
+    /// The case's series file, relative to the table's folder, when one
+    /// was written.
+    pub series_file: Option<String>,
 }
 
 impl CaseRow {
@@ -59,20 +63,27 @@ pub struct TableLayout {
     schema: SchemaRef,
     params: Vec<ParamColumn>,
     results: Vec<ResultColumn>,
+    series_file: bool,
 }
 
 impl TableLayout {
     pub fn new(plan: &Plan) -> Self {
-        Self::with_params(plan.columns().to_vec())
+        Self::build(plan.columns().to_vec(), plan.spec().series.is_some())
     }
 
-    /// The layout for these parameter columns. A parameter whose name is
-    /// taken by a fixed column is left out (none of the case format's is).
-    pub fn with_params(mut params: Vec<ParamColumn>) -> Self {
+    /// The layout for these parameter columns, without `series_file`.
+    pub fn with_params(params: Vec<ParamColumn>) -> Self {
+        Self::build(params, false)
+    }
+
+    /// A parameter whose name is taken by a fixed column is left out (none
+    /// of the case format's is).
+    fn build(mut params: Vec<ParamColumn>, series_file: bool) -> Self {
         let results = result_columns();
         params.retain(|p| {
             !LEADING.contains(&p.name.as_str())
                 && p.name != WALL_S
+                && p.name != SERIES_FILE
                 && !results.iter().any(|r| r.name == p.name)
         });
         let mut fields = vec![
@@ -109,10 +120,14 @@ impl TableLayout {
             Field::new(WALL_S, DataType::Float64, false),
             Some(bearing_case::units::S.symbol),
         ));
+        if series_file {
+            fields.push(Field::new(SERIES_FILE, DataType::Utf8, true));
+        }
         Self {
             schema: Arc::new(Schema::new(fields)),
             params,
             results,
+            series_file,
         }
     }
 
@@ -204,6 +219,11 @@ impl TableLayout {
         columns.push(Arc::new(Float64Array::from_iter_values(
             rows.iter().map(|r| r.wall_s),
         )));
+        if self.series_file {
+            columns.push(Arc::new(StringArray::from_iter(
+                rows.iter().map(|r| r.series_file.as_deref()),
+            )));
+        }
         RecordBatch::try_new(self.schema.clone(), columns)
     }
 
@@ -239,7 +259,7 @@ mod tests {
         for column in bearing_case::fields::columns(2) {
             let name = column.name;
             assert!(
-                !LEADING.contains(&name.as_str()) && name != WALL_S,
+                !LEADING.contains(&name.as_str()) && name != WALL_S && name != SERIES_FILE,
                 "{name}"
             );
             assert!(!results.contains(&name), "{name}");

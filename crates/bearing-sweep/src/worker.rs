@@ -5,13 +5,14 @@
 use crate::error::SweepError;
 use crate::plan::{Plan, PlannedCase};
 use crate::series::SeriesRecorder;
+use crate::series_name::series_file_name;
 use crate::table::{CaseRow, Outcome, TableLayout};
 use bearing_dynamics::{
     Case, NoSink, SampleSink, SimulationOptions, SimulationReport, Workspace, simulate,
 };
 use bearing_table::keys;
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::path::Path;
+use std::path::PathBuf;
 use std::time::Instant;
 
 /// Runs one case. The sweep uses [`CoreSimulator`]; tests substitute their
@@ -51,7 +52,15 @@ pub(crate) struct Workers<'a> {
     pub plan: &'a Plan,
     pub layout: &'a TableLayout,
     pub simulator: &'a dyn Simulator,
-    pub series_dir: Option<&'a Path>,
+    pub series: Option<&'a SeriesFolder>,
+}
+
+/// Where a sweep's series files go.
+pub(crate) struct SeriesFolder {
+    /// The folder on disk.
+    pub dir: PathBuf,
+    /// The folder relative to the table's, as `series_file` records it.
+    pub name: PathBuf,
 }
 
 impl Workers<'_> {
@@ -82,6 +91,7 @@ impl Workers<'_> {
                     labels: None,
                     params: catch_unwind(|| self.plan.prepare(case).params).unwrap_or_default(),
                     wall_s: start.elapsed().as_secs_f64(),
+                    series_file: None,
                 })
             }
         }
@@ -101,6 +111,7 @@ impl Workers<'_> {
             labels: None,
             params: prepared.params,
             wall_s: 0.0,
+            series_file: None,
         };
         let resolved = match prepared.resolved {
             Ok(resolved) => resolved,
@@ -139,7 +150,7 @@ impl Workers<'_> {
             Err(message) => Outcome::Failed(message),
         };
         if let (Outcome::Ok(report), Some(recorder)) = (&row.outcome, recorder.as_deref()) {
-            self.write_series(case, &resolved, report, recorder)?;
+            row.series_file = self.write_series(case, &resolved, report, recorder)?;
         }
         Ok(row)
     }
@@ -150,11 +161,12 @@ impl Workers<'_> {
         resolved: &bearing_case::ResolvedCase,
         report: &SimulationReport,
         recorder: &SeriesRecorder,
-    ) -> Result<(), SweepError> {
-        let Some(dir) = self.series_dir else {
-            return Ok(());
+    ) -> Result<Option<String>, SweepError> {
+        let Some(folder) = self.series else {
+            return Ok(None);
         };
-        let path = dir.join(format!("{}.parquet", case.id));
+        let name = series_file_name(case.id, resolved, self.plan.series_id_digits());
+        let path = folder.dir.join(&name);
         let json = |v: Result<String, serde_json::Error>| v.unwrap_or_default();
         let metadata = vec![
             (keys::CASE_ID.to_string(), case.id.to_string()),
@@ -177,9 +189,10 @@ impl Workers<'_> {
                 env!("CARGO_PKG_VERSION").to_string(),
             ),
         ];
-        recorder
-            .write_parquet(&path, &metadata)
-            .map_err(|e| SweepError::Write(format!("writing the series {}: {e}", path.display())))
+        recorder.write_parquet(&path, &metadata).map_err(|e| {
+            SweepError::Write(format!("writing the series {}: {e}", path.display()))
+        })?;
+        Ok(Some(folder.name.join(name).to_string_lossy().into_owned()))
     }
 }
 

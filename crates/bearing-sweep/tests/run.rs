@@ -451,15 +451,48 @@ fn series_files_carry_their_labels() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("t.parquet");
     let summary = run(&plan, &options(&out, 2, Shard::ALL));
+    // The table's own folder, beside it.
     let series_dir = summary.series_dir.unwrap();
-    assert_eq!(series_dir, dir.path().join("series"));
-    let files: Vec<_> = std::fs::read_dir(&series_dir)
+    assert_eq!(series_dir, dir.path().join("t.series"));
+    let files: HashSet<_> = std::fs::read_dir(&series_dir)
         .unwrap()
-        .map(|e| e.unwrap().path())
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
         .collect();
-    assert_eq!(files.len(), 3, "cases 0, 5 and 10: {files:?}");
-    let case = &plan.cases()[5];
-    let s = table(&series_dir.join(format!("{}.parquet", case.id)));
+    // Each row names its series file in `series_file`, relative to the
+    // table's folder; rows without series have none.
+    let written = table(&out);
+    let ids = written.strings(bearing_table::CASE_ID);
+    let named = written.strings(bearing_table::SERIES_FILE);
+    let mut wanted = 0;
+    for (case, (id, file)) in plan.cases().iter().zip(ids.iter().zip(&named)) {
+        assert_eq!(case.id.to_string(), *id);
+        if !plan.wants_series(case) {
+            assert_eq!(*file, "", "{id}");
+            continue;
+        }
+        wanted += 1;
+        let resolved = plan.prepare(case).resolved.unwrap();
+        let name = bearing_sweep::series_name::series_file_name(
+            case.id,
+            &resolved,
+            plan.series_id_digits(),
+        );
+        assert_eq!(*file, format!("t.series/{name}"));
+        assert!(files.contains(&name), "{name} in {files:?}");
+    }
+    assert_eq!(files.len(), wanted);
+    assert!(
+        wanted >= 3,
+        "at least the multiples of 5 among 14: {wanted}"
+    );
+    let case = plan
+        .cases()
+        .iter()
+        .find(|c| plan.wants_series(c) && c.index > 0)
+        .unwrap();
+    let relative = &named[case.index as usize];
+    assert!(relative.starts_with("t.series/"), "{relative}");
+    let s = table(&dir.path().join(relative));
     let names: Vec<&str> = s
         .schema
         .fields()
@@ -484,6 +517,39 @@ fn series_files_carry_their_labels() {
     assert_eq!(labels["speed_rpm"], resolved.labels.speed_rpm);
     assert_eq!(labels["radial_load_n"], 500.0);
     assert_eq!(s.get(keys::CASE_ID), Some(case.id.to_string().as_str()));
+}
+
+/// A table written before `series_file` (its series named by case id
+/// alone) is not resumed: the new rows would name their files otherwise.
+#[test]
+fn a_series_table_without_series_file_is_not_resumed() {
+    let text = format!("{SWEEP}\n[series]\nchannels = [\"pedestal_y_acceleration\"]\nevery = 7\n");
+    let plan = plan("", &text);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("old.parquet");
+    run(&plan, &options(&out, 2, Shard::ALL));
+    let written = table(&out);
+    let keep: Vec<usize> = (0..written.schema.fields().len() - 1).collect();
+    let batches: Vec<_> = written
+        .batches
+        .iter()
+        .map(|b| b.project(&keep).unwrap())
+        .collect();
+    let metadata: Vec<(String, String)> = written.metadata.clone().into_iter().collect();
+    let old_schema = std::sync::Arc::new(written.schema.project(&keep).unwrap());
+    assert!(
+        old_schema
+            .field_with_name(bearing_table::SERIES_FILE)
+            .is_err()
+    );
+    write_table(&out, old_schema, &batches, &metadata).unwrap();
+    let mut resume = options(&out, 2, Shard::ALL);
+    resume.resume = true;
+    let e = run_sweep(&plan, &resume, &mut Quiet).unwrap_err();
+    assert!(
+        e.to_string().contains("it has no series_file column") && e.to_string().contains("--force"),
+        "{e}"
+    );
 }
 
 /// Without `[series]` a sweep writes only its table.

@@ -4,7 +4,8 @@
 //! [`CASE_ID`], [`STATUS`], [`ERROR`]), the labels ([`DEFECT_KIND`],
 //! [`SIZE_MM`]), the parameter columns of the plan (the case fields of
 //! `bearing_case::fields`, in user units), the result columns of
-//! [`result_columns`] (SI units) and [`WALL_S`]. The writer
+//! [`result_columns`] (SI units), [`WALL_S`] and, when the sweep writes
+//! series, [`SERIES_FILE`]. The writer
 //! (`bearing-sweep`) and every reader take names, units and roles from
 //! here.
 
@@ -27,6 +28,10 @@ pub const SIZE_MM: &str = "size_mm";
 /// Wall time of the case; the only column that differs between runs.
 pub const WALL_S: &str = "wall_s";
 
+/// The case's series file, relative to the table's folder; null when none
+/// was written. Last, and only in a table whose spec has `[series]`.
+pub const SERIES_FILE: &str = "series_file";
+
 /// `status` of a case that ran to the end.
 pub const STATUS_OK: &str = "ok";
 /// `status` of a case that did not resolve, failed, diverged or panicked.
@@ -38,7 +43,7 @@ pub const LEADING: [&str; 6] = [CASE_INDEX, CASE_ID, STATUS, ERROR, DEFECT_KIND,
 /// What a column is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Role {
-    /// Identifies the row: index, id, status, error.
+    /// Identifies the row: index, id, status, error, series file.
     Id,
     /// A label the table derives from the case: defect kind and size.
     Label,
@@ -175,7 +180,7 @@ pub fn result_column_names() -> Vec<String> {
 /// version does not know).
 pub fn role(name: &str) -> Role {
     match name {
-        CASE_INDEX | CASE_ID | STATUS | ERROR => Role::Id,
+        CASE_INDEX | CASE_ID | STATUS | ERROR | SERIES_FILE => Role::Id,
         DEFECT_KIND | SIZE_MM => Role::Label,
         WALL_S => Role::Run,
         _ if Statistic::parse(name).is_some() => Role::Statistic,
@@ -215,6 +220,7 @@ mod tests {
     #[test]
     fn roles() {
         assert_eq!(role("case_id"), Role::Id);
+        assert_eq!(role("series_file"), Role::Id);
         assert_eq!(role("size_mm"), Role::Label);
         assert_eq!(role("solver_steps"), Role::Run);
         assert_eq!(role("wall_s"), Role::Run);

@@ -28,8 +28,8 @@ mod read;
 mod stat;
 
 pub use columns::{
-    CASE_ID, CASE_INDEX, DEFECT_KIND, ERROR, LEADING, ResultColumn, ResultValue, Role, SIZE_MM,
-    STATUS, STATUS_FAILED, STATUS_OK, WALL_S, result_column_names, result_columns, role,
+    CASE_ID, CASE_INDEX, DEFECT_KIND, ERROR, LEADING, ResultColumn, ResultValue, Role, SERIES_FILE,
+    SIZE_MM, STATUS, STATUS_FAILED, STATUS_OK, WALL_S, result_column_names, result_columns, role,
 };
 pub use error::TableError;
 pub use read::{Metadata, TableFile, read_table, read_table_columns, string_column};

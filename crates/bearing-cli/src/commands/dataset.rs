@@ -6,6 +6,7 @@
 use anyhow::Context;
 use bearing_dataset::split::SplitOptions;
 use bearing_dataset::{ExportOptions, export, read_sweep};
+use bearing_sweep::store::with_suffix;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -131,7 +132,7 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
             let sweep = read(&args.source)?;
             let out = args
                 .out
-                .unwrap_or_else(|| sweep.series_dir.with_extension("manifest.parquet"));
+                .unwrap_or_else(|| with_suffix(&sweep.series_dir, ".manifest.parquet"));
             refuse_extension(&out, "parquet")?;
             let frame = bearing_dataset::manifest::series_manifest(&sweep);
             frame.write_parquet(&out)?;

@@ -137,7 +137,7 @@ fn plan_text(plan: &Plan, out: &Path, shard: Shard) -> String {
     );
     if let Some(series) = &spec.series {
         let wanted = cases.iter().filter(|c| plan.wants_series(c)).count();
-        let dir = out.parent().unwrap_or(Path::new("")).join(&series.dir);
+        let dir = bearing_sweep::series_name::series_dir(out, series);
         let _ = writeln!(
             text,
             "series    {} series of {wanted} cases in {}",

@@ -3,15 +3,17 @@
 reader, as a user of real CWRU data would) and checks it against the sweep
 it came from.
 
-    python3 check_dataset.py ROOT NAME --spec SPEC.toml --series SERIES_DIR
+    python3 check_dataset.py ROOT NAME --spec SPEC.toml --table TABLE.parquet
         [--expect-signals N] [--window SAMPLES] [--split-by COLUMN] [--csv DIR]
+        [--manifest FILE]
 
 - `bearing_datasets.open(NAME, root=ROOT)`: `metadata()` has every required
   column of `bearing_datasets.schema.REQUIRED` and passes the package's own
   `schema.validate()` (vocabularies, units, no nulls, severity levels);
 - `with_signals()` returns every signal, each `n_samples` long and equal,
-  bit for bit, to its samples in the series file it came from (a window:
-  its slice of the record);
+  bit for bit, to its samples in the series file it came from (the one the
+  results table's `series_file` column names; a window: its slice of the
+  record);
 - the fault types and speeds are those of the spec's axes;
 - with `--split-by`: every group of that column is in one split only, the
   windows of one case too, and each split has a group;
@@ -57,7 +59,7 @@ def main():
     parser.add_argument("root")
     parser.add_argument("name")
     parser.add_argument("--spec", required=True)
-    parser.add_argument("--series", required=True)
+    parser.add_argument("--table", required=True, help="the results table the export came from")
     parser.add_argument("--expect-signals", type=int)
     parser.add_argument("--window", type=int)
     parser.add_argument("--split-by")
@@ -77,6 +79,14 @@ def main():
         check(len(meta) == args.expect_signals, f"{len(meta)} signals, expected {args.expect_signals}")
     check(ds.manifest["n_signals"] == len(meta), "manifest n_signals differs from the metadata")
 
+    table = pq.read_table(args.table, columns=["case_index", "case_id", "series_file", "speed_rpm"]).to_pylist()
+    series_file = {
+        r["case_id"]: os.path.join(os.path.dirname(args.table), r["series_file"])
+        for r in table
+        if r["series_file"] is not None
+    }
+    case_row = {r["case_id"]: r for r in table}
+
     with_signals = ds.with_signals()
     check(len(with_signals) == len(meta), "with_signals() lost signals")
     series = {}
@@ -86,14 +96,13 @@ def main():
         if args.window:
             check(row.n_samples == args.window, f"{row.signal_id}: {row.n_samples} samples, window {args.window}")
         if row.sim_case_id not in series:
-            path = os.path.join(args.series, f"{row.sim_case_id}.parquet")
-            series[row.sim_case_id] = pq.read_table(path)
+            series[row.sim_case_id] = pq.read_table(series_file[row.sim_case_id])
         record = series[row.sim_case_id].column(row.channel).to_numpy()
         start = row.sim_window * (args.window or 0)
         expected = record[start : start + row.n_samples]
         check(
             len(expected) == len(x) and np.array_equal(expected, x),
-            f"{row.signal_id}: samples differ from {row.sim_case_id}.parquet[{start}:]",
+            f"{row.signal_id}: samples differ from {series_file[row.sim_case_id]}[{start}:]",
         )
 
     with open(args.spec, "rb") as f:
@@ -127,10 +136,10 @@ def main():
         for name in files:
             frame = pd.read_csv(os.path.join(args.csv, name))
             case_id = name.removesuffix(".csv").rsplit("_", 1)[1]
-            matches = [c for c in os.listdir(args.series) if c.startswith(case_id)]
+            matches = [path for c, path in series_file.items() if c.startswith(case_id)]
             if not check(len(matches) == 1, f"{name}: no series file of case {case_id}"):
                 continue
-            table = pq.read_table(os.path.join(args.series, matches[0]))
+            table = pq.read_table(matches[0])
             for column in table.column_names:
                 unit = table.schema.field(column).metadata[b"unit"].decode()
                 suffix = {"s": "", "m/s^2": "_m_per_s2", "m/s": "_m_per_s", "m": "_m"}[unit]

@@ -3,7 +3,10 @@
 floor (`[noise] acceleration_rms_m_per_s2`, docs/case-format.md) with
 pyarrow and NumPy, and checks the noise from outside the engine.
 
-    python3 check_noise.py SERIES_DIR [--expect-series N]
+    python3 check_noise.py TABLE.parquet [--expect-series N]
+
+reads the series files the table's `series_file` column names (relative to
+the table's folder).
 
 - A healthy case's pedestal accelerations are the floor: their standard
   deviation is the case's `acceleration_rms_m_per_s2` within 3 %, their
@@ -43,18 +46,20 @@ def kurtosis(x):
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("series_dir")
+    parser.add_argument("table")
     parser.add_argument("--expect-series", type=int)
     args = parser.parse_args()
 
-    files = sorted(f for f in os.listdir(args.series_dir) if f.endswith(".parquet"))
+    named = pq.read_table(args.table, columns=["series_file"]).column("series_file").to_pylist()
+    folder = os.path.dirname(args.table)
+    files = sorted(os.path.join(folder, f) for f in named if f is not None)
     if args.expect_series is not None:
         check(len(files) == args.expect_series,
               f"{len(files)} series files, expected {args.expect_series}")
     conditions = {}
     healthy = 0
     for name in files:
-        table = pq.read_table(os.path.join(args.series_dir, name))
+        table = pq.read_table(name)
         meta = {k.decode(): v.decode() for k, v in table.schema.metadata.items()}
         labels = json.loads(meta["bearing_sweep.labels"])
         case = json.loads(meta["bearing_sweep.case"])

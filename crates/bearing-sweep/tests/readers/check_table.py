@@ -6,7 +6,10 @@ says its unit in its name (`pedestal_y_acceleration_rms_m_per_s2`), the
 name each client shows.
 
     python3 check_table.py TABLE.parquet [--expect-rows N] [--expect-failed N]
-                           [--series DIR [--expect-series N]]
+                           [--series [--expect-series N]]
+
+With `--series`, the series files the table's `series_file` column names
+(relative to the table's folder) are read back too.
 
 Exits 0 when every check passes, 1 otherwise (each failure is printed).
 Needs `pip install pyarrow duckdb pandas polars`.
@@ -190,24 +193,35 @@ def with_pandas_and_polars(path):
     check(table.height == len(frame), f"polars: {table.height} rows, pandas read {len(frame)}")
 
 
-def check_series(directory, expected, spec_sha256):
-    files = sorted(f for f in os.listdir(directory) if f.endswith(".parquet"))
+def check_series(path, expected, spec_sha256):
+    """The series file of every row that names one in `series_file`."""
+    table = pq.read_table(path, columns=["case_id", "series_file"])
+    folder = os.path.dirname(path)
+    named = [(c, f) for c, f in zip(table.column("case_id").to_pylist(),
+                                    table.column("series_file").to_pylist()) if f is not None]
     if expected is not None:
-        check(len(files) == expected, f"series: {len(files)} files in {directory}, expected {expected}")
-    for name in files:
-        path = os.path.join(directory, name)
-        table = pq.read_table(path)
-        metadata = {k.decode(): v.decode() for k, v in (table.schema.metadata or {}).items()}
-        check(metadata.get("bearing_sweep.case_id") == name[:-len(".parquet")],
-              f"series: {name}: case_id metadata does not match the file name")
+        check(len(named) == expected, f"series: {len(named)} rows name a series file, expected {expected}")
+    for case_id, relative in named:
+        name = os.path.basename(relative)
+        if not check(os.path.exists(os.path.join(folder, relative)), f"series: {relative} does not exist"):
+            continue
+        short_id = name.removesuffix(".parquet").rsplit("-", 1)[-1]
+        check(name.endswith(".parquet") and len(short_id) >= 8 and case_id.startswith(short_id),
+              f"series: {name} does not end with the start of its case id {case_id}")
+        series = pq.read_table(os.path.join(folder, relative))
+        metadata = {k.decode(): v.decode() for k, v in (series.schema.metadata or {}).items()}
+        check(metadata.get("bearing_sweep.case_id") == case_id,
+              f"series: {name}: case_id metadata is not its row's {case_id}")
         labels = json.loads(metadata.get("bearing_sweep.labels", "{}"))
         for key in ["defect_kind", "size_mm", "speed_rpm", "radial_load_n", "axial_load_n"]:
             check(key in labels, f"series: {name}: label {key} is missing")
+        check(name.startswith(labels.get("defect_kind", "?") + "-"),
+              f"series: {name} does not start with its defect kind")
         check(metadata.get("bearing_sweep.spec_sha256") == spec_sha256,
               f"series: {name}: written by another spec")
-        check(table.schema.names[0] == "t_s" and table.num_columns > 1 and table.num_rows > 0,
+        check(series.schema.names[0] == "t_s" and series.num_columns > 1 and series.num_rows > 0,
               f"series: {name}: expected t_s and at least one series")
-    return len(files)
+    return len(named)
 
 
 def main():
@@ -215,7 +229,8 @@ def main():
     parser.add_argument("table")
     parser.add_argument("--expect-rows", type=int)
     parser.add_argument("--expect-failed", type=int)
-    parser.add_argument("--series", help="the folder of the sweep's series files")
+    parser.add_argument("--series", action="store_true",
+                        help="read the series files its series_file column names")
     parser.add_argument("--expect-series", type=int)
     args = parser.parse_args()
     rows, failed, metadata = with_pyarrow(args.table, args)
@@ -223,7 +238,7 @@ def main():
     with_pandas_and_polars(args.table)
     series = None
     if args.series:
-        series = check_series(args.series, args.expect_series, metadata.get("bearing_sweep.spec_sha256"))
+        series = check_series(args.table, args.expect_series, metadata.get("bearing_sweep.spec_sha256"))
     for message in failures:
         print(f"FAIL {message}", file=sys.stderr)
     if failures:
