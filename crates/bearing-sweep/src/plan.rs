@@ -112,7 +112,10 @@ impl Plan {
             series_id_digits: MIN_ID_DIGITS,
         };
         plan.lay_out();
-        plan.series_ids = plan.check_series_ids()?;
+        plan.series_ids = match plan.check_series_ids()? {
+            Some(ids) => Some(ids),
+            None => plan.spread_series_ids(),
+        };
         plan.series_id_digits = id_digits(plan.cases.iter().map(|c| &c.id));
         Ok(plan)
     }
@@ -223,6 +226,21 @@ impl Plan {
         Ok(Some(wanted))
     }
 
+    /// The cases `[series] every` picks: as many as the multiples of
+    /// `every` among the case indices (more when an axis has more values),
+    /// chosen so that every value of every discrete axis has a series
+    /// ([`spread_selection`]).
+    fn spread_series_ids(&self) -> Option<HashSet<CaseId>> {
+        let every = self.spec.series.as_ref()?.every;
+        let indices: Vec<Vec<Option<usize>>> = self
+            .cases
+            .iter()
+            .map(|c| self.value_indices(c.combination))
+            .collect();
+        let chosen = spread_selection(&indices, every);
+        Some(chosen.into_iter().map(|i| self.cases[i].id).collect())
+    }
+
     pub fn spec(&self) -> &SweepSpec {
         &self.spec
     }
@@ -281,11 +299,9 @@ impl Plan {
 
     /// Whether the `[series]` option asks for this case's time series.
     pub fn wants_series(&self, case: &PlannedCase) -> bool {
-        match (&self.spec.series, &self.series_ids) {
-            (None, _) => false,
-            (Some(_), Some(ids)) => ids.contains(&case.id),
-            (Some(series), None) => case.index.is_multiple_of(series.every),
-        }
+        self.series_ids
+            .as_ref()
+            .is_some_and(|ids| ids.contains(&case.id))
     }
 
     /// How many hex digits of its case id a series file name carries
@@ -298,38 +314,50 @@ impl Plan {
     /// The value of every axis for a combination, in axis order.
     pub fn assignment(&self, combination: u64) -> Vec<toml::Value> {
         let axes = &self.spec.axes;
-        let mut values: Vec<Option<toml::Value>> = vec![None; axes.len()];
-        let discrete_rest = match self.spec.design.kind {
-            DesignKind::Zip => {
-                for (axis, slot) in axes.iter().zip(values.iter_mut()) {
-                    if let AxisValues::Discrete(list) = &axis.values {
-                        *slot = Some(list[combination as usize].clone());
-                    }
-                }
-                return values.into_iter().flatten().collect();
-            }
-            DesignKind::Factorial => combination,
-            DesignKind::Lhs | DesignKind::Random => {
-                let samples = self.spec.design.samples;
-                let s = (combination % samples) as usize;
-                let dims = self.continuous.len();
-                for (k, &a) in self.continuous.iter().enumerate() {
-                    let u = self.points[s * dims + k];
-                    values[a] = axes[a].values.at_fraction(u).map(toml::Value::Float);
-                }
-                combination / samples
-            }
-        };
-        // Mixed radix over the discrete axes, the last one fastest.
-        let mut rest = discrete_rest;
-        for (axis, slot) in axes.iter().zip(values.iter_mut()).rev() {
-            if let AxisValues::Discrete(list) = &axis.values {
-                let n = list.len() as u64;
-                *slot = Some(list[(rest % n) as usize].clone());
-                rest /= n;
+        let mut values: Vec<Option<toml::Value>> = axes
+            .iter()
+            .zip(self.value_indices(combination))
+            .map(|(axis, index)| match (&axis.values, index) {
+                (AxisValues::Discrete(list), Some(i)) => Some(list[i].clone()),
+                _ => None,
+            })
+            .collect();
+        if matches!(self.spec.design.kind, DesignKind::Lhs | DesignKind::Random) {
+            let s = (combination % self.spec.design.samples) as usize;
+            let dims = self.continuous.len();
+            for (k, &a) in self.continuous.iter().enumerate() {
+                let u = self.points[s * dims + k];
+                values[a] = axes[a].values.at_fraction(u).map(toml::Value::Float);
             }
         }
         values.into_iter().flatten().collect()
+    }
+
+    /// The position of each discrete axis's value in its list for a
+    /// combination, in axis order; `None` for a continuous axis.
+    fn value_indices(&self, combination: u64) -> Vec<Option<usize>> {
+        let axes = &self.spec.axes;
+        let discrete = |axis: &crate::spec::Axis| matches!(axis.values, AxisValues::Discrete(_));
+        let mut rest = match self.spec.design.kind {
+            DesignKind::Zip => {
+                return axes
+                    .iter()
+                    .map(|a| discrete(a).then_some(combination as usize))
+                    .collect();
+            }
+            DesignKind::Factorial => combination,
+            DesignKind::Lhs | DesignKind::Random => combination / self.spec.design.samples,
+        };
+        // Mixed radix over the discrete axes, the last one fastest.
+        let mut indices = vec![None; axes.len()];
+        for (axis, slot) in axes.iter().zip(indices.iter_mut()).rev() {
+            if let AxisValues::Discrete(list) = &axis.values {
+                let n = list.len() as u64;
+                *slot = Some((rest % n) as usize);
+                rest /= n;
+            }
+        }
+        indices
     }
 
     /// The case table of a combination.
@@ -388,6 +416,70 @@ impl Plan {
     }
 }
 
+/// The positions of the cases `every` picks, sorted. `indices[i]` holds,
+/// for case `i`, the value index of each discrete axis (`None`:
+/// continuous). First, greedily, the case (the earliest of the best) that
+/// gives a series to the most axis values still without one, until every
+/// value of every axis present has one; then the cases at multiples of
+/// `every`, in order, until as many are chosen as there are such
+/// multiples. Deterministic: the same plan picks the same cases.
+pub(crate) fn spread_selection(indices: &[Vec<Option<usize>>], every: u64) -> Vec<usize> {
+    let n = indices.len();
+    let every = every.max(1) as usize;
+    if every == 1 {
+        return (0..n).collect();
+    }
+    let target = n.div_ceil(every);
+    let mut chosen = vec![false; n];
+    let mut count = 0;
+    // uncovered[axis][value]: no chosen case has that value yet.
+    let mut uncovered: Vec<Vec<bool>> = Vec::new();
+    for case in indices {
+        uncovered.resize(uncovered.len().max(case.len()), Vec::new());
+        for (axis, v) in case.iter().enumerate() {
+            if let Some(v) = *v {
+                let values = &mut uncovered[axis];
+                values.resize(values.len().max(v + 1), false);
+                values[v] = true;
+            }
+        }
+    }
+    let gain = |case: &[Option<usize>], uncovered: &[Vec<bool>]| {
+        case.iter()
+            .enumerate()
+            .filter(|(axis, v)| v.is_some_and(|v| uncovered[*axis][v]))
+            .count()
+    };
+    loop {
+        // The earliest case of the largest gain.
+        let best = (0..n)
+            .into_par_iter()
+            .filter(|&i| !chosen[i])
+            .map(|i| (gain(&indices[i], &uncovered), std::cmp::Reverse(i)))
+            .max();
+        let Some((_, std::cmp::Reverse(i))) = best.filter(|(g, _)| *g > 0) else {
+            break;
+        };
+        chosen[i] = true;
+        count += 1;
+        for (axis, v) in indices[i].iter().enumerate() {
+            if let Some(v) = *v {
+                uncovered[axis][v] = false;
+            }
+        }
+    }
+    for i in (0..n).step_by(every) {
+        if count >= target {
+            break;
+        }
+        if !chosen[i] {
+            chosen[i] = true;
+            count += 1;
+        }
+    }
+    (0..n).filter(|&i| chosen[i]).collect()
+}
+
 /// The number of combinations, refused over the cap before any work.
 fn combination_count(spec: &SweepSpec) -> Result<u64, FieldError> {
     let lengths: Vec<u64> = spec
@@ -430,4 +522,28 @@ fn combination_count(spec: &SweepSpec) -> Result<u64, FieldError> {
             spec.max_cases
         ),
     )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::spread_selection;
+
+    /// Cases of a 2 x 5 factorial, the second axis fastest.
+    fn grid() -> Vec<Vec<Option<usize>>> {
+        (0..10).map(|i| vec![Some(i / 5), Some(i % 5)]).collect()
+    }
+
+    #[test]
+    fn an_axis_with_more_values_than_the_count_gets_one_series_each() {
+        // every = 10 asks for one case; the second axis needs five.
+        let chosen = spread_selection(&grid(), 10);
+        assert_eq!(chosen, [0, 2, 3, 4, 6]);
+        assert_eq!(spread_selection(&grid(), 1), (0..10).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn continuous_axes_are_spread_by_the_multiples() {
+        let cases: Vec<Vec<Option<usize>>> = (0..9).map(|_| vec![None]).collect();
+        assert_eq!(spread_selection(&cases, 3), [0, 3, 6]);
+    }
 }

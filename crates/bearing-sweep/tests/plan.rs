@@ -390,3 +390,45 @@ fn a_spec_given_as_text_reads_its_base_from_the_folder_given() {
         "{e}"
     );
 }
+
+/// `[series] every = 2` over a factorial whose last axis is the speed: the
+/// multiples of 2 alone are all at the first speed. The chosen cases hold
+/// every value of every axis, as many as those multiples, the same each
+/// time.
+#[test]
+fn series_every_spreads_over_every_axis_value() {
+    let spec =
+        format!("{FACTORIAL}\n[series]\nchannels = [\"pedestal_y_acceleration\"]\nevery = 2\n");
+    let plan = plan("", &spec);
+    let chosen: Vec<_> = plan
+        .cases()
+        .iter()
+        .filter(|c| plan.wants_series(c))
+        .collect();
+    assert_eq!(chosen.len(), plan.len().div_ceil(2));
+    for path in [
+        "defects[0].kind",
+        "defects[0].width_mm",
+        "operating.speed_rpm",
+    ] {
+        let all: HashSet<String> = plan
+            .cases()
+            .iter()
+            .map(|c| value_at(&plan, c.index as usize, path).to_string())
+            .collect();
+        let with_series: HashSet<String> = chosen
+            .iter()
+            .map(|c| value_at(&plan, c.index as usize, path).to_string())
+            .collect();
+        assert_eq!(with_series, all, "{path}");
+    }
+    let again = self::plan("", &spec);
+    let ids = |p: &Plan| {
+        p.cases()
+            .iter()
+            .filter(|c| p.wants_series(c))
+            .map(|c| c.id)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(ids(&plan), ids(&again));
+}
