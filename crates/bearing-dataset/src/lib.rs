@@ -7,7 +7,8 @@
 //! - [`split`]: train / validation / test by whole groups (condition,
 //!   replicate, virtual bearing), seeded, so no group straddles two splits;
 //! - [`manifest`]: one row per series file of a sweep, Parquet and CSV;
-//! - [`csv`]: a series as CSV.
+//! - [`csv`]: a series as CSV;
+//! - [`mat`]: a series as a CWRU-style MAT file (`X097_DE_time`, `X097RPM`).
 //!
 //! Reading goes through `bearing_table::read_table`; everything between
 //! reading and writing is pure functions of the table's columns
@@ -28,6 +29,7 @@ pub mod export;
 pub mod frame;
 pub mod labels;
 pub mod manifest;
+pub mod mat;
 pub mod source;
 pub mod split;
 pub mod window;

@@ -268,3 +268,59 @@ fn a_series_as_csv_reads_back_bit_for_bit() {
             .all(|p| p.starts_with("tiny.series/"))
     );
 }
+
+/// One MAT file a series file; its variables, found by name in the
+/// level 5 layout, hold the samples bit for bit. (SciPy's `loadmat` reads
+/// the same files in tests/readers/check_dataset.py.)
+#[test]
+fn a_series_as_mat_holds_cwru_variables_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = sweep(dir.path());
+    let sweep = read_sweep(&table, None).unwrap();
+    let out = dir.path().join("mat");
+    let paths = bearing_dataset::mat::write_mats(&sweep, &out, |_, r| r.case_id.clone()).unwrap();
+    assert_eq!(paths.len(), sweep.recordings.len());
+    let recording = &sweep.recordings[1];
+    let number = recording.row.float("case_index").unwrap() as u64;
+    let bytes = std::fs::read(out.join(format!("{}.mat", recording.case_id))).unwrap();
+    let n = recording.n_samples();
+    // Header, then per variable: tag 8, flags 16, dimensions 16, name
+    // (tag + padded text), data tag 8 + 8 n.
+    let mut at = 128;
+    let mut found = Vec::new();
+    while at < bytes.len() {
+        let u32_at = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().unwrap()) as usize;
+        let size = u32_at(at + 4);
+        let name_len = u32_at(at + 8 + 32 + 4);
+        let name = String::from_utf8(bytes[at + 48..at + 48 + name_len].to_vec()).unwrap();
+        let data = at + 48 + name_len.next_multiple_of(8);
+        let rows = u32_at(at + 8 + 16 + 8);
+        let values: Vec<f64> = (0..rows)
+            .map(|k| {
+                f64::from_le_bytes(
+                    bytes[data + 8 + 8 * k..data + 16 + 8 * k]
+                        .try_into()
+                        .unwrap(),
+                )
+            })
+            .collect();
+        found.push((name, values));
+        at += 8 + size;
+    }
+    assert_eq!(at, bytes.len());
+    let de = format!("X{number:03}_DE_time");
+    let x = format!("X{number:03}_pedestal_x_acceleration_time");
+    let rpm = format!("X{number:03}RPM");
+    let names: Vec<&str> = found.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, [de.as_str(), x.as_str(), rpm.as_str()]);
+    for ((_, values), signal) in found.iter().zip(&recording.signals) {
+        assert_eq!(values.len(), n);
+        assert!(
+            values
+                .iter()
+                .zip(&signal.values)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        );
+    }
+    assert_eq!(found[2].1, [recording.row.float("speed_rpm").unwrap()]);
+}

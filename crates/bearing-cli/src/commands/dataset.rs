@@ -1,7 +1,7 @@
 //! `bearing dataset ...`: a sweep's series as a data set (docs/datasets.md).
 //! `export` writes the bearing-datasets layout, optionally in windows and
 //! with a grouped seeded split; `manifest` lists the series files; `csv`
-//! writes each series as CSV.
+//! and `mat` write each series as CSV or as a CWRU-style MAT file.
 
 use anyhow::Context;
 use bearing_dataset::split::SplitOptions;
@@ -25,7 +25,10 @@ enum Command {
     /// as Parquet and CSV.
     Manifest(ManifestArgs),
     /// Write each series of a sweep as a CSV file.
-    Csv(CsvArgs),
+    Csv(FilesArgs),
+    /// Write each series of a sweep as a CWRU-style MAT file (level 5):
+    /// X###_DE_time, X###_<series>_time, X###RPM.
+    Mat(FilesArgs),
 }
 
 #[derive(clap::Args)]
@@ -75,10 +78,10 @@ struct ManifestArgs {
 }
 
 #[derive(clap::Args)]
-struct CsvArgs {
+struct FilesArgs {
     #[command(flatten)]
     source: Source,
-    /// The folder of the CSV files, one per series file, named by label,
+    /// The folder of the files, one per series file, named by label,
     /// speed, replicate and case id.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
@@ -154,6 +157,15 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 bearing_dataset::labels::readable_name(&r.row, &r.case_id, repetitions[i])
             })?;
             eprintln!("csv: {} files in {}", paths.len(), args.out.display());
+        }
+        Command::Mat(args) => {
+            let sweep = read(&args.source)?;
+            let rows: Vec<_> = sweep.recordings.iter().map(|r| &r.row).collect();
+            let repetitions = bearing_dataset::labels::repetitions(&rows);
+            let paths = bearing_dataset::mat::write_mats(&sweep, &args.out, |i, r| {
+                bearing_dataset::labels::readable_name(&r.row, &r.case_id, repetitions[i])
+            })?;
+            eprintln!("mat: {} files in {}", paths.len(), args.out.display());
         }
     }
     Ok(ExitCode::SUCCESS)

@@ -5,7 +5,7 @@ it came from.
 
     python3 check_dataset.py ROOT NAME --spec SPEC.toml --table TABLE.parquet
         [--expect-signals N] [--window SAMPLES] [--split-by COLUMN] [--csv DIR]
-        [--manifest FILE]
+        [--mat DIR] [--manifest FILE]
 
 - `bearing_datasets.open(NAME, root=ROOT)`: `metadata()` has every required
   column of `bearing_datasets.schema.REQUIRED` and passes the package's own
@@ -18,11 +18,15 @@ it came from.
 - with `--split-by`: every group of that column is in one split only, the
   windows of one case too, and each split has a group;
 - with `--csv`: every CSV file read back by pandas equals its series file;
+- with `--mat`: every MAT file read back by SciPy's `scipy.io.loadmat`
+  holds `X###_DE_time` (the pedestal's vertical acceleration), one
+  `X###_<series>_time` column per other series and `X###RPM` (### the
+  case index), equal to its series file and the case's speed;
 - with `--manifest`: the series manifest (Parquet and CSV) has a row per
   case of the export, with its label, speed and length.
 
 Exits 0 when every check passes, 1 otherwise (each failure is printed).
-Needs `pip install bearing-datasets pyarrow pandas numpy`.
+Needs `pip install bearing-datasets pyarrow pandas numpy scipy`.
 """
 
 import argparse
@@ -34,6 +38,7 @@ import bearing_datasets as bd
 import numpy as np
 import pandas as pd
 import pyarrow.parquet as pq
+import scipy.io
 from bearing_datasets.schema import REQUIRED, validate
 
 FAULT_TYPE = {"none": "normal", "outer": "outer", "inner": "inner", "ball": "rolling_element"}
@@ -64,6 +69,7 @@ def main():
     parser.add_argument("--window", type=int)
     parser.add_argument("--split-by")
     parser.add_argument("--csv")
+    parser.add_argument("--mat")
     parser.add_argument("--manifest")
     args = parser.parse_args()
 
@@ -150,6 +156,38 @@ def main():
                     f"{name}: column {csv_column} differs from {matches[0]}",
                 )
         print(f"{len(files)} CSV files equal their series files")
+
+    if args.mat:
+        files = sorted(f for f in os.listdir(args.mat) if f.endswith(".mat"))
+        check(len(files) == len(series_file), f"{len(files)} MAT files for {len(series_file)} series files")
+        for name in files:
+            mat = scipy.io.loadmat(os.path.join(args.mat, name))
+            case_id = name.removesuffix(".mat").rsplit("_", 1)[1]
+            matches = [c for c in series_file if c.startswith(case_id)]
+            if not check(len(matches) == 1, f"{name}: no series file of case {case_id}"):
+                continue
+            row = case_row[matches[0]]
+            number = f"X{row['case_index']:03}"
+            table = pq.read_table(series_file[matches[0]])
+            want = {f"{number}RPM"}
+            for column in table.column_names[1:]:
+                sensor = "DE" if column == "pedestal_y_acceleration" else column
+                variable = f"{number}_{sensor}_time"
+                want.add(variable)
+                values = table.column(column).to_numpy()
+                check(
+                    variable in mat
+                    and mat[variable].shape == (len(values), 1)
+                    and mat[variable].dtype == np.float64
+                    and np.array_equal(mat[variable][:, 0], values),
+                    f"{name}: {variable} differs from {column} of its series file",
+                )
+            rpm = mat.get(f"{number}RPM")
+            check(rpm is not None and rpm.shape == (1, 1) and rpm[0, 0] == row["speed_rpm"],
+                  f"{name}: {number}RPM is not the case's speed {row['speed_rpm']}")
+            got = {k for k in mat if not k.startswith("__")}
+            check(got == want, f"{name}: variables {sorted(got)}, expected {sorted(want)}")
+        print(f"{len(files)} MAT files read by scipy.io.loadmat equal their series files")
 
     if args.manifest:
         parquet = pd.read_parquet(args.manifest)

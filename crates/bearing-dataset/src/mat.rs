@@ -1,0 +1,186 @@
+//! CWRU-style MAT files: a recording as a MATLAB level 5 file with one
+//! double column vector a series, named as the Case Western Reserve
+//! University files name theirs (`X097_DE_time`), and the speed
+//! (`X097RPM`), so a loader written for CWRU reads ours.
+//!
+//! The format (MathWorks, "MAT-File Format", level 5): a 128-byte header
+//! (116 bytes of text, 8 of subsystem offset, version 0x0100, the endian
+//! indicator `IM`), then one `miMATRIX` element a variable: its tag (type
+//! 14, byte count), then four sub-elements, each a tag (type, byte count)
+//! and its data padded to 8 bytes: the array flags (`miUINT32`: class
+//! `mxDOUBLE_CLASS`, no flags), the dimensions (`miINT32`: rows,
+//! columns), the name (`miINT8`) and the real part (`miDOUBLE`). Little
+//! endian, uncompressed.
+
+use crate::error::DatasetError;
+use crate::source::{Recording, Signal, Sweep};
+use bearing_dynamics::{Channel, Quantity};
+use std::path::{Path, PathBuf};
+
+const MI_INT8: u32 = 1;
+const MI_INT32: u32 = 5;
+const MI_UINT32: u32 = 6;
+const MI_DOUBLE: u32 = 9;
+const MI_MATRIX: u32 = 14;
+const MX_DOUBLE_CLASS: u32 = 6;
+/// The longest variable name MATLAB accepts.
+pub const MAX_NAME: usize = 63;
+
+/// The bytes of a MAT file holding `variables`, each a column vector
+/// (`n x 1`) of doubles. A name must be a MATLAB name: a letter, then
+/// letters, digits or `_`, at most [`MAX_NAME`] characters.
+pub fn mat_bytes(description: &str, variables: &[(String, Vec<f64>)]) -> Vec<u8> {
+    let mut out = Vec::new();
+    let mut text = format!("MATLAB 5.0 MAT-file, {description}").into_bytes();
+    text.resize(116, b' ');
+    out.extend_from_slice(&text[..116]);
+    out.extend_from_slice(&[0; 8]);
+    out.extend_from_slice(&0x0100u16.to_le_bytes());
+    out.extend_from_slice(b"IM");
+    for (name, values) in variables {
+        assert!(is_matlab_name(name), "`{name}` is not a MATLAB name");
+        let mut matrix = Vec::new();
+        element(
+            &mut matrix,
+            MI_UINT32,
+            &[MX_DOUBLE_CLASS, 0].map(u32::to_le_bytes).concat(),
+        );
+        let rows = i32::try_from(values.len()).expect("a series of fewer than 2^31 samples");
+        element(
+            &mut matrix,
+            MI_INT32,
+            &[rows, 1].map(i32::to_le_bytes).concat(),
+        );
+        element(&mut matrix, MI_INT8, name.as_bytes());
+        let data: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
+        element(&mut matrix, MI_DOUBLE, &data);
+        element(&mut out, MI_MATRIX, &matrix);
+    }
+    out
+}
+
+/// A tag (type, byte count) and `data`, padded with zeros to 8 bytes.
+fn element(out: &mut Vec<u8>, kind: u32, data: &[u8]) {
+    let count = u32::try_from(data.len()).expect("a MAT element under 4 GiB");
+    out.extend_from_slice(&kind.to_le_bytes());
+    out.extend_from_slice(&count.to_le_bytes());
+    out.extend_from_slice(data);
+    out.resize(out.len().next_multiple_of(8), 0);
+}
+
+/// Whether `name` is a MATLAB variable name.
+pub fn is_matlab_name(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic())
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && name.len() <= MAX_NAME
+}
+
+/// `X097_DE_time`: the variable of a series of the recording numbered
+/// `number`. The pedestal's vertical acceleration is `DE`, CWRU's drive-end
+/// accelerometer on the test bearing's housing; every other series keeps
+/// its column name (`X097_pedestal_x_acceleration_time`).
+pub fn variable_name(number: u64, signal: &Signal) -> String {
+    let sensor = match (signal.channel, signal.quantity) {
+        (Channel::PedestalY, Quantity::Acceleration) => "DE".to_string(),
+        _ => signal.name(),
+    };
+    format!("X{number:03}_{sensor}_time")
+}
+
+/// The variables of a recording: each series ([`variable_name`]), then
+/// `X###RPM`, its speed in rpm (a 1 x 1 matrix). `number` is the case's
+/// `case_index`.
+pub fn recording_variables(number: u64, recording: &Recording) -> Vec<(String, Vec<f64>)> {
+    let mut variables: Vec<(String, Vec<f64>)> = recording
+        .signals
+        .iter()
+        .map(|s| (variable_name(number, s), s.values.clone()))
+        .collect();
+    if let Some(rpm) = recording.row.float("speed_rpm") {
+        variables.push((format!("X{number:03}RPM"), vec![rpm]));
+    }
+    variables
+}
+
+/// Writes one MAT file a recording into `dir`, named by `name_of`;
+/// returns the paths.
+pub fn write_mats(
+    sweep: &Sweep,
+    dir: &Path,
+    name_of: impl Fn(usize, &Recording) -> String,
+) -> Result<Vec<PathBuf>, DatasetError> {
+    std::fs::create_dir_all(dir).map_err(DatasetError::io(dir))?;
+    let mut paths = Vec::new();
+    for (i, recording) in sweep.recordings.iter().enumerate() {
+        let number = recording
+            .row
+            .float(bearing_table::CASE_INDEX)
+            .map_or(i as u64, |n| n as u64);
+        let description = format!(
+            "bearing-sweep {}, case {}",
+            env!("CARGO_PKG_VERSION"),
+            recording.case_id
+        );
+        let bytes = mat_bytes(&description, &recording_variables(number, recording));
+        let path = dir.join(format!("{}.mat", name_of(i, recording)));
+        std::fs::write(&path, bytes).map_err(DatasetError::io(&path))?;
+        paths.push(path);
+    }
+    Ok(paths)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The layout of a small file, byte by byte where it matters.
+    #[test]
+    fn a_variable_is_a_matrix_element_of_four_padded_sub_elements() {
+        let bytes = mat_bytes("test", &[("X001RPM".to_string(), vec![1797.0])]);
+        assert_eq!(&bytes[..20], b"MATLAB 5.0 MAT-file,");
+        assert_eq!(&bytes[124..128], &[0x00, 0x01, b'I', b'M']);
+        let u32_at = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().unwrap());
+        assert_eq!(u32_at(128), MI_MATRIX);
+        // flags 8 + 8, dimensions 8 + 8, name 8 + 8 ("X001RPM" padded), data 8 + 8.
+        assert_eq!(u32_at(132), 64);
+        assert_eq!(bytes.len(), 128 + 8 + 64);
+        assert_eq!((u32_at(136), u32_at(140), u32_at(144)), (MI_UINT32, 8, 6));
+        assert_eq!(
+            (u32_at(152), u32_at(156), u32_at(160), u32_at(164)),
+            (MI_INT32, 8, 1, 1)
+        );
+        assert_eq!((u32_at(168), u32_at(172)), (MI_INT8, 7));
+        assert_eq!(&bytes[176..184], b"X001RPM\0");
+        assert_eq!((u32_at(184), u32_at(188)), (MI_DOUBLE, 8));
+        assert_eq!(
+            f64::from_le_bytes(bytes[192..200].try_into().unwrap()),
+            1797.0
+        );
+    }
+
+    #[test]
+    fn names_follow_cwru_and_matlab() {
+        let signal = |channel, quantity| Signal {
+            channel,
+            quantity,
+            values: Vec::new(),
+        };
+        let de = signal(Channel::PedestalY, Quantity::Acceleration);
+        assert_eq!(variable_name(97, &de), "X097_DE_time");
+        let x = signal(Channel::PedestalX, Quantity::Acceleration);
+        assert_eq!(
+            variable_name(1234, &x),
+            "X1234_pedestal_x_acceleration_time"
+        );
+        for channel in Channel::ALL {
+            for quantity in Quantity::ALL {
+                assert!(is_matlab_name(&variable_name(
+                    999_999,
+                    &signal(channel, quantity)
+                )));
+            }
+        }
+        assert!(!is_matlab_name("1x") && !is_matlab_name("a-b") && !is_matlab_name(""));
+    }
+}
