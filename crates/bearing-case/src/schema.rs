@@ -92,6 +92,10 @@ pub struct OperatingSpec {
     /// Axial load `F_a` (N), pointing +z (default 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub axial_load_n: Option<f64>,
+    /// Speed (rev/min) at the record's end, ramping linearly from
+    /// `speed_rpm` at its start; absent: a constant speed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub end_speed_rpm: Option<f64>,
 }
 
 /// `[support]`: docs/model.md section 5 masses, stiffnesses and damping.

@@ -405,3 +405,21 @@ fn noise_levels_are_one_kind_finite_and_not_negative() {
         "noise.seed",
     );
 }
+
+/// Issue 27: a ramp's end speed is checked like the start speed.
+#[test]
+fn a_negative_end_speed() {
+    let e = rejected(
+        &cwru(),
+        "axial_load_n",
+        "end_speed_rpm = -5.0",
+        "operating.end_speed_rpm",
+    );
+    assert_eq!(e.message, "must be zero or positive, got -5 rpm", "{e}");
+    // A ramp from rest to rest never turns the shaft in its record.
+    let still = cwru()
+        .replace("speed_rpm = 1797.0", "speed_rpm = 0.0")
+        .replace("axial_load_n = 0.0", "end_speed_rpm = 0.0");
+    let e = parse_case_toml(&still).expect_err("a shaft that never turns");
+    assert!(e.to_string().contains("the shaft must turn"), "{e}");
+}

@@ -44,7 +44,25 @@ impl Case {
             noise: None,
             surface: Default::default(),
             velocity_bands: Vec::new(),
+            speed_profile: None,
         }
+    }
+
+    /// `cwru-6205-outer` run up from 1000 to 2000 rpm over its record (held
+    /// at 1000 rpm while it settles): the variable-speed case of the tests
+    /// and benchmarks (docs/model.md section 10).
+    pub fn cwru_6205_outer_ramp() -> Self {
+        let rpm = 2.0 * std::f64::consts::PI / 60.0;
+        let mut case = Case::cwru_6205_outer();
+        let r = case.recording;
+        case.operating.shaft_speed = 1000.0 * rpm;
+        case.speed_profile = Some(crate::speed::SpeedProfile::ramp(
+            r.settle_time,
+            r.record_time,
+            1000.0 * rpm,
+            2000.0 * rpm,
+        ));
+        case
     }
 
     /// The cwru-6205-outer rig with its defect replaced by one of every
@@ -120,6 +138,7 @@ impl Case {
             noise: None,
             surface: Default::default(),
             velocity_bands: Vec::new(),
+            speed_profile: None,
         }
     }
 }

@@ -4,6 +4,7 @@
 
 use crate::defect::{Defect, DefectError};
 use crate::geometry::{BearingGeometry, GeometryError};
+use crate::speed::{ShaftMotion, SpeedProfile};
 use crate::surface::SurfaceTerms;
 use serde::{Deserialize, Serialize};
 
@@ -241,6 +242,11 @@ pub struct Case {
     /// after the three of ISO 15242 (`crate::signal::bands`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub velocity_bands: Vec<[f64; 2]>,
+    /// A shaft speed that varies (docs/model.md section 10); `None` turns
+    /// the shaft at `operating.shaft_speed` throughout. With a profile,
+    /// `operating.shaft_speed` is its speed at `t = 0`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_profile: Option<SpeedProfile>,
 }
 
 /// What is wrong with a case. `field` is a path into [`Case`] such as
@@ -382,6 +388,29 @@ impl Case {
                 ),
             ));
         }
+        if let Some(profile) = &self.speed_profile {
+            profile
+                .validate()
+                .map_err(|e| case_error(&format!("speed_profile[{}]", e.point), e.message))?;
+            let motion = ShaftMotion::new(o.shaft_speed, Some(profile), 1.0);
+            if motion.speed(0.0) != o.shaft_speed {
+                return Err(case_error(
+                    "operating.shaft_speed",
+                    format!(
+                        "with a speed profile, must be its speed at t = 0, {} rad/s; got {} rad/s",
+                        motion.speed(0.0),
+                        o.shaft_speed
+                    ),
+                ));
+            }
+            let end = r.settle_time + r.record_time;
+            if !(motion.mean_speed(r.settle_time, end) > 0.0) {
+                return Err(case_error(
+                    "speed_profile",
+                    "the shaft must turn during the record (its mean speed there is 0)",
+                ));
+            }
+        }
         check("cage_angle", self.cage_angle, true, "must be finite")?;
         let v = &self.solver;
         check(
@@ -495,6 +524,26 @@ impl Case {
             }
         }
         Ok(())
+    }
+
+    /// How the shaft turns: at `operating.shaft_speed`, or along the speed
+    /// profile with the record's mean speed as `omega_ref`.
+    pub fn shaft_motion(&self) -> ShaftMotion {
+        let speed = self.operating.shaft_speed;
+        let Some(profile) = &self.speed_profile else {
+            return ShaftMotion::Constant { speed };
+        };
+        let r = &self.recording;
+        let mean = ShaftMotion::new(speed, Some(profile), 1.0)
+            .mean_speed(r.settle_time, r.settle_time + r.record_time);
+        ShaftMotion::new(speed, Some(profile), mean)
+    }
+
+    /// The speed the characteristic frequencies in Hz are given at (rad/s):
+    /// `operating.shaft_speed`, or with a profile the mean speed over the
+    /// record.
+    pub fn reference_speed(&self) -> f64 {
+        self.shaft_motion().reference_speed()
     }
 
     /// The envelope band-pass (Hz): the configured ends, or 0.6 to 1.4 times

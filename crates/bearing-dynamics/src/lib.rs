@@ -73,6 +73,7 @@ pub mod record;
 pub mod rigid_ring;
 pub mod signal;
 pub mod simulate;
+pub mod speed;
 pub mod supports;
 pub mod surface;
 
@@ -91,4 +92,5 @@ pub use record::{
 };
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{SimulationError, SimulationOptions, Workspace, simulate};
+pub use speed::{ShaftMotion, SpeedProfile};
 pub use surface::{SurfaceTerms, Unbalance, Waviness, WavySurface};

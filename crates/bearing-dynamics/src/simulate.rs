@@ -265,7 +265,7 @@ fn simulate_measured(
 /// in the workspace, and its summary.
 fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> EnvelopeSummary {
     let recording = case.recording;
-    let frequencies = FaultFrequencies::new(&case.geometry, case.operating.shaft_speed);
+    let frequencies = FaultFrequencies::new(&case.geometry, case.reference_speed());
     let signal = std::mem::take(&mut workspace.envelope_signal);
     let mut kept = std::mem::take(&mut workspace.envelope_spectrum);
     let analyzer = workspace.analyzer(signal.len(), recording.sample_rate);
@@ -314,7 +314,7 @@ fn integrate_and_report<D: FastPath>(
         channels: integrated.channels,
         envelope,
         envelope_band: case.envelope_band(),
-        frequencies: FaultFrequencies::new(&case.geometry, case.operating.shaft_speed),
+        frequencies: FaultFrequencies::new(&case.geometry, case.reference_speed()),
         sample_count: case.recording.sample_count(),
         velocity_bands,
         solver: integrated.solver,

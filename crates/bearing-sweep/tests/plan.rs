@@ -432,3 +432,32 @@ fn series_every_spreads_over_every_axis_value() {
     };
     assert_eq!(ids(&plan), ids(&again));
 }
+
+/// Issue 27: the ramp's end speed is a case field like any other, so a
+/// sweep sets it, its column is a parameter and the case gets the ramp.
+#[test]
+fn the_end_speed_of_a_ramp_is_a_sweep_axis() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "operating.end_speed_rpm"
+values = [1500, 2000]
+"#,
+    );
+    assert_eq!(plan.len(), 2);
+    assert_eq!(describe(&plan, 1), "operating.end_speed_rpm=2000");
+    let prepared = plan.prepare(&plan.cases()[1]);
+    let case = prepared.resolved.expect("resolves").case;
+    let profile = case.speed_profile.expect("a ramp");
+    let end = profile.points.last().expect("points")[1];
+    assert!((end - 2000.0 * std::f64::consts::PI / 30.0).abs() < 1e-9);
+    assert!(
+        prepared
+            .params
+            .iter()
+            .any(|(name, _)| name == "end_speed_rpm"),
+        "{:?}",
+        prepared.params
+    );
+}

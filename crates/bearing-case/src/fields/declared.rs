@@ -104,6 +104,11 @@ pub const OPERATING: &[Operating] = &[
         .default("0")
         .meaning("axial load `F_a`, pointing +z")
         .core("operating.axial_load"),
+    Operating::float("end_speed_rpm", RPM, |o| o.end_speed_rpm)
+        .rule(Rule::NonNegative)
+        .default("none (a constant speed)")
+        .meaning("speed at the record's end: the speed ramps linearly from `speed_rpm` at the record's start to this at its end, held at `speed_rpm` while the case settles ([model.md](model.md) section 10); the frequencies in Hz are then at the record's mean speed")
+        .core("speed_profile[1]"),
 ];
 
 type Support = Field<SupportSpec>;

@@ -17,7 +17,8 @@ mod surface;
 
 use crate::error::FieldError;
 use crate::schema::{CaseFile, DefectKind, DefectSpec, EnvelopeSpec};
-use bearing_dynamics::{Case, EnvelopeOptions, ModelKind};
+use crate::units::RPM;
+use bearing_dynamics::{Case, EnvelopeOptions, ModelKind, SpeedProfile};
 use checks::err;
 use serde::Serialize;
 
@@ -90,6 +91,14 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
         noise,
         surface,
         velocity_bands: Vec::new(),
+        speed_profile: operating_spec.end_speed_rpm.map(|end| {
+            SpeedProfile::ramp(
+                recording.settle_time,
+                recording.record_time,
+                operating.shaft_speed,
+                RPM.to_si(end),
+            )
+        }),
     };
     case.validate()
         .map_err(|e| backstop::map_core_error(e, &origins))?;

@@ -31,6 +31,7 @@ pub(super) fn resolve_operating(
         speed_rpm: Some(speed),
         radial_load_n: Some(radial),
         axial_load_n: Some(axial),
+        end_speed_rpm: spec.end_speed_rpm,
     };
     check_fields("operating.", OPERATING, &filled)?;
     let operating = Operating {

@@ -31,6 +31,7 @@ use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 use crate::rigid_ring::RigidRingModel;
+use crate::speed::ShaftMotion;
 use crate::supports::{
     DOF, PEDESTAL_X, PEDESTAL_Y, RingForces, SHAFT_X, SHAFT_Y, SHAFT_Z, SupportEquations,
 };
@@ -69,8 +70,8 @@ pub struct BallResolvedModel {
     outer_damping: f64,
     /// Ball mass `m` (kg).
     pub(super) ball_mass: f64,
-    /// `m omega_c^2` (N/m): the centrifugal force is this times the orbit
-    /// radius.
+    /// `m omega_c^2` (N/m) at `t = 0`: the centrifugal force is this times
+    /// the orbit radius.
     pub(super) centrifugal_rate: f64,
     /// Restraint spring (N/m) and dashpot (N s/m).
     pub(super) restraint_stiffness: f64,
@@ -92,6 +93,9 @@ pub struct BallResolvedModel {
     /// The same case with massless balls: its static solution is where
     /// Newton starts.
     pub(super) rigid: RigidRingModel,
+    /// How the shaft turns (docs/model.md section 10): `orbit` turns at the
+    /// reference speed, and the kinematics are taken at the kinematic time.
+    pub(super) motion: ShaftMotion,
 }
 
 /// One contact of one ball.
@@ -124,16 +128,18 @@ pub(super) struct BallEval {
     /// kinetic energy `1/2 m (d_m/2 + u)^2 omega_c^2` makes the centrifugal
     /// force `m omega_c^2` times this (docs/ball-resolved-model.md section 4).
     pub orbit_radius: f64,
+    /// `m omega_c^2` (N/m) at this instant.
+    pub centrifugal_rate: f64,
 }
 
 impl BallEval {
     /// The force on the ball, `(rho, z)` (N), the centrifugal force
     /// `m omega_c^2` times the orbit radius included.
     #[inline]
-    pub fn ball_force(&self, model: &BallResolvedModel) -> [f64; 2] {
+    pub fn ball_force(&self) -> [f64; 2] {
         let (i, o, r) = (&self.inner, &self.outer, &self.restraint_force);
         [
-            -i.load * i.n[0] - o.load * o.n[0] - r[0] + model.centrifugal_rate * self.orbit_radius,
+            -i.load * i.n[0] - o.load * o.n[0] - r[0] + self.centrifugal_rate * self.orbit_radius,
             -i.load * i.n[1] - o.load * o.n[1] - r[1],
         ]
     }
@@ -196,7 +202,8 @@ impl BallResolvedModel {
             "Case::validate admits at most {MAX_DEFECTS} defects"
         );
         let g = &case.geometry;
-        let shaft_speed = case.operating.shaft_speed;
+        let motion = case.shaft_motion();
+        let shaft_speed = motion.reference_speed();
         let frequencies = FaultFrequencies::new(g, shaft_speed);
         let spin_rate = 2.0 * std::f64::consts::PI * frequencies.bsf;
         let ball_spacing = 2.0 * std::f64::consts::PI / g.ball_count as f64;
@@ -204,6 +211,11 @@ impl BallResolvedModel {
         let d = g.ball_diameter;
         let ball_mass = options.ball_density * std::f64::consts::PI * d * d * d / 6.0;
         let cage = cage_speed(g, shaft_speed);
+        let start_cage = if motion.is_constant() {
+            cage
+        } else {
+            cage_speed(g, motion.speed(0.0))
+        };
         let zeta = options.contact_damping_ratio;
         let restraint_omega = 2.0 * std::f64::consts::PI * options.restraint_frequency;
         Self {
@@ -225,7 +237,8 @@ impl BallResolvedModel {
             inner_damping: 2.0 * zeta * (1.5 * stiffness.inner * ball_mass).sqrt(),
             outer_damping: 2.0 * zeta * (1.5 * stiffness.outer * ball_mass).sqrt(),
             ball_mass,
-            centrifugal_rate: ball_mass * cage * cage,
+            // At t = 0, where the statics hold.
+            centrifugal_rate: ball_mass * start_cage * start_cage,
             restraint_stiffness: ball_mass * restraint_omega * restraint_omega,
             restraint_damping: 2.0 * options.restraint_damping_ratio * ball_mass * restraint_omega,
             defects: case
@@ -239,6 +252,7 @@ impl BallResolvedModel {
             options,
             orbit_centre: [0.0; 2],
             rigid: RigidRingModel::new(case),
+            motion,
         }
     }
 
@@ -312,6 +326,41 @@ impl BallResolvedModel {
         self.orbit
     }
 
+    /// How the shaft turns.
+    pub fn motion(&self) -> &ShaftMotion {
+        &self.motion
+    }
+
+    /// The kinematic time `tau` of time `t` and the cage's speed `omega_c`
+    /// then (rad/s). The terms of the cage's angular acceleration are left
+    /// out (docs/model.md section 10).
+    #[inline]
+    fn kinematics_at(&self, t: f64) -> (f64, f64) {
+        match &self.motion {
+            ShaftMotion::Constant { .. } => (t, self.orbit.cage_speed),
+            motion => (
+                motion.kinematic_time(t),
+                self.orbit.cage_speed * motion.speed(t) / self.orbit.shaft_speed,
+            ),
+        }
+    }
+
+    /// The unbalance force on the shaft at time `t` (N), as the rigid-ring
+    /// model's.
+    #[inline]
+    fn unbalance_force(&self, t: f64) -> Option<[f64; 2]> {
+        match &self.motion {
+            ShaftMotion::Constant { .. } => self.surface.unbalance_force(t, self.orbit.shaft_speed),
+            motion => {
+                let [x, y] = self
+                    .surface
+                    .unbalance_force(motion.kinematic_time(t), self.orbit.shaft_speed)?;
+                let ratio = motion.speed(t) / self.orbit.shaft_speed;
+                Some([x * ratio * ratio, y * ratio * ratio])
+            }
+        }
+    }
+
     /// Visits every ball at time `t` for the state's positions `pos(k)` and
     /// velocities `vel(k)` (index as [`Self::position_count`]: rings
     /// absolute, balls as offsets `w_j` from their midpoints); with
@@ -332,7 +381,13 @@ impl BallResolvedModel {
         let (x_p, y_p) = (pos(PEDESTAL_X) - o_x, pos(PEDESTAL_Y) - o_y);
         let (vx_s, vy_s, vz_s) = (vel(SHAFT_X), vel(SHAFT_Y), vel(SHAFT_Z));
         let (vx_p, vy_p) = (vel(PEDESTAL_X), vel(PEDESTAL_Y));
-        let theta_first = self.ball_angle(0, t);
+        // The kinematics at the kinematic time, the orbit's rate at `t`.
+        let (tau, omega) = self.kinematics_at(t);
+        let centrifugal_rate = match self.motion {
+            ShaftMotion::Constant { .. } => self.centrifugal_rate,
+            _ => self.ball_mass * omega * omega,
+        };
+        let theta_first = self.ball_angle(0, tau);
         let mut touched = [(usize::MAX, 0.0, 0.0); MAX_DEFECTS];
         if with_defects {
             for (slot, defect) in touched.iter_mut().zip(&self.defects) {
@@ -340,16 +395,15 @@ impl BallResolvedModel {
                     theta_first,
                     self.orbit.ball_spacing,
                     self.ball_count,
-                    t,
+                    tau,
                     self.orbit.shaft_speed,
                 );
-                let c = defect.raceway_clearances(ball, theta, t, self.orbit.shaft_speed);
+                let c = defect.raceway_clearances(ball, theta, tau, self.orbit.shaft_speed);
                 *slot = (ball, c.inner, c.outer);
             }
         }
         let touched = &touched[..if with_defects { self.defects.len() } else { 0 }];
-        let omega = self.orbit.cage_speed;
-        for (ball, (c, s)) in self.directions(t).enumerate() {
+        for (ball, (c, s)) in self.directions(tau).enumerate() {
             // The rings' displacements projected on the ball's radial
             // direction, and their rates: the direction turns with the
             // orbit, hence the omega_c terms.
@@ -368,11 +422,11 @@ impl BallResolvedModel {
             let dz = 0.5 * vz_s + offset_rate[1];
             let (mut lambda_i, mut lambda_o) = (0.0, 0.0);
             if with_defects && !self.surface.waviness.is_empty() {
-                let theta = self.ball_angle(ball, t);
+                let theta = self.ball_angle(ball, tau);
                 let wavy = self.surface.raceway_clearances(
                     ball,
                     theta,
-                    t,
+                    tau,
                     self.orbit.shaft_speed,
                     self.spin_rate,
                 );
@@ -416,6 +470,7 @@ impl BallResolvedModel {
                     velocity: [du, dz],
                     restraint_force,
                     orbit_radius: self.pitch_radius + u,
+                    centrifugal_rate,
                 },
             );
         }
@@ -459,13 +514,13 @@ impl BallResolvedModel {
             pedestal[0] += outer * b.cos_theta;
             pedestal[1] += outer * b.sin_theta;
             if let Some(a) = ball_accelerations.as_deref_mut() {
-                let f = b.ball_force(self);
+                let f = b.ball_force();
                 a[2 * ball] = f[0] * inverse_mass;
                 a[2 * ball + 1] = f[1] * inverse_mass;
             }
         });
         // The unbalance pulls on the shaft alone (section 9).
-        if let Some([ux, uy]) = self.surface.unbalance_force(t, self.orbit.shaft_speed) {
+        if let Some([ux, uy]) = self.unbalance_force(t) {
             shaft[0] += ux;
             shaft[1] += uy;
         }
@@ -494,13 +549,13 @@ impl BallResolvedModel {
         balls: &mut [f64],
     ) {
         let [o_x, o_y] = self.orbit_centre;
-        let omega = self.orbit.cage_speed;
+        let (tau, omega) = self.kinematics_at(t);
         // Sums of the two rings' coordinates: M is their mean.
         let x = q[SHAFT_X] + q[PEDESTAL_X] - 2.0 * o_x;
         let y = q[SHAFT_Y] + q[PEDESTAL_Y] - 2.0 * o_y;
         let (vx, vy) = (v[SHAFT_X] + v[PEDESTAL_X], v[SHAFT_Y] + v[PEDESTAL_Y]);
         let (ax, ay) = (a[SHAFT_X] + a[PEDESTAL_X], a[SHAFT_Y] + a[PEDESTAL_Y]);
-        for (ball, (c, s)) in self.directions(t).enumerate() {
+        for (ball, (c, s)) in self.directions(tau).enumerate() {
             let radial =
                 ax * c + ay * s + 2.0 * omega * (vy * c - vx * s) - omega * omega * (x * c + y * s);
             balls[2 * ball] -= 0.5 * radial;

@@ -105,6 +105,12 @@ impl Dynamics for BallResolvedSystem {
             .iter()
             .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
             .fold(f64::INFINITY, f64::min);
+        let motion = model.motion();
+        let passage = if motion.is_constant() {
+            passage
+        } else {
+            passage * motion.reference_speed() / motion.max_speed()
+        };
         (passage / 4.0).min(stable_step(self))
     }
 
@@ -115,7 +121,13 @@ impl Dynamics for BallResolvedSystem {
     /// moved the statistics by as much as a tenfold tighter tolerance).
     fn next_event(&self, t: f64) -> f64 {
         let model = &self.model;
-        crate::defect::next_kink_time_of(model.defects(), t, &model.orbit())
+        let motion = model.motion();
+        let tau = crate::defect::next_kink_time_of(
+            model.defects(),
+            motion.kinematic_time(t),
+            &model.orbit(),
+        );
+        motion.time_at_kinematic(tau)
     }
 
     #[inline]

@@ -10,6 +10,7 @@ use crate::case::{Case, Support};
 use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
+use crate::speed::ShaftMotion;
 use crate::supports::SupportEquations;
 use crate::surface::{SurfaceTerms, WavinessTable};
 
@@ -48,6 +49,10 @@ pub struct RigidRingModel {
     /// The largest static contact deflection the contact law is trusted
     /// for: [`MAX_DEFLECTION_OF_BALL_DIAMETER`] of `D` (m).
     pub(super) max_static_deflection: f64,
+    /// How the shaft turns (section 10). `orbit` turns at the reference
+    /// speed; every kinematic function of this model takes the kinematic
+    /// time `tau`, which is `t` itself at constant speed.
+    pub(super) motion: ShaftMotion,
 }
 
 /// The static deflection of the most loaded ball, as a fraction of the
@@ -78,7 +83,8 @@ impl RigidRingModel {
             "Case::validate admits at most {MAX_DEFECTS} defects"
         );
         let geometry = &case.geometry;
-        let shaft_speed = case.operating.shaft_speed;
+        let motion = case.shaft_motion();
+        let shaft_speed = motion.reference_speed();
         let frequencies = FaultFrequencies::new(geometry, shaft_speed);
         let spin_rate = 2.0 * std::f64::consts::PI * frequencies.bsf;
         let ball_spacing = 2.0 * std::f64::consts::PI / geometry.ball_count as f64;
@@ -106,7 +112,19 @@ impl RigidRingModel {
             waviness: WavinessTable::new(&case.surface, &orbit, geometry.ball_count),
             spin_rate,
             max_static_deflection: MAX_DEFLECTION_OF_BALL_DIAMETER * geometry.ball_diameter,
+            motion,
         }
+    }
+
+    /// How the shaft turns.
+    pub fn motion(&self) -> &ShaftMotion {
+        &self.motion
+    }
+
+    /// The kinematic time `tau = phi_s(t) / omega_ref` of time `t` (s).
+    #[inline(always)]
+    pub fn kinematic_time(&self, t: f64) -> f64 {
+        self.motion.kinematic_time(t)
     }
 
     /// Waviness and unbalance, as the case gives them.
@@ -114,10 +132,21 @@ impl RigidRingModel {
         &self.surface
     }
 
-    /// The unbalance force on the shaft at time `t` (N, x and y), if any.
+    /// The unbalance force on the shaft at time `t` (N, x and y), if any:
+    /// `m e omega_s(t)^2` at the shaft angle (section 10 leaves out the
+    /// tangential `m e omega_s'` of a changing speed).
     #[inline(always)]
     pub fn unbalance_force(&self, t: f64) -> Option<[f64; 2]> {
-        self.surface.unbalance_force(t, self.orbit.shaft_speed)
+        match &self.motion {
+            ShaftMotion::Constant { .. } => self.surface.unbalance_force(t, self.orbit.shaft_speed),
+            motion => {
+                let [x, y] = self
+                    .surface
+                    .unbalance_force(motion.kinematic_time(t), self.orbit.shaft_speed)?;
+                let ratio = motion.speed(t) / self.orbit.shaft_speed;
+                Some([x * ratio * ratio, y * ratio * ratio])
+            }
+        }
     }
 
     /// The same model with `K_n` multiplied by `factor`: for stability
@@ -182,7 +211,8 @@ impl RigidRingModel {
         self.stiffness
     }
 
-    /// `theta_j(t) = theta_0 + 2 pi j / Z + omega_c t`.
+    /// `theta_j = theta_0 + 2 pi j / Z + omega_c tau` at kinematic time
+    /// `tau` (section 10; `omega_c t` at constant speed).
     pub fn ball_angle(&self, ball: usize, t: f64) -> f64 {
         self.orbit.ball_angle(ball, t)
     }
@@ -192,7 +222,7 @@ impl RigidRingModel {
         self.orbit
     }
 
-    /// Visits every ball's contact geometry at time `t` for the relative
+    /// Visits every ball's contact geometry at kinematic time `t` for the relative
     /// displacement `(dx, dy, dz)`; with `with_defects` false the defect
     /// clearances are left out (the healthy bearing of the static start).
     /// The plain reading of section 3, one ball after the other.

@@ -10,6 +10,7 @@ use crate::integrate::{
     Dynamics, FastPath, OdeSystem, Stretch, dopri5_stable_step, linearised_eigenvalues,
 };
 use crate::record::Sample;
+use crate::speed::ShaftMotion;
 use crate::supports::{
     DOF, PEDESTAL_X, PEDESTAL_Y, RingForces, SHAFT_X, SHAFT_Y, SHAFT_Z, STATE_LEN,
 };
@@ -39,7 +40,10 @@ impl RigidRingSystem<'_> {
             q[SHAFT_Y] - q[PEDESTAL_Y],
             q[SHAFT_Z],
         ];
-        let f = self.model.contact_forces_with::<AVX2>(step, t, relative);
+        // The contact sees the kinematics, which depend on time only
+        // through the shaft angle (section 10).
+        let tau = self.model.kinematic_time(t);
+        let f = self.model.contact_forces_with::<AVX2>(step, tau, relative);
         // The balls are massless: the outer ring gets the inner ring's
         // force back.
         let mut contact = RingForces {
@@ -108,14 +112,27 @@ impl Dynamics for RigidRingSystem<'_> {
             .iter()
             .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
             .fold(f64::INFINITY, f64::min);
+        // At the profile's top speed a passage is shorter in proportion.
+        let passage = match model.motion() {
+            ShaftMotion::Constant { .. } => passage,
+            motion => passage * motion.reference_speed() / motion.max_speed(),
+        };
         // Steps end on every defect edge (`next_event`), so no step can
         // jump a defect; half a passage only keeps a few steps inside it.
         (passage / 2.0).min(self.stable_step())
     }
 
+    /// The kinks fall at kinematic times; the event is the time the shaft
+    /// gets there.
     fn next_event(&self, t: f64) -> f64 {
         let model = self.model;
-        crate::defect::next_kink_time_of(model.defects(), t, &model.orbit())
+        let motion = model.motion();
+        let tau = crate::defect::next_kink_time_of(
+            model.defects(),
+            motion.kinematic_time(t),
+            &model.orbit(),
+        );
+        motion.time_at_kinematic(tau)
     }
 
     #[inline]
@@ -129,8 +146,10 @@ impl FastPath for RigidRingSystem<'_> {
     type Step = StepContext;
 
     fn step_context(&self, stretch: Stretch, t: f64) -> StepContext {
-        self.model
-            .step_context(t, stretch == Stretch::MayTouchDefects)
+        self.model.step_context(
+            self.model.kinematic_time(t),
+            stretch == Stretch::MayTouchDefects,
+        )
     }
 
     /// Between two events the defects are all empty or not throughout
@@ -144,7 +163,7 @@ impl FastPath for RigidRingSystem<'_> {
             return Stretch::MayTouchDefects;
         }
         let middle = 0.5 * (t0 + t1);
-        if model.any_ball_in_a_defect(middle) {
+        if model.any_ball_in_a_defect(model.kinematic_time(middle)) {
             Stretch::MayTouchDefects
         } else {
             Stretch::Healthy
@@ -209,5 +228,82 @@ fn write_derivative_avx2(dydt: &mut [f64; STATE_LEN], v: &[f64; DOF], a: &[f64; 
         _mm256_storeu_pd(out, _mm256_set_pd(v[3], v[2], v[1], v[0]));
         _mm256_storeu_pd(out.add(4), _mm256_set_pd(a[1], a[0], v[5], v[4]));
         _mm256_storeu_pd(out.add(8), _mm256_set_pd(a[5], a[4], a[3], a[2]));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::case::Case;
+    use crate::defect::DefectLocation;
+    use std::f64::consts::PI;
+
+    /// Issue 27: on a 1000 to 2000 rpm ramp, every time a ball enters the
+    /// outer pit (from the model's event times) is the time the integral of
+    /// the speed puts it there, within 1e-9 s.
+    #[test]
+    fn ramp_defect_entries_fall_where_the_integral_of_the_speed_puts_them() {
+        let case = Case::cwru_6205_outer_ramp();
+        case.validate().expect("valid");
+        let model = RigidRingModel::new(&case);
+        let system = RigidRingSystem {
+            model: &model,
+            equilibrium: [0.0; DOF],
+        };
+        let mut events = Vec::new();
+        let mut t = 0.0;
+        let end = case.recording.settle_time + case.recording.record_time + 0.05;
+        while t < end {
+            t = system.next_event(t);
+            events.push(t);
+        }
+        // The same entries from the speed written out: 1000 rpm until the
+        // record starts, then a constant acceleration to 2000 rpm, held.
+        let rpm = 2.0 * PI / 60.0;
+        let (w0, w1) = (1000.0 * rpm, 2000.0 * rpm);
+        let (t0, t1) = (
+            case.recording.settle_time,
+            case.recording.settle_time + case.recording.record_time,
+        );
+        let a = (w1 - w0) / (t1 - t0);
+        let shaft_angle_at_t1 = w0 * t1 + 0.5 * a * (t1 - t0) * (t1 - t0);
+        let time_of_shaft_angle = |phi: f64| {
+            if phi <= w0 * t0 {
+                phi / w0
+            } else if phi <= shaft_angle_at_t1 {
+                // a s^2 / 2 + w0 s = phi - w0 t0
+                t0 + (-w0 + (w0 * w0 + 2.0 * a * (phi - w0 * t0)).sqrt()) / a
+            } else {
+                t1 + (phi - shaft_angle_at_t1) / w1
+            }
+        };
+        let g = &case.geometry;
+        let cage_ratio = (1.0 - g.gamma()) / 2.0;
+        let DefectLocation::Outer { angle } = case.defects[0].location else {
+            panic!("an outer pit")
+        };
+        // A ball's contact enters where its angle reaches the pit's leading
+        // edge, `phi_d - w / (2 r_o)`, modulo the ball spacing.
+        let edge = angle - case.defects[0].width / (2.0 * g.outer_race_radius());
+        let spacing = 2.0 * PI / g.ball_count as f64;
+        let mut entries = 0;
+        for n in 0.. {
+            let cage_angle = (edge - case.cage_angle).rem_euclid(spacing) + n as f64 * spacing;
+            let entry = time_of_shaft_angle(cage_angle / cage_ratio);
+            if entry > end - 0.05 {
+                break;
+            }
+            let nearest = events
+                .iter()
+                .map(|e| (e - entry).abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                nearest <= 1e-9,
+                "entry {n} at {entry} s: nearest event {nearest:e} s away"
+            );
+            entries += 1;
+        }
+        // BPFO is 60 to 120 Hz on the ramp: about 48 entries in 0.55 s.
+        assert!(entries > 40, "{entries} entries");
     }
 }
