@@ -62,6 +62,8 @@ pub const NS_PER_M: Unit = unit("N s/m", "ns_per_m", Conversion::Same);
 pub const N_PER_M1_5: Unit = unit("N/m^1.5", "n_per_m1_5", Conversion::Same);
 pub const S: Unit = unit("s", "s", Conversion::Same);
 pub const HZ: Unit = unit("Hz", "hz", Conversion::Same);
+/// Shaft orders: cycles per revolution of the shaft.
+pub const ORDER: Unit = unit("order", "order", Conversion::Same);
 pub const M_PER_S: Unit = unit("m/s", "m_per_s", Conversion::Same);
 pub const M_PER_S2: Unit = unit("m/s^2", "m_per_s2", Conversion::Same);
 /// A squared envelope spectrum of an acceleration.

@@ -22,7 +22,7 @@ use crate::record::{
 use crate::rigid_ring::{RigidRingModel, RigidRingSystem, StaticError, solve_static};
 use crate::signal::{
     BandAnalyzer, BandRms, BlockStats, EnvelopeAnalyzer, EnvelopeSummary, ISO_15242_BANDS_HZ,
-    summarize,
+    OrderSummary, fault_orders, order_spectrum, summarize, summarize_orders,
 };
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -250,7 +250,7 @@ fn simulate_measured(
     report.channels = ChannelTable {
         stats: stats.summaries(),
     };
-    report.envelope = envelope_of_signal(case, workspace);
+    (report.envelope, report.orders) = envelope_of_signal(case, workspace);
     report.velocity_bands = velocity_bands(case, workspace);
     report.noise = Some(AppliedNoise {
         seed: noise.seed,
@@ -262,8 +262,9 @@ fn simulate_measured(
 }
 
 /// The squared envelope spectrum of the workspace's envelope signal, kept
-/// in the workspace, and its summary.
-fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> EnvelopeSummary {
+/// in the workspace, and its summary; and the summary of its order
+/// spectrum (`crate::signal::orders`).
+fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> (EnvelopeSummary, OrderSummary) {
     let recording = case.recording;
     let frequencies = FaultFrequencies::new(&case.geometry, case.reference_speed());
     let signal = std::mem::take(&mut workspace.envelope_signal);
@@ -274,10 +275,24 @@ fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> EnvelopeSummary
     let envelope = summarize(spectrum, bin_width, &frequencies);
     kept.clear();
     kept.extend_from_slice(spectrum);
+    let motion = case.shaft_motion();
+    let (orders, order_width) = order_spectrum(
+        analyzer,
+        &signal,
+        case.envelope_band(),
+        recording.settle_time,
+        &motion,
+    );
+    let orders = summarize_orders(
+        &orders,
+        order_width,
+        &fault_orders(&case.geometry),
+        frequencies.shaft,
+    );
     workspace.envelope_spectrum = kept;
     workspace.envelope_bin_width = bin_width;
     workspace.envelope_signal = signal;
-    envelope
+    (envelope, orders)
 }
 
 /// Integrates a model from its static equilibrium `statics`, samples it,
@@ -305,7 +320,7 @@ fn integrate_and_report<D: FastPath>(
     );
     workspace.band_signal = band_signal;
     let integrated = integrated?;
-    let envelope = envelope_of_signal(case, workspace);
+    let (envelope, orders) = envelope_of_signal(case, workspace);
     let velocity_bands = velocity_bands(case, workspace);
     Ok(SimulationReport {
         model: case.model,
@@ -313,11 +328,78 @@ fn integrate_and_report<D: FastPath>(
         statics,
         channels: integrated.channels,
         envelope,
+        orders,
         envelope_band: case.envelope_band(),
         frequencies: FaultFrequencies::new(&case.geometry, case.reference_speed()),
+        fault_orders: fault_orders(&case.geometry),
+        constant_speed: case.speed_profile.is_none(),
         sample_count: case.recording.sample_count(),
         velocity_bands,
         solver: integrated.solver,
         noise: None,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::record::NoSink;
+
+    fn run(case: &Case) -> SimulationReport {
+        simulate(
+            case,
+            SimulationOptions::default(),
+            &mut Workspace::new(),
+            &mut NoSink,
+        )
+        .expect("simulates")
+    }
+
+    /// Issue 27: on a 1000 to 2000 rpm ramp the order envelope's largest
+    /// line is a BPFO harmonic, within one order bin, and stands 10 times
+    /// above the median.
+    #[test]
+    fn a_ramp_outer_pit_shows_bpfo_in_orders() {
+        let case = Case::cwru_6205_outer_ramp();
+        let report = run(&case);
+        let orders = report.orders;
+        let bpfo = report.fault_orders.bpfo;
+        let harmonic = (orders.peak_order / bpfo).round().max(1.0);
+        assert!(
+            (orders.peak_order - harmonic * bpfo).abs() <= orders.bin_width_orders,
+            "peak at order {}, BPFO {bpfo}",
+            orders.peak_order
+        );
+        assert!(
+            orders.bpfo >= 10.0 * orders.median,
+            "BPFO line {} against median {}",
+            orders.bpfo,
+            orders.median
+        );
+        // The frequencies in Hz are at the record's mean speed, 1500 rpm.
+        assert!((report.frequencies.shaft - 25.0).abs() < 1e-9);
+        assert!(!report.constant_speed);
+    }
+
+    /// At a constant speed, angle and time are proportional: the order
+    /// envelope is the Hz envelope with its axis divided by `f_s`.
+    #[test]
+    fn at_a_constant_speed_orders_and_hz_agree() {
+        let case = Case::cwru_6205_outer();
+        let report = run(&case);
+        let (e, o, f) = (&report.envelope, &report.orders, &report.frequencies);
+        let tolerance = 1e-9 * e.bpfo.max(e.median);
+        for (hz, order) in [
+            (e.median, o.median),
+            (e.ftf, o.ftf),
+            (e.bpfo, o.bpfo),
+            (e.bpfi, o.bpfi),
+            (e.bsf, o.bsf),
+            (e.bsf2, o.bsf2),
+        ] {
+            assert!((hz - order).abs() <= tolerance, "{hz} Hz vs {order} orders");
+        }
+        assert!((o.peak_order * f.shaft - e.peak_frequency_hz).abs() < 1e-6);
+        assert!((report.fault_orders.bpfo * f.shaft - f.bpfo).abs() < 1e-9);
+    }
 }

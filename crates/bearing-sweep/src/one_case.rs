@@ -118,9 +118,18 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
         channels.insert(channel.name().into(), stats_json(report, channel));
     }
     let e = &report.envelope;
+    let o = &report.orders;
+    let fo = &report.fault_orders;
     let mut object = json!({
         "model": report.model.name(),
         "frequencies_hz": {"shaft": f.shaft, "ftf": f.ftf, "bpfo": f.bpfo, "bpfi": f.bpfi, "bsf": f.bsf},
+        // Kinematic, at the reference speed (the constant speed, or a
+        // profile's mean over the record), and in shaft orders.
+        "speed": {
+            "profile": if report.constant_speed { "constant" } else { "piecewise_linear" },
+            "frequencies_hz_at": if report.constant_speed { "the constant speed" } else { "the record's mean speed" },
+        },
+        "frequencies_orders": {"ftf": fo.ftf, "bpfo": fo.bpfo, "bpfi": fo.bpfi, "bsf": fo.bsf},
         "stiffness": {
             "inner": report.stiffness.inner,
             "outer": report.stiffness.outer,
@@ -150,6 +159,18 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
             "bsf2": e.bsf2,
         },
         // ISO 15242's low, medium and high bands, then the case's own.
+        // The same envelope resampled by the shaft angle, in shaft orders.
+        "order_envelope": {
+            "signal": "resonator_y_acceleration",
+            "bin_width_orders": o.bin_width_orders,
+            "peak_order": o.peak_order,
+            "median": o.median,
+            "ftf": o.ftf,
+            "bpfo": o.bpfo,
+            "bpfi": o.bpfi,
+            "bsf": o.bsf,
+            "bsf2": o.bsf2,
+        },
         "velocity_bands": {
             "signal": "pedestal_y_velocity",
             "bands_hz": report.velocity_bands.iter().map(|b| [b.low_hz, b.high_hz]).collect::<Vec<_>>(),

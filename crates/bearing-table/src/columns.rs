@@ -131,6 +131,14 @@ pub fn result_columns() -> Vec<ResultColumn> {
         output("envelope_bpfi", envelope, |r| r.envelope.bpfi),
         output("envelope_bsf", envelope, |r| r.envelope.bsf),
         output("envelope_bsf2", envelope, |r| r.envelope.bsf2),
+        // The same envelope in shaft orders (docs/model.md section 10).
+        output("envelope_peak", units::ORDER, |r| r.orders.peak_order),
+        output("envelope_median_order", envelope, |r| r.orders.median),
+        output("envelope_ftf_order", envelope, |r| r.orders.ftf),
+        output("envelope_bpfo_order", envelope, |r| r.orders.bpfo),
+        output("envelope_bpfi_order", envelope, |r| r.orders.bpfi),
+        output("envelope_bsf_order", envelope, |r| r.orders.bsf),
+        output("envelope_bsf2_order", envelope, |r| r.orders.bsf2),
         output("envelope_band_low", units::HZ, |r| r.envelope_band.0),
         output("envelope_band_high", units::HZ, |r| r.envelope_band.1),
         // The pedestal's vertical velocity rms in the bands of ISO 15242
@@ -151,6 +159,10 @@ pub fn result_columns() -> Vec<ResultColumn> {
         output("bpfo", units::HZ, |r| r.frequencies.bpfo),
         output("bpfi", units::HZ, |r| r.frequencies.bpfi),
         output("bsf", units::HZ, |r| r.frequencies.bsf),
+        output("ftf", units::ORDER, |r| r.fault_orders.ftf),
+        output("bpfo", units::ORDER, |r| r.fault_orders.bpfo),
+        output("bpfi", units::ORDER, |r| r.fault_orders.bpfi),
+        output("bsf", units::ORDER, |r| r.fault_orders.bsf),
         output("contact_stiffness", units::N_PER_M1_5, |r| {
             r.stiffness.combined
         }),
@@ -198,9 +210,9 @@ mod tests {
     #[test]
     fn result_columns_are_unique_and_have_units() {
         let columns = result_columns();
-        // Six channels x three quantities x five statistics, 23 others and
-        // the three ISO 15242 band velocities.
-        assert_eq!(columns.len(), 6 * 3 * 5 + 23 + 3);
+        // Six channels x three quantities x five statistics, 23 others,
+        // the three ISO 15242 band velocities and 11 in shaft orders.
+        assert_eq!(columns.len(), 6 * 3 * 5 + 23 + 3 + 11);
         let mut names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
         names.sort_unstable();
         names.dedup();
@@ -233,6 +245,8 @@ mod tests {
             Role::Statistic
         );
         assert_eq!(role("envelope_bpfo_m2_per_s4"), Role::Output);
+        assert_eq!(role("envelope_bpfo_order_m2_per_s4"), Role::Output);
+        assert_eq!(role("bpfo_order"), Role::Output);
         assert_eq!(role("speed_rpm"), Role::Parameter);
         assert!(Role::Label.describes_case() && !Role::Output.describes_case());
     }

@@ -5,7 +5,7 @@ use super::channels::{Channel, Quantity, SERIES_COUNT, series_index};
 use crate::case::ModelKind;
 use crate::contact::ContactStiffness;
 use crate::kinematics::FaultFrequencies;
-use crate::signal::{BandRms, ChannelStats, EnvelopeSummary};
+use crate::signal::{BandRms, ChannelStats, EnvelopeSummary, OrderSummary};
 use serde::{Deserialize, Serialize};
 
 /// Statistics of every recorded series.
@@ -51,12 +51,21 @@ pub const BAND_SERIES: (Channel, Quantity) = (Channel::PedestalY, Quantity::Velo
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimulationReport {
     pub model: ModelKind,
+    /// The characteristic frequencies (Hz) at the reference speed: the
+    /// constant speed, or a profile's mean speed over the record.
     pub frequencies: FaultFrequencies,
+    /// The same in shaft orders (`shaft` is 1).
+    pub fault_orders: FaultFrequencies,
+    /// Whether the shaft turned at a constant speed (no speed profile).
+    pub constant_speed: bool,
     pub stiffness: ContactStiffness,
     pub statics: StaticSolution,
     pub channels: ChannelTable,
     /// Squared envelope spectrum of [`ENVELOPE_SERIES`].
     pub envelope: EnvelopeSummary,
+    /// The same envelope's spectrum in shaft orders, resampled by the
+    /// shaft angle (`crate::signal::orders`).
+    pub orders: OrderSummary,
     /// The band-pass used for the envelope (Hz).
     pub envelope_band: (f64, f64),
     pub sample_count: usize,

@@ -184,6 +184,11 @@ impl EnvelopeAnalyzer {
         self.record.len()
     }
 
+    /// The sample rate of the records it analyses (Hz).
+    pub fn sample_rate_hz(&self) -> f64 {
+        self.sample_rate_hz
+    }
+
     /// Frequency spacing of the spectrum bins (Hz).
     pub fn bin_width_hz(&self) -> f64 {
         self.sample_rate_hz / self.len() as f64
@@ -201,6 +206,55 @@ impl EnvelopeAnalyzer {
     /// # Panics
     /// If `signal.len() != self.len()`.
     pub fn squared_envelope_spectrum(&mut self, signal: &[f64], band_hz: (f64, f64)) -> &[f64] {
+        let sum = self.form_squared_envelope(signal, band_hz);
+        let n = self.len();
+        let envelope = &mut self.envelope;
+        let m = envelope.len();
+        // The envelope's mean is the band power, large next to the
+        // modulation we want; removing it keeps its leakage off the low bins.
+        // The Hann window keeps a line's leakage off the bins between the
+        // lines: defect spectra are dense combs (harmonics and cage-rate
+        // sidebands), and a rectangular window's slowly decaying sidelobes
+        // would fill the gaps and raise the median the lines are judged by.
+        let inv_m = 1.0 / m as f64;
+        let envelope_mean = sum * inv_m;
+        for (z, w) in envelope.buffer.iter_mut().zip(&envelope.window) {
+            z.re = (z.re - envelope_mean) * w;
+        }
+        envelope
+            .forward
+            .process_with_scratch(&mut envelope.buffer, &mut envelope.scratch);
+
+        // A real cosine splits its amplitude between bins k and m - k, hence
+        // the factor 2 for every bin except DC and (even n) Nyquist. Above
+        // m / 2 the envelope has nothing.
+        self.spectrum.fill(0.0);
+        for (k, (amplitude, x)) in self
+            .spectrum
+            .iter_mut()
+            .zip(&envelope.buffer[..m / 2 + 1])
+            .enumerate()
+        {
+            let sides = if k == 0 || 2 * k == n { 1.0 } else { 2.0 };
+            *amplitude = sides * x.norm() * inv_m;
+        }
+        &self.spectrum
+    }
+
+    /// The squared envelope `|z|^2` of `signal` demodulated in `band_hz`,
+    /// as [`Self::squared_envelope_spectrum`] forms it: `out` gets `m`
+    /// samples spread evenly over the record (sample `i` at `i T / m` from
+    /// its start, `T` the record's duration), `m` as small as the band
+    /// allows (the module docs). What the order analysis resamples.
+    pub fn squared_envelope(&mut self, signal: &[f64], band_hz: (f64, f64), out: &mut Vec<f64>) {
+        self.form_squared_envelope(signal, band_hz);
+        out.clear();
+        out.extend(self.envelope.buffer.iter().map(|z| z.re));
+    }
+
+    /// The squared envelope into the envelope buffer's real parts; returns
+    /// their sum.
+    fn form_squared_envelope(&mut self, signal: &[f64], band_hz: (f64, f64)) -> f64 {
         let n = self.len();
         assert_eq!(
             signal.len(),
@@ -248,35 +302,7 @@ impl EnvelopeAnalyzer {
             sum += squared;
             *z = Complex::new(squared, 0.0);
         }
-        // The envelope's mean is the band power, large next to the
-        // modulation we want; removing it keeps its leakage off the low bins.
-        // The Hann window keeps a line's leakage off the bins between the
-        // lines: defect spectra are dense combs (harmonics and cage-rate
-        // sidebands), and a rectangular window's slowly decaying sidelobes
-        // would fill the gaps and raise the median the lines are judged by.
-        let inv_m = 1.0 / m as f64;
-        let envelope_mean = sum * inv_m;
-        for (z, w) in envelope.buffer.iter_mut().zip(&envelope.window) {
-            z.re = (z.re - envelope_mean) * w;
-        }
-        envelope
-            .forward
-            .process_with_scratch(&mut envelope.buffer, &mut envelope.scratch);
-
-        // A real cosine splits its amplitude between bins k and m - k, hence
-        // the factor 2 for every bin except DC and (even n) Nyquist. Above
-        // m / 2 the envelope has nothing.
-        self.spectrum.fill(0.0);
-        for (k, (amplitude, x)) in self
-            .spectrum
-            .iter_mut()
-            .zip(&envelope.buffer[..m / 2 + 1])
-            .enumerate()
-        {
-            let sides = if k == 0 || 2 * k == n { 1.0 } else { 2.0 };
-            *amplitude = sides * x.norm() * inv_m;
-        }
-        &self.spectrum
+        sum
     }
 }
 
@@ -325,7 +351,19 @@ pub fn summarize(
     bin_width_hz: f64,
     frequencies: &FaultFrequencies,
 ) -> EnvelopeSummary {
-    let (low, high) = SEARCH_BAND_HZ;
+    summarize_in(spectrum, bin_width_hz, frequencies, SEARCH_BAND_HZ)
+}
+
+/// [`summarize`] with the dominant line and the median sought in `band`
+/// (`[low, high]`, in the unit of `bin_width`): the order spectrum's
+/// summary has its bins and frequencies in shaft orders.
+pub fn summarize_in(
+    spectrum: &[f64],
+    bin_width_hz: f64,
+    frequencies: &FaultFrequencies,
+    band: (f64, f64),
+) -> EnvelopeSummary {
+    let (low, high) = band;
     let in_band = |k: usize| (low..=high).contains(&(k as f64 * bin_width_hz));
     // Bin frequencies increase with k, so the band is a contiguous range.
     let first = (0..spectrum.len()).find(|&k| in_band(k));

@@ -1,0 +1,211 @@
+//! Order analysis: the squared envelope spectrum in shaft orders
+//! (docs/model.md section 10). At a varying speed a defect's impacts come
+//! at a fixed number per shaft revolution, not per second, so its lines
+//! smear across a spectrum in Hz. Resampled at equal increments of the
+//! known shaft angle (angular resampling, the computed-order-tracking of
+//! Fyfe and Munck, 1997), the envelope repeats per revolution again, and
+//! its spectrum in orders (cycles per revolution) shows the lines sharp: a
+//! BPFO line at `BPFO / f_s` orders whatever the speed.
+//!
+//! The envelope is the one [`EnvelopeAnalyzer::squared_envelope`] forms,
+//! band-limited and sampled above twice its band; linear interpolation
+//! between its samples passes the low orders where the defect lines are
+//! with a loss below one per cent (at a line a twentieth of the envelope's
+//! rate, `sinc^2` of 0.05).
+
+use super::envelope::{EnvelopeAnalyzer, EnvelopeSummary, SEARCH_BAND_HZ, summarize_in};
+use crate::kinematics::FaultFrequencies;
+use crate::speed::ShaftMotion;
+use realfft::RealFftPlanner;
+use serde::{Deserialize, Serialize};
+
+/// What is kept of the order spectrum: as [`EnvelopeSummary`], with the
+/// dominant line in orders and the amplitudes at the characteristic
+/// orders.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct OrderSummary {
+    /// Order of the largest line in the search band (the Hz search band
+    /// at the reference speed).
+    pub peak_order: f64,
+    /// Median amplitude in the search band.
+    pub median: f64,
+    /// Amplitudes at the FTF, BPFO, BPFI, BSF and 2 BSF orders.
+    pub ftf: f64,
+    pub bpfo: f64,
+    pub bpfi: f64,
+    pub bsf: f64,
+    pub bsf2: f64,
+    /// The spectrum's bin width (orders): one over the revolutions the
+    /// record spans.
+    pub bin_width_orders: f64,
+}
+
+/// The squared envelope spectrum of `signal` (a record starting at
+/// `start` s, sampled at `sample_rate` Hz) demodulated in `band_hz`, in
+/// shaft orders: amplitude per bin, bin `k` at `k` times the returned bin
+/// width (orders). The shaft turns as `motion` says.
+pub fn order_spectrum(
+    analyzer: &mut EnvelopeAnalyzer,
+    signal: &[f64],
+    band_hz: (f64, f64),
+    start: f64,
+    motion: &ShaftMotion,
+) -> (Vec<f64>, f64) {
+    let duration = signal.len() as f64 / analyzer.sample_rate_hz();
+    let mut envelope = Vec::new();
+    analyzer.squared_envelope(signal, band_hz, &mut envelope);
+    let m = envelope.len();
+    let (first, last) = (motion.angle(start), motion.angle(start + duration));
+    let revolutions = (last - first) / (2.0 * std::f64::consts::PI);
+    // Equal angle steps over the record, as many as the envelope has
+    // samples: at a constant speed they fall on its samples.
+    let angle_step = (last - first) / m as f64;
+    let rate = m as f64 / duration;
+    let resampled: Vec<f64> = (0..m)
+        .map(|i| {
+            let t = motion.time_at_angle(first + i as f64 * angle_step);
+            let position = ((t - start) * rate).clamp(0.0, (m - 1) as f64);
+            let below = position.floor() as usize;
+            let fraction = position - below as f64;
+            // The envelope is periodic over the record.
+            let above = (below + 1) % m;
+            envelope[below] + fraction * (envelope[above] - envelope[below])
+        })
+        .collect();
+    (spectrum_of(&resampled), 1.0 / revolutions)
+}
+
+/// One-sided amplitude spectrum of `x` less its mean, Hann-windowed and
+/// calibrated as the envelope spectrum is (a cosine on a bin reads its
+/// amplitude).
+fn spectrum_of(x: &[f64]) -> Vec<f64> {
+    let m = x.len();
+    let mean = x.iter().sum::<f64>() / m as f64;
+    let raw: Vec<f64> = (0..m)
+        .map(|k| 0.5 * (1.0 - (2.0 * std::f64::consts::PI * k as f64 / m as f64).cos()))
+        .collect();
+    let gain = raw.iter().sum::<f64>() / m as f64;
+    let fft = RealFftPlanner::<f64>::new().plan_fft_forward(m);
+    let mut input: Vec<f64> = x
+        .iter()
+        .zip(&raw)
+        .map(|(v, w)| (v - mean) * w / gain)
+        .collect();
+    let mut output = fft.make_output_vec();
+    fft.process(&mut input, &mut output)
+        .expect("the buffers were made by the plan");
+    output
+        .iter()
+        .enumerate()
+        .map(|(k, z)| {
+            let sides = if k == 0 || 2 * k == m { 1.0 } else { 2.0 };
+            sides * z.norm() / m as f64
+        })
+        .collect()
+}
+
+/// The characteristic frequencies in shaft orders: their ratios to the
+/// shaft frequency, the same at every speed (`shaft` is 1).
+pub fn fault_orders(geometry: &crate::geometry::BearingGeometry) -> FaultFrequencies {
+    FaultFrequencies::new(geometry, 2.0 * std::f64::consts::PI)
+}
+
+/// Reduces an order spectrum to an [`OrderSummary`]: the search band is
+/// [`SEARCH_BAND_HZ`] at the reference shaft frequency `shaft_hz`.
+pub fn summarize_orders(
+    spectrum: &[f64],
+    bin_width_orders: f64,
+    orders: &FaultFrequencies,
+    shaft_hz: f64,
+) -> OrderSummary {
+    let band = (SEARCH_BAND_HZ.0 / shaft_hz, SEARCH_BAND_HZ.1 / shaft_hz);
+    let EnvelopeSummary {
+        peak_frequency_hz,
+        median,
+        ftf,
+        bpfo,
+        bpfi,
+        bsf,
+        bsf2,
+    } = summarize_in(spectrum, bin_width_orders, orders, band);
+    OrderSummary {
+        peak_order: peak_frequency_hz,
+        median,
+        ftf,
+        bpfo,
+        bpfi,
+        bsf,
+        bsf2,
+        bin_width_orders,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::speed::SpeedProfile;
+    use std::f64::consts::PI;
+
+    const RATE: f64 = 50_000.0;
+    const LEN: usize = 25_000;
+    const BAND: (f64, f64) = (3000.0, 6500.0);
+
+    /// A 4.7 kHz carrier modulated `order` times per revolution of a shaft
+    /// turning as `motion`.
+    fn modulated(motion: &ShaftMotion, order: f64) -> Vec<f64> {
+        (0..LEN)
+            .map(|k| {
+                let t = k as f64 / RATE;
+                let phi = motion.angle(t);
+                (1.0 + 0.5 * (order * phi).cos()) * (2.0 * PI * 4700.0 * t).cos()
+            })
+            .collect()
+    }
+
+    fn peak(spectrum: &[f64], bin_width: f64, from: f64) -> f64 {
+        let first = (from / bin_width) as usize;
+        let k = (first..spectrum.len())
+            .max_by(|&a, &b| spectrum[a].total_cmp(&spectrum[b]))
+            .expect("bins");
+        k as f64 * bin_width
+    }
+
+    #[test]
+    fn a_run_up_line_is_sharp_in_orders_and_smeared_in_hz() {
+        let profile = SpeedProfile::ramp(0.0, 0.5, 100.0, 200.0);
+        let motion = ShaftMotion::new(100.0, Some(&profile), 150.0);
+        let signal = modulated(&motion, 5.3);
+        let mut analyzer = EnvelopeAnalyzer::new(LEN, RATE);
+        let (orders, width) = order_spectrum(&mut analyzer, &signal, BAND, 0.0, &motion);
+        // 0.5 s at a mean of 150 rad/s: 11.9 revolutions, bins of 0.084.
+        assert!((width - 2.0 * PI / 75.0).abs() < 1e-9, "{width}");
+        let found = peak(&orders, width, 2.0);
+        assert!((found - 5.3).abs() <= width, "peak at order {found}");
+        let line = orders[(5.3 / width).round() as usize];
+        // In Hz the same line is spread over 84 to 169 Hz, its peak far
+        // lower than in orders.
+        let hz = analyzer.squared_envelope_spectrum(&signal, BAND).to_vec();
+        let hz_peak = hz[20..].iter().copied().fold(0.0, f64::max);
+        assert!(line > 3.0 * hz_peak, "orders {line}, Hz {hz_peak}");
+    }
+
+    #[test]
+    fn at_a_constant_speed_the_order_spectrum_is_the_hz_spectrum() {
+        let motion = ShaftMotion::Constant { speed: 150.0 };
+        let signal = modulated(&motion, 5.3);
+        let mut analyzer = EnvelopeAnalyzer::new(LEN, RATE);
+        let hz = analyzer.squared_envelope_spectrum(&signal, BAND).to_vec();
+        let hz_width = analyzer.bin_width_hz();
+        let (orders, width) = order_spectrum(&mut analyzer, &signal, BAND, 0.0, &motion);
+        let shaft_hz = 150.0 / (2.0 * PI);
+        assert!((width * shaft_hz - hz_width).abs() < 1e-12);
+        let scale = hz.iter().copied().fold(0.0, f64::max);
+        for (k, o) in orders.iter().enumerate() {
+            assert!(
+                (o - hz[k]).abs() < 1e-9 * scale,
+                "bin {k}: {o} vs {}",
+                hz[k]
+            );
+        }
+    }
+}
