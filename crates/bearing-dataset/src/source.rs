@@ -7,6 +7,7 @@ use arrow_array::{
     UInt32Array, UInt64Array,
 };
 use bearing_dynamics::{Channel, Quantity};
+use bearing_sweep::series::Series;
 use bearing_table::{CASE_ID, Role, SERIES_FILE, STATUS, STATUS_OK, read_table, role};
 use std::path::{Path, PathBuf};
 
@@ -204,9 +205,13 @@ pub fn read_series(path: &Path) -> Result<(Vec<f64>, Vec<Signal>), DatasetError>
             .ok_or_else(|| {
                 DatasetError::invalid(path, format!("column `{name}` is not a series"))
             })?;
+        // A tachometer channel is not a vibration signal of the data set.
+        let Series::Body(channel, quantity) = parsed[0] else {
+            continue;
+        };
         signals.push(Signal {
-            channel: parsed[0].0,
-            quantity: parsed[0].1,
+            channel,
+            quantity,
             values: Vec::new(),
         });
     }

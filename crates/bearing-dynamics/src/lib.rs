@@ -48,9 +48,10 @@
 //!
 //! A new model is a folder beside `rigid_ring/` whose system implements
 //! [`integrate::Dynamics`]; a new defect shape is a profile in `defect/`;
-//! anything that changes how balls and rings turn (speed, slip) is
-//! [`kinematics::Orbit`], which the ball angles and the defect events of
-//! both models read.
+//! anything that changes how balls and rings turn is [`kinematics::Orbit`],
+//! which the ball angles and the defect events of both models read, and
+//! [`speed::ShaftMotion`], the shaft angle whose kinematic time they read
+//! them at (a varying speed, docs/model.md section 10).
 //!
 //! The hot path is one function per instruction set: the sampling loop,
 //! the stepper, the model's right-hand side and the contact kernel are
@@ -88,7 +89,7 @@ pub use integrate::{InstructionSet, Integrator};
 pub use kinematics::FaultFrequencies;
 pub use record::{
     AppliedNoise, Channel, ChannelTable, NoSink, PedestalStatistics, Quantity, Sample, SampleSink,
-    SimulationReport, SolverStats, StaticSolution, pedestal_deviation,
+    SimulationReport, SolverStats, StaticSolution, Tachometer, pedestal_deviation,
 };
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{SimulationError, SimulationOptions, Workspace, simulate};

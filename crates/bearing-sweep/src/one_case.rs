@@ -6,7 +6,7 @@
 //! `docs/case-format.md`): SI units throughout, every `-0.0` written as
 //! `0.0`.
 
-use crate::series::SeriesRecorder;
+use crate::series::{Series, SeriesRecorder};
 use bearing_case::ResolvedCase;
 use bearing_dynamics::{
     AppliedNoise, Channel, NoSink, Quantity, SampleSink, SimulationError, SimulationOptions,
@@ -31,12 +31,15 @@ pub struct CaseRun {
 }
 
 /// Simulates a resolved case, recording `series` if given (an empty list:
-/// all 18).
+/// the 18 body series).
 pub fn run_case(
     resolved: &ResolvedCase,
-    series: Option<&[(Channel, Quantity)]>,
+    series: Option<&[Series]>,
 ) -> Result<CaseRun, SimulationError> {
     let mut recorder = series.map(SeriesRecorder::new);
+    if let Some(recorder) = recorder.as_mut() {
+        recorder.start_case(&resolved.case);
+    }
     let sink: &mut dyn SampleSink = match recorder.as_mut() {
         Some(recorder) => recorder,
         None => &mut NoSink,

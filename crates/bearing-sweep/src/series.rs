@@ -1,10 +1,11 @@
 //! Recorded time series to Parquet: one column per channel and quantity
-//! plus `t_s`, SI units, with the case's labels in the file's key-value
-//! metadata so a data set of many files stays self-describing.
+//! (and per tachometer channel asked for) plus `t_s`, SI units, with the
+//! case's labels in the file's key-value metadata so a data set of many
+//! files stays self-describing.
 
 use arrow_array::{ArrayRef, Float64Array, RecordBatch};
 use arrow_schema::{DataType, Field, Schema};
-use bearing_dynamics::{Channel, Quantity, Sample, SampleSink};
+use bearing_dynamics::{Case, Channel, Quantity, Sample, SampleSink, ShaftMotion, Tachometer};
 use parquet::arrow::ArrowWriter;
 use parquet::basic::{Compression, ZstdLevel};
 use parquet::file::metadata::KeyValue;
@@ -13,19 +14,48 @@ use std::collections::HashMap;
 use std::path::Path;
 use std::sync::Arc;
 
+/// A recorded series: a body's coordinate and quantity, or a tachometer
+/// channel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Series {
+    Body(Channel, Quantity),
+    Tachometer(Tachometer),
+}
+
+impl Series {
+    /// The column name: `pedestal_y_acceleration`, `keyphasor`.
+    pub fn column(self) -> String {
+        match self {
+            Series::Body(channel, quantity) => series_column(channel, quantity),
+            Series::Tachometer(tachometer) => tachometer.name().to_string(),
+        }
+    }
+
+    fn unit(self) -> &'static str {
+        match self {
+            Series::Body(_, quantity) => bearing_table::quantity_unit(quantity).symbol,
+            Series::Tachometer(tachometer) => tachometer.unit(),
+        }
+    }
+}
+
 /// Keeps the chosen series of one simulation in memory.
 #[derive(Debug, Clone)]
 pub struct SeriesRecorder {
-    selected: Vec<(Channel, Quantity)>,
+    selected: Vec<Series>,
     time: Vec<f64>,
     columns: Vec<Vec<f64>>,
+    /// The shaft's motion and the sample interval (s) of the case being
+    /// recorded, for the tachometer channels ([`Self::start_case`]).
+    shaft: Option<(ShaftMotion, f64)>,
 }
 
 impl SeriesRecorder {
-    /// Records `selected` series; every series when `selected` is empty.
-    pub fn new(selected: &[(Channel, Quantity)]) -> Self {
-        let selected: Vec<(Channel, Quantity)> = if selected.is_empty() {
-            all_series().collect()
+    /// Records `selected` series; every body series when `selected` is
+    /// empty.
+    pub fn new(selected: &[Series]) -> Self {
+        let selected: Vec<Series> = if selected.is_empty() {
+            all_series().map(|(c, q)| Series::Body(c, q)).collect()
         } else {
             selected.to_vec()
         };
@@ -34,7 +64,15 @@ impl SeriesRecorder {
             selected,
             time: Vec::new(),
             columns,
+            shaft: None,
         }
+    }
+
+    /// Forgets what was recorded and readies the tachometer channels for
+    /// `case`; a recorder never told its case records NaN in them.
+    pub fn start_case(&mut self, case: &Case) {
+        self.clear();
+        self.shaft = Some((case.shaft_motion(), 1.0 / case.recording.sample_rate));
     }
 
     /// Forgets what was recorded, keeping the allocations.
@@ -55,11 +93,16 @@ impl SeriesRecorder {
         &self.time
     }
 
-    /// The recorded values of one series, if it was selected.
+    /// The recorded values of one body series, if it was selected.
     pub fn series(&self, channel: Channel, quantity: Quantity) -> Option<&[f64]> {
+        self.values(Series::Body(channel, quantity))
+    }
+
+    /// The recorded values of one series, if it was selected.
+    pub fn values(&self, series: Series) -> Option<&[f64]> {
         self.selected
             .iter()
-            .position(|&s| s == (channel, quantity))
+            .position(|&s| s == series)
             .map(|i| self.columns[i].as_slice())
     }
 
@@ -69,11 +112,8 @@ impl SeriesRecorder {
     pub fn into_batch(self, metadata: &[(String, String)]) -> Result<RecordBatch, SeriesError> {
         let mut fields = vec![unit_field("t_s", bearing_case::units::S.symbol)];
         let mut arrays: Vec<ArrayRef> = vec![Arc::new(Float64Array::from(self.time))];
-        for (&(channel, quantity), values) in self.selected.iter().zip(self.columns) {
-            fields.push(unit_field(
-                &series_column(channel, quantity),
-                bearing_table::quantity_unit(quantity).symbol,
-            ));
+        for (&series, values) in self.selected.iter().zip(self.columns) {
+            fields.push(unit_field(&series.column(), series.unit()));
             arrays.push(Arc::new(Float64Array::from(values)));
         }
         // In the Arrow schema too: pyarrow and polars show that one.
@@ -115,8 +155,14 @@ impl SeriesRecorder {
 impl SampleSink for SeriesRecorder {
     fn record(&mut self, _index: usize, t: f64, sample: &Sample) {
         self.time.push(t);
-        for (&(channel, quantity), column) in self.selected.iter().zip(&mut self.columns) {
-            column.push(sample.get(channel, quantity));
+        for (&series, column) in self.selected.iter().zip(&mut self.columns) {
+            column.push(match (series, &self.shaft) {
+                (Series::Body(channel, quantity), _) => sample.get(channel, quantity),
+                (Series::Tachometer(tachometer), Some((motion, interval))) => {
+                    tachometer.value(motion, t, *interval)
+                }
+                (Series::Tachometer(_), None) => f64::NAN,
+            });
         }
     }
 }
@@ -134,31 +180,47 @@ pub fn series_column(channel: Channel, quantity: Quantity) -> String {
 }
 
 /// Parses `pedestal_y_acceleration` back; also accepts `pedestal_y` alone,
-/// meaning all three quantities.
-pub fn parse_series(name: &str) -> Option<Vec<(Channel, Quantity)>> {
+/// meaning all three quantities, and the tachometer channels
+/// (`shaft_speed_rad_per_s`, `keyphasor`).
+pub fn parse_series(name: &str) -> Option<Vec<Series>> {
+    if let Some(tachometer) = Tachometer::from_name(name) {
+        return Some(vec![Series::Tachometer(tachometer)]);
+    }
     if let Some(channel) = Channel::from_name(name) {
-        return Some(Quantity::ALL.into_iter().map(|q| (channel, q)).collect());
+        return Some(
+            Quantity::ALL
+                .into_iter()
+                .map(|q| Series::Body(channel, q))
+                .collect(),
+        );
     }
     let (channel, quantity) = name.rsplit_once('_')?;
-    Some(vec![(
+    Some(vec![Series::Body(
         Channel::from_name(channel)?,
         Quantity::from_name(quantity)?,
     )])
 }
 
+/// What an unknown series name is told: the names there are.
+pub fn known_series() -> String {
+    format!(
+        "use a channel ({}) optionally followed by _displacement, _velocity or _acceleration, or a tachometer channel ({})",
+        Channel::ALL.map(|c| c.name()).join(", "),
+        Tachometer::ALL.map(|c| c.name()).join(", ")
+    )
+}
+
 /// Series named as `bearing simulate --channels` takes them, each by
 /// [`parse_series`], in the order given; an unknown name is an error that
 /// says which names are known.
-pub fn parse_series_list(names: &[impl AsRef<str>]) -> Result<Vec<(Channel, Quantity)>, String> {
+pub fn parse_series_list(names: &[impl AsRef<str>]) -> Result<Vec<Series>, String> {
     let mut selected = Vec::new();
     for name in names {
         let name = name.as_ref();
-        selected.extend(parse_series(name).ok_or_else(|| {
-            format!(
-                "unknown series `{name}`; use a channel ({}) optionally followed by _displacement, _velocity or _acceleration",
-                Channel::ALL.map(|c| c.name()).join(", ")
-            )
-        })?);
+        selected.extend(
+            parse_series(name)
+                .ok_or_else(|| format!("unknown series `{name}`; {}", known_series()))?,
+        );
     }
     Ok(selected)
 }

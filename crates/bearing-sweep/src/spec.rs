@@ -9,7 +9,6 @@ use crate::series::parse_series;
 use crate::source::{SpecSource, document};
 use crate::spans::Located;
 use bearing_case::FieldError;
-use bearing_dynamics::{Channel, Quantity};
 use serde::Deserialize;
 
 /// Plans larger than this are refused unless `max_cases` raises the cap.
@@ -170,7 +169,7 @@ pub(crate) enum BaseOrigin {
 /// cases.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeriesOptions {
-    pub selected: Vec<(Channel, Quantity)>,
+    pub selected: Vec<crate::series::Series>,
     /// Every case whose `case_index` is a multiple of this.
     pub every: u64,
     /// Only these cases, when given.
@@ -533,10 +532,7 @@ fn series_options(file: &SeriesFile) -> Result<SeriesOptions, FieldError> {
         let series = parse_series(name).ok_or_else(|| {
             FieldError::new(
                 format!("series.channels[{i}]"),
-                format!(
-                    "unknown series `{name}`; use a channel ({}) optionally followed by _displacement, _velocity or _acceleration",
-                    Channel::ALL.map(|c| c.name()).join(", ")
-                ),
+                format!("unknown series `{name}`; {}", crate::series::known_series()),
             )
         })?;
         for s in series {

@@ -126,7 +126,7 @@ impl Workers<'_> {
             let mut no_sink = NoSink;
             let sink: &mut dyn SampleSink = match recorder.as_deref_mut() {
                 Some(recorder) => {
-                    recorder.clear();
+                    recorder.start_case(&resolved.case);
                     recorder
                 }
                 None => &mut no_sink,

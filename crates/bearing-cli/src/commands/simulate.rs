@@ -8,7 +8,7 @@ use bearing_dataset::csv::series_csv;
 use bearing_dataset::source::Signal;
 use bearing_dynamics::{Channel, Quantity, SimulationReport};
 use bearing_sweep::one_case::{first_non_finite, report_json, run_case, series_metadata};
-use bearing_sweep::series::{all_series, parse_series_list};
+use bearing_sweep::series::{Series, all_series, parse_series_list};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -63,12 +63,17 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if let (Some(path), Some(recorder)) = (&args.series, &run.series) {
         if csv {
             let signals: Vec<Signal> = (if selected.is_empty() {
-                all_series().collect()
+                all_series().map(|(c, q)| Series::Body(c, q)).collect()
             } else {
                 selected.clone()
             })
             .into_iter()
-            .filter_map(|(channel, quantity)| {
+            // The CSV writer takes body series; a tachometer channel goes
+            // to Parquet.
+            .filter_map(|series| {
+                let Series::Body(channel, quantity) = series else {
+                    return None;
+                };
                 Some(Signal {
                     channel,
                     quantity,

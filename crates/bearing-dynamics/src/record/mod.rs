@@ -7,6 +7,7 @@
 mod channels;
 mod compare;
 mod report;
+mod tachometer;
 
 pub(crate) use channels::series_index;
 pub use channels::{Channel, NoSink, Quantity, SERIES_COUNT, Sample, SampleSink};
@@ -15,3 +16,4 @@ pub use report::{
     AppliedNoise, BAND_SERIES, ChannelTable, ENVELOPE_SERIES, SimulationReport, SolverStats,
     StaticSolution,
 };
+pub use tachometer::Tachometer;
