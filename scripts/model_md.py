@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""docs/model.md sections 1-6 transcribed again, in Python with SciPy, for the two
+"""docs/model.md sections 1-6 and 10 transcribed again, in Python with SciPy, for the two
 benchmark cases of section 7 and variants of them (every defect kind and
 profile among them): a check of the engine's dynamics from outside it, and
 a bench for integration methods.
@@ -33,8 +33,10 @@ engine does. Cases: `cwru-6205-outer` and `paper-6307-ball` (docs/model.md
 section 7), and `cwru-6205-KIND-PROFILE` (the engine's
 `Case::cwru_6205_every_kind_and_profile`: KIND outer, inner or ball, PROFILE
 rectangular, half_sine or pivot, w = 0.5 mm, H = 0.1 mm, 0.2 s records),
-`paper-6307-KIND-r0.6` (the seed paper's largest outer and ball pits) and
-two pits shallower than the ball's sag (`...-shallow`).
+`paper-6307-KIND-r0.6` (the seed paper's largest outer and ball pits),
+two pits shallower than the ball's sag (`...-shallow`), and
+`cwru-6205-outer-ramp`, the outer pit on a 1000 to 2000 rpm run-up over a
+0.2 s record (section 10: the shaft angle the integral of the speed).
 
     python3 -m venv target/methods-venv
     target/methods-venv/bin/pip install numpy scipy
@@ -94,6 +96,7 @@ class Case:
     settle: float = 0.05
     record: float = 0.5
     sample_rate: float = 50000.0
+    end_speed_rpm: float | None = None  # section 10: a ramp over the record
 
 
 CASES = {
@@ -122,6 +125,8 @@ for _kind, _profile in (("outer", "pivot"), ("inner", "rectangular")):
         CASES[f"cwru-6205-{_kind}-{_profile}"],
         defect=replace(CASES[f"cwru-6205-{_kind}-{_profile}"].defect, depth=2e-6),
     )
+# Section 10: a run-up from 1000 to 2000 rpm over the record.
+CASES["cwru-6205-outer-ramp"] = replace(CASES["cwru-6205-outer"], speed_rpm=1000.0, end_speed_rpm=2000.0, record=0.2)
 SHIPPED = ("cwru-6205-outer", "paper-6307-ball")  # as sweeps/cases/NAME.toml
 
 
@@ -154,6 +159,7 @@ poisson_ratio = {number(case.poisson_ratio)}
 speed_rpm = {number(case.speed_rpm)}
 radial_load_n = {number(case.radial_load)}
 axial_load_n = {number(case.axial_load)}
+{"" if case.end_speed_rpm is None else f"end_speed_rpm = {number(case.end_speed_rpm)}"}
 [support]
 shaft_mass_kg = {number(m_s)}
 shaft_stiffness_n_per_m = {number(k_s)}
@@ -196,6 +202,12 @@ class Model:
         self.cage_speed = self.shaft_speed * (1 - self.gamma) / 2
         self.bsf = self.shaft_speed / (2 * pi) * c.pitch_diameter / (2 * d) * (1 - self.gamma**2)
         self.offsets = 2 * pi * np.arange(c.ball_count) / c.ball_count
+        # Section 10: omega_s(t) = w0 until the record, then w0 + a (t - t_settle)
+        # up to w1 at its end, then w1. Every angle is a constant times phi_s(t),
+        # so the kinematics below take `self.tau(t) = phi_s(t) / w0` where
+        # section 1 has `t`.
+        self.end_speed = self.shaft_speed if c.end_speed_rpm is None else 2 * pi * c.end_speed_rpm / 60
+        self.acceleration = (self.end_speed - self.shaft_speed) / c.record
         # Section 2.
         self.stiffness = (self.raceway_stiffness(True) ** (-2 / 3) + self.raceway_stiffness(False) ** (-2 / 3)) ** (-1.5)
         # Section 4.
@@ -204,6 +216,34 @@ class Model:
         self.tracks = self.defect_tracks()
         self.equilibrium = self.static_equilibrium()
         self.sample_times = c.settle + np.arange(round(c.record * c.sample_rate)) / c.sample_rate
+
+    def shaft_angle(self, t):
+        """phi_s(t), the integral of the speed (section 10)."""
+        c, w0 = self.case, self.shaft_speed
+        if c.end_speed_rpm is None or t <= c.settle:
+            return w0 * t
+        s = min(t, c.settle + c.record) - c.settle
+        ramp = w0 * c.settle + w0 * s + self.acceleration * s * s / 2
+        return ramp + self.end_speed * max(t - c.settle - c.record, 0.0)
+
+    def tau(self, t):
+        return t if self.case.end_speed_rpm is None else self.shaft_angle(t) / self.shaft_speed
+
+    def time_of_tau(self, tau):
+        """The t with tau(t) = tau: phi_s(t) = w0 tau solved piece by piece."""
+        c, w0, a = self.case, self.shaft_speed, self.acceleration
+        if c.end_speed_rpm is None:
+            return tau
+        phi = w0 * tau
+        if phi <= w0 * c.settle:
+            return phi / w0
+        ramp_end = self.shaft_angle(c.settle + c.record)
+        if phi > ramp_end:
+            return c.settle + c.record + (phi - ramp_end) / self.end_speed
+        left = phi - w0 * c.settle
+        if a == 0:
+            return c.settle + left / w0
+        return c.settle + (-w0 + sqrt(w0 * w0 + 2 * a * left)) / a
 
     def raceway_stiffness(self, inner):
         c, d = self.case, self.case.ball_diameter
@@ -249,7 +289,7 @@ class Model:
         half = self.defect.width / 2
         found = []
         for ball, rate, phase, radius, rho in self.tracks:
-            xi = radius * wrap(rate * t + phase) / half
+            xi = radius * wrap(rate * self.tau(t) + phase) / half
             if abs(xi) <= 1.5:
                 found.append((ball, xi, rho))
         return found
@@ -282,9 +322,9 @@ class Model:
                     xis += [-(1 - reach), 1 - reach]
             for xi in xis:
                 target = xi * half / radius
-                ends = [(rate * t + phase - target) / (2 * pi) for t in (0.0, t_end)]
+                ends = [(rate * tau + phase - target) / (2 * pi) for tau in (0.0, self.tau(t_end))]
                 for k in range(int(np.floor(min(ends))), int(np.ceil(max(ends))) + 1):
-                    t = (target - phase + 2 * pi * k) / rate
+                    t = self.time_of_tau((target - phase + 2 * pi * k) / rate)
                     if 0 < t < t_end:
                         times.append(t)
         return sorted(set(times))
@@ -292,7 +332,7 @@ class Model:
     def contact_forces(self, t, dx, dy, dz, inside=None):
         """Section 3: (F_x, F_y, F_z) on the inner ring, and the ball loads;
         healthy when `inside` is None."""
-        theta = self.offsets + self.cage_speed * t
+        theta = self.offsets + self.cage_speed * self.tau(t)
         cos_theta, sin_theta = np.cos(theta), np.sin(theta)
         radial = self.a0 - self.case.clearance / 2 + dx * cos_theta + dy * sin_theta
         distance = np.sqrt(radial * radial + dz * dz)
