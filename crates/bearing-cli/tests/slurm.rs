@@ -61,8 +61,38 @@ fn ok(output: &Output) -> String {
     text(&output.stdout)
 }
 
+/// The table without `wall_s`, and with each `series_file` cut to its file
+/// name (and so without the content hash, which covers it): a shard's
+/// series live in its own folder (`part-K.series/`), a local run's in the
+/// table's, but each case's file has one name.
 fn comparable(path: &Path) -> RecordBatch {
-    without_column(&read_batch(path).unwrap(), "wall_s")
+    let batch = without_column(&read_batch(path).unwrap(), "wall_s");
+    let Ok(i) = batch.schema().index_of("series_file") else {
+        return batch;
+    };
+    let names: StringArray = batch
+        .column(i)
+        .as_any()
+        .downcast_ref::<StringArray>()
+        .unwrap()
+        .iter()
+        .map(|v| {
+            v.map(|p| {
+                Path::new(p)
+                    .file_name()
+                    .unwrap()
+                    .to_string_lossy()
+                    .into_owned()
+            })
+        })
+        .collect();
+    let mut columns = batch.columns().to_vec();
+    columns[i] = std::sync::Arc::new(names);
+    // The content hash covers the paths: checked by merge, not here.
+    let mut metadata = batch.schema().metadata().clone();
+    metadata.remove(bearing_table::keys::CONTENT_SHA256);
+    let schema = std::sync::Arc::new(batch.schema().as_ref().clone().with_metadata(metadata));
+    RecordBatch::try_new(schema, columns).unwrap()
 }
 
 fn case_ids(path: &Path) -> Vec<String> {
