@@ -555,6 +555,25 @@ fn series_options(file: &SeriesFile) -> Result<SeriesOptions, FieldError> {
     if dir.as_deref() == Some("") {
         return Err(FieldError::new("series.dir", "must not be empty"));
     }
+    // The series belong with their table: a folder under the table's
+    // folder, so a sweep writes nowhere its --out does not name.
+    if let Some(text) = &dir {
+        let path = std::path::Path::new(text);
+        let inside = path.components().all(|c| {
+            matches!(
+                c,
+                std::path::Component::Normal(_) | std::path::Component::CurDir
+            )
+        });
+        if !inside {
+            return Err(FieldError::new(
+                "series.dir",
+                format!(
+                    "`{text}` leaves the table's folder: give a folder under it (no `..`, not absolute)"
+                ),
+            ));
+        }
+    }
     Ok(SeriesOptions {
         selected,
         every,

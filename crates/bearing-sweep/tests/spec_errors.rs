@@ -252,6 +252,21 @@ fn series_mistakes() {
     );
     let e = refused(&text, "series.case_ids[0]", "case_ids");
     assert!(e.message.contains("not a case of this plan"), "{e}");
+
+    // The series stay under the table's folder.
+    for dir in ["../elsewhere", "/tmp/series", "a/../../b"] {
+        let text = spec_text(
+            "",
+            &format!("[series]\nchannels = [\"pedestal_y\"]\ndir = \"{dir}\"\n"),
+        );
+        let e = refused(&text, "series.dir", "dir =");
+        assert!(e.message.contains("leaves the table's folder"), "{e}");
+    }
+    let text = spec_text(
+        "",
+        "[series]\nchannels = [\"pedestal_y\"]\ndir = \"./shared/series\"\n",
+    );
+    assert!(Plan::build(&SpecSource::toml(&text)).is_ok());
 }
 
 #[test]
