@@ -272,6 +272,47 @@ fn dry_run_prints_the_plan_and_writes_nothing() {
     assert!(!out.exists() && !parts_dir(&out).exists());
 }
 
+/// `--dry-run` resolves every case: the ones that would fail are listed
+/// with their reasons, and a plan none of whose cases resolves (a base
+/// case missing a field) exits 2 before anything runs.
+#[test]
+fn dry_run_reports_the_cases_that_do_not_resolve() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = write_spec(
+        dir.path(),
+        "w.toml",
+        "",
+        "[[axes]]\npath = \"defects[0].width_mm\"\nvalues = [0.5, 20.0, 30.0]\n",
+    );
+    let run = bearing(&["sweep", s(&spec), "--dry-run"]);
+    assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+    let text = String::from_utf8(run.stdout).unwrap();
+    assert!(
+        text.contains("invalid   2 of 3 cases do not resolve; each becomes a failed row:"),
+        "{text}"
+    );
+    assert!(text.contains("defects[0].width_mm"), "{text}");
+
+    let spec = write_spec(
+        dir.path(),
+        "nodepth.toml",
+        "",
+        "[[axes]]\npath = \"operating.speed_rpm\"\nvalues = [1000, 2000]\n",
+    );
+    let text = std::fs::read_to_string(&spec)
+        .unwrap()
+        .replace("depth_mm = 0.1\n", "");
+    std::fs::write(&spec, text).unwrap();
+    let run = bearing(&["sweep", s(&spec), "--dry-run"]);
+    assert_eq!(run.status.code(), Some(2), "{}", stderr(&run));
+    let message = stderr(&run);
+    assert!(
+        message.contains("none of the 2 cases resolves; the base case does not resolve"),
+        "{message}"
+    );
+    assert!(message.contains("depth_mm"), "{message}");
+}
+
 #[test]
 fn shards_merge_into_the_whole_and_gaps_are_reported() {
     let dir = tempfile::tempdir().unwrap();

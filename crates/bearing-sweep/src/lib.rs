@@ -81,7 +81,7 @@ pub use execute::{
 };
 pub use merge::{MergeReport, merge};
 pub use path::{FieldPath, Step};
-pub use plan::{Plan, PlannedCase, PreparedCase};
+pub use plan::{Plan, PlannedCase, PreparedCase, combination_count};
 pub use shard::Shard;
 pub use source::{BaseSource, Format, SpecSource};
 pub use spec::{

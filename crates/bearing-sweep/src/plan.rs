@@ -69,6 +69,8 @@ pub struct Plan {
     models: Vec<String>,
     series_ids: Option<HashSet<CaseId>>,
     series_id_digits: usize,
+    /// The cases that do not resolve, by `case_index`, and why.
+    unresolved: Vec<(u64, String)>,
 }
 
 /// Combinations resolved in parallel per chunk, merged in order.
@@ -80,6 +82,7 @@ struct Inspected {
     id: CaseId,
     model: Option<&'static str>,
     params: Vec<(String, ColumnValue)>,
+    error: Option<String>,
 }
 
 impl Plan {
@@ -110,6 +113,7 @@ impl Plan {
             models: Vec::new(),
             series_ids: None,
             series_id_digits: MIN_ID_DIGITS,
+            unresolved: Vec::new(),
         };
         plan.lay_out();
         plan.series_ids = match plan.check_series_ids()? {
@@ -172,6 +176,7 @@ impl Plan {
                         id,
                         model,
                         params: prepared.params,
+                        error: prepared.resolved.err(),
                     }
                 })
                 .collect();
@@ -180,6 +185,7 @@ impl Plan {
                 id,
                 model,
                 params,
+                error,
             } in chunk
             {
                 if !seen.insert(id) {
@@ -190,6 +196,9 @@ impl Plan {
                     && !models.iter().any(|m| m == model)
                 {
                     models.push(model.to_string());
+                }
+                if let Some(error) = error {
+                    self.unresolved.push((cases.len() as u64, error));
                 }
                 cases.push(PlannedCase {
                     index: cases.len() as u64,
@@ -243,6 +252,20 @@ impl Plan {
 
     pub fn spec(&self) -> &SweepSpec {
         &self.spec
+    }
+
+    /// The cases that do not resolve (each becomes a `failed` row), by
+    /// `case_index` in plan order, with the reason.
+    pub fn unresolved(&self) -> &[(u64, String)] {
+        &self.unresolved
+    }
+
+    /// Why the base case, with no axis applied, does not resolve, if it
+    /// does not.
+    pub fn base_error(&self) -> Option<String> {
+        resolve_case_value(&self.spec.base)
+            .err()
+            .map(|e| e.to_string())
     }
 
     /// Where the time series of a table at `out` go, if the spec asks for
@@ -480,8 +503,9 @@ pub(crate) fn spread_selection(indices: &[Vec<Option<usize>>], every: u64) -> Ve
     (0..n).filter(|&i| chosen[i]).collect()
 }
 
-/// The number of combinations, refused over the cap before any work.
-fn combination_count(spec: &SweepSpec) -> Result<u64, FieldError> {
+/// The number of combinations of a spec's design (duplicates included),
+/// refused over its cap: what [`Plan::build`] checks before any work.
+pub fn combination_count(spec: &SweepSpec) -> Result<u64, FieldError> {
     let lengths: Vec<u64> = spec
         .axes
         .iter()

@@ -61,6 +61,19 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
     if args.dry_run {
         let text = plan_text(&plan, &out, shard);
         crate::output::write(format_args!("{text}"))?;
+        // Nothing would run: say why, as a spec error would.
+        if !plan.is_empty() && plan.unresolved().len() == plan.len() {
+            let why = match plan.base_error() {
+                Some(error) => format!("the base case does not resolve: {error}"),
+                None => format!("the first: {}", plan.unresolved()[0].1),
+            };
+            eprintln!(
+                "error: {}: none of the {} cases resolves; {why}",
+                args.spec.display(),
+                plan.len()
+            );
+            return Ok(ExitCode::from(2));
+        }
         return Ok(ExitCode::SUCCESS);
     }
     let options = RunOptions {
@@ -146,6 +159,26 @@ fn plan_text(plan: &Plan, out: &Path, shard: Shard) -> String {
         );
     }
     let _ = writeln!(text, "models    {}", plan.models().join(", "));
+    let unresolved: Vec<_> = plan
+        .unresolved()
+        .iter()
+        .filter(|(index, _)| shard.contains(*index))
+        .collect();
+    if !unresolved.is_empty() {
+        let _ = writeln!(
+            text,
+            "invalid   {} of {} cases do not resolve; each becomes a failed row:",
+            unresolved.len(),
+            cases.len()
+        );
+        for (index, error) in unresolved.iter().take(SHOWN) {
+            let id = plan.cases()[*index as usize].id;
+            let _ = writeln!(text, "  {index:>6}  {id}  {error}");
+        }
+        if unresolved.len() > SHOWN {
+            let _ = writeln!(text, "  ... and {} more", unresolved.len() - SHOWN);
+        }
+    }
     text.push_str("\nfirst cases:\n");
     for case in cases.iter().take(SHOWN) {
         let axes: Vec<String> = plan
