@@ -56,7 +56,7 @@ pub use schema::{
     BearingSpec, CaseFile, DefectKind, DefectSpec, EnvelopeSpec, NoiseSpec, OperatingSpec,
     ProfileName, SimulationSpec, SolverSpec, SupportSpec,
 };
-pub use strict::parse_json_strict;
+pub use strict::{MAX_INTEGER, oversized_integer, oversized_message, parse_json_strict};
 
 use serde::Deserialize;
 use std::path::Path;
@@ -77,6 +77,9 @@ pub fn parse_case_toml(text: &str) -> Result<ResolvedCase, FieldError> {
     }
     if let Some(found) = strict::misplaced_array(table.get_ref()) {
         return Err(strict::array_error(text, found));
+    }
+    if let Some(found) = strict::oversized_integer(table.get_ref()) {
+        return Err(strict::oversized_error(text, found));
     }
     let file = CaseFile::deserialize(toml::de::Deserializer::from(table.clone()))
         .map_err(|e| serde_error(text, table.get_ref(), &e))?;
@@ -125,7 +128,10 @@ pub fn parse_case_json(text: &str) -> Result<ResolvedCase, FieldError> {
         FieldError::new("", format!("not valid JSON: {}", strip_json_position(&e)))
             .at_line(Some(e.line()))
     })?;
-    let value = json_to_toml(&json, "")?;
+    let value = json_to_toml(&json, "").map_err(|mut e| {
+        e.line = spans::json_line_of(text, &e.field);
+        e
+    })?;
     resolve_case_value(&value).map_err(|mut e| {
         e.line = spans::json_line_of(text, &e.field);
         e
@@ -223,7 +229,10 @@ pub fn json_to_toml(json: &serde_json::Value, path: &str) -> Result<toml::Value,
         J::Number(n) => match (n.as_i64(), n.as_f64()) {
             (Some(i), _) => toml::Value::Integer(i),
             (None, Some(_)) if n.is_u64() => {
-                return Err(FieldError::new(path, format!("{n} is too large")));
+                return Err(FieldError::new(
+                    path,
+                    strict::oversized_message(&n.to_string()),
+                ));
             }
             (None, Some(f)) => toml::Value::Float(f),
             (None, None) => return Err(FieldError::new(path, format!("{n} is not a number"))),

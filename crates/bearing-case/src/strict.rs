@@ -3,7 +3,10 @@
 //! serde fills a struct from an array of its fields in order, so
 //! `operating = [1797, 500]` would read as a speed and a load; and
 //! `serde_json::Value` keeps the last of two equal keys. Both are refused
-//! here, before the case is deserialized.
+//! here, before the case is deserialized. So is an integer beyond TOML's
+//! 64-bit signed range, which serde would take for a `u64` field of a case
+//! file but which a sweep (holding cases as TOML values), a JSON file and
+//! an Int64 table column cannot: one range for every format.
 
 use crate::error::FieldError;
 use crate::spans;
@@ -53,6 +56,54 @@ fn array_at(value: &DeValue<'_>, path: &str, offset: usize) -> Option<(String, u
         return Some((path.to_string(), offset));
     }
     value.as_table().and_then(|table| array_in(table, path))
+}
+
+/// The largest integer a case or spec may hold: TOML's own range (64-bit
+/// signed), so a value means the same in a TOML file, a JSON file, a
+/// sweep axis and an Int64 table column.
+pub const MAX_INTEGER: i64 = i64::MAX;
+
+/// The first integer of a TOML document beyond [`MAX_INTEGER`] (or below
+/// `i64::MIN`): its path, its byte offset and its text.
+pub fn oversized_integer(root: &DeTable<'_>) -> Option<(String, usize, String)> {
+    fn in_value(value: &DeValue<'_>, path: &str, offset: usize) -> Option<(String, usize, String)> {
+        match value {
+            DeValue::Integer(n) => i64::from_str_radix(n.as_str(), n.radix())
+                .is_err()
+                .then(|| (path.to_string(), offset, n.to_string())),
+            DeValue::Array(items) => items.iter().enumerate().find_map(|(i, item)| {
+                in_value(item.get_ref(), &format!("{path}[{i}]"), item.span().start)
+            }),
+            DeValue::Table(table) => in_table(table, path),
+            _ => None,
+        }
+    }
+    fn in_table(table: &DeTable<'_>, prefix: &str) -> Option<(String, usize, String)> {
+        table.iter().find_map(|(key, value)| {
+            let name = key.get_ref().as_ref();
+            let path = if prefix.is_empty() {
+                name.to_string()
+            } else {
+                format!("{prefix}.{name}")
+            };
+            in_value(value.get_ref(), &path, value.span().start)
+        })
+    }
+    in_table(root, "")
+}
+
+/// The message for an integer beyond [`MAX_INTEGER`], in any format.
+pub fn oversized_message(text: &str) -> String {
+    format!("{text} is too large: an integer is at most 2^63 - 1 ({MAX_INTEGER})")
+}
+
+/// The error for [`oversized_integer`]'s find.
+pub(crate) fn oversized_error(
+    text: &str,
+    (path, offset, number): (String, usize, String),
+) -> FieldError {
+    FieldError::new(path, oversized_message(&number))
+        .at_line(Some(spans::line_of_offset(text, offset)))
 }
 
 /// The error for [`misplaced_array`]'s find.

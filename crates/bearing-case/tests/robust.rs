@@ -102,3 +102,33 @@ fn a_pit_deeper_than_the_ball_is_refused() {
     assert_eq!(e.field, "defects[0].depth_mm", "{e}");
     assert!(e.message.contains("not shallower than the ball"), "{e}");
 }
+
+/// One integer range in every format, TOML's own (64-bit signed): a seed
+/// above it is refused with its field and line, in TOML as in JSON, and
+/// the largest one is accepted in both.
+#[test]
+fn an_integer_beyond_64_bit_signed_is_refused_in_both_formats() {
+    let toml_with = |seed: &str| format!("{}\n[noise]\nsnr_db = 10\nseed = {seed}\n", cwru());
+    let text = toml_with("18446744073709551615");
+    let e = parse_case_toml(&text).unwrap_err();
+    assert_eq!(e.field, "noise.seed", "{e}");
+    assert_eq!(e.line, Some(text.lines().count()), "{e}");
+    assert!(e.message.contains("at most 2^63 - 1"), "{e}");
+    let max = parse_case_toml(&toml_with("9223372036854775807")).unwrap();
+    assert_eq!(max.user.noise.seed, Some(i64::MAX as u64));
+
+    let case: toml::Value = toml::from_str(&cwru()).unwrap();
+    let json_with = |seed: u64| {
+        let mut json = serde_json::to_value(&case).unwrap();
+        json["noise"] = serde_json::json!({"snr_db": 10.0, "seed": seed});
+        serde_json::to_string_pretty(&json).unwrap()
+    };
+    let text = json_with(u64::MAX);
+    let e = parse_case_json(&text).unwrap_err();
+    assert_eq!(e.field, "noise.seed", "{e}");
+    let line = text.lines().position(|l| l.contains("\"seed\"")).unwrap() + 1;
+    assert_eq!(e.line, Some(line), "{e}");
+    assert!(e.message.contains("at most 2^63 - 1"), "{e}");
+    let max = parse_case_json(&json_with(i64::MAX as u64)).unwrap();
+    assert_eq!(max.user.noise.seed, Some(i64::MAX as u64));
+}

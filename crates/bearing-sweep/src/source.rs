@@ -178,11 +178,18 @@ pub(crate) fn hex(bytes: &[u8]) -> String {
 pub(crate) fn document(text: &str, format: Format) -> Result<Located, FieldError> {
     match format {
         Format::Toml => {
-            let (_, errors) = toml::de::DeTable::parse_recoverable(text);
+            let (table, errors) = toml::de::DeTable::parse_recoverable(text);
             if let Some(syntax) = errors.first() {
                 return Err(
                     FieldError::new("", format!("not valid TOML: {}", syntax.message()))
                         .at_line(syntax.span().map(|s| line_of_offset(text, s.start))),
+                );
+            }
+            if let Some((field, offset, number)) = bearing_case::oversized_integer(table.get_ref())
+            {
+                return Err(
+                    FieldError::new(field, bearing_case::oversized_message(&number))
+                        .at_line(Some(line_of_offset(text, offset))),
                 );
             }
             Ok(Located {
@@ -194,7 +201,10 @@ pub(crate) fn document(text: &str, format: Format) -> Result<Located, FieldError
             let json: serde_json::Value = bearing_case::parse_json_strict(text).map_err(|e| {
                 FieldError::new("", format!("not valid JSON: {e}")).at_line(Some(e.line()))
             })?;
-            let value = bearing_case::json_to_toml(&json, "")?;
+            let value = bearing_case::json_to_toml(&json, "").map_err(|mut e| {
+                e.line = bearing_case::spans::json_line_of(text, &e.field);
+                e
+            })?;
             let toml = match &value {
                 toml::Value::Table(table) => toml::to_string(table)
                     .map_err(|e| FieldError::new("", format!("cannot be read as a table: {e}")))?,

@@ -368,3 +368,38 @@ fn values_the_user_never_wrote_and_two_axes_on_one_quantity() {
         assert!(!e.message.contains("sets what"), "{e}");
     }
 }
+
+/// Issue 21: an integer beyond 64-bit signed (TOML's range, and every
+/// format's here) names its field and line, in TOML and in JSON.
+#[test]
+fn an_integer_beyond_64_bit_signed_names_its_field_and_line() {
+    let lhs = "[design]\nkind = \"lhs\"\nsamples = 4\nseed = 18446744073709551615\n";
+    let uniform =
+        "[[axes]]\npath = \"operating.speed_rpm\"\nuniform = { low = 1000, high = 2000 }\n";
+    let e = refused(&spec_text(lhs, uniform), "design.seed", "seed =");
+    assert!(e.message.contains("at most 2^63 - 1"), "{e}");
+    let text = spec_text(
+        "",
+        "[[axes]]\npath = \"noise.seed\"\nvalues = [1, 99999999999999999999]\n",
+    );
+    let e = refused(&text, "axes[0].values[1]", "values =");
+    assert!(
+        e.message.contains("99999999999999999999 is too large"),
+        "{e}"
+    );
+
+    let base: toml::Value = toml::from_str(BASE).unwrap();
+    let mut json = serde_json::to_value(&base).unwrap();
+    json["design"] = serde_json::json!({"kind": "lhs", "samples": 4, "seed": u64::MAX});
+    json["axes"] = serde_json::json!([{"path": "operating.speed_rpm", "uniform": {"low": 1000, "high": 2000}}]);
+    let text = serde_json::to_string_pretty(&json).unwrap();
+    let source = SpecSource {
+        name: "s.json".into(),
+        text: text.clone(),
+        format: Format::Json,
+        base: None,
+    };
+    let e = Plan::build(&source).unwrap_err();
+    assert_eq!(e.field, "design.seed", "{e}");
+    assert_eq!(e.line, Some(line_of(&text, "\"seed\"")), "{e}");
+}

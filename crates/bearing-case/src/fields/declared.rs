@@ -309,7 +309,7 @@ pub const NOISE: &[Noise] = &[
         .core("noise.acceleration"),
     Noise::int("seed", NONE, |n| n.seed)
         .column("noise_seed")
-        .rule(Rule::Other("a whole number, 0 to 2^64 - 1"))
+        .rule(Rule::Other("a whole number, 0 to 2^63 - 1"))
         .default("0")
         .meaning("selects the noise, with the rest of the case"),
 ];
