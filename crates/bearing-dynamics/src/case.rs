@@ -404,7 +404,8 @@ impl Case {
                 ));
             }
             let end = r.settle_time + r.record_time;
-            if !(motion.mean_speed(r.settle_time, end) > 0.0) {
+            let mean_speed = motion.mean_speed(r.settle_time, end);
+            if mean_speed.is_nan() || mean_speed <= 0.0 {
                 return Err(case_error(
                     "speed_profile",
                     "the shaft must turn during the record (its mean speed there is 0)",

@@ -187,7 +187,7 @@ pub fn solve_static(model: &RigidRingModel) -> Result<StaticSolution, StaticErro
     let max_ball_load = ball_loads.iter().copied().fold(0.0, f64::max);
     // The inverse of `Q = K_n delta^1.5`.
     let deflection = (max_ball_load / model.stiffness).powf(2.0 / 3.0);
-    if !(deflection <= model.max_static_deflection) {
+    if deflection.is_nan() || deflection > model.max_static_deflection {
         return Err(StaticError::BeyondContactLaw {
             radial_load: model.radial_load(),
             axial_load: model.axial_load(),
