@@ -32,12 +32,16 @@ pub fn write_csvs(
     dir: &Path,
     name_of: impl Fn(usize, &Recording) -> String,
 ) -> Result<Vec<PathBuf>, DatasetError> {
+    let paths: Vec<PathBuf> = (sweep.recordings.iter().enumerate())
+        .map(|(i, r)| dir.join(format!("{}.csv", name_of(i, r))))
+        .collect();
+    crate::replace::check_files(
+        paths.iter().map(PathBuf::as_path),
+        crate::replace::Ours::SeriesCsv,
+    )?;
     std::fs::create_dir_all(dir).map_err(DatasetError::io(dir))?;
-    let mut paths = Vec::new();
-    for (i, recording) in sweep.recordings.iter().enumerate() {
-        let path = dir.join(format!("{}.csv", name_of(i, recording)));
-        write_text(&path, &series_csv(&recording.time_s, &recording.signals))?;
-        paths.push(path);
+    for (recording, path) in sweep.recordings.iter().zip(&paths) {
+        write_text(path, &series_csv(&recording.time_s, &recording.signals))?;
     }
     Ok(paths)
 }

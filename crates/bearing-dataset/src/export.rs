@@ -540,14 +540,28 @@ pub struct Exported {
 }
 
 /// Writes `sweep` as `root/NAME/` in the bearing-datasets layout; an
-/// existing `root/NAME` is replaced only through a complete new one.
+/// existing `root/NAME` is replaced only if it is an export of ours
+/// ([`crate::replace::check_export_dir`]), and only through a complete
+/// new one.
 pub fn export(
     sweep: &Sweep,
     root: &Path,
     options: &ExportOptions,
 ) -> Result<Exported, DatasetError> {
     let layout = layout(sweep, options)?;
+    let plain = Path::new(&options.name).components().count() == 1
+        && matches!(
+            Path::new(&options.name).components().next(),
+            Some(std::path::Component::Normal(_))
+        );
+    if !plain {
+        return Err(DatasetError::Option(format!(
+            "--name `{}`: a data set's name is one folder name (no `/`, not `..`)",
+            options.name
+        )));
+    }
     let out = root.join(&options.name);
+    crate::replace::check_export_dir(&out)?;
     let tmp = root.join(format!(".{}.tmp-{}", options.name, std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
     std::fs::create_dir_all(tmp.join("signals")).map_err(DatasetError::io(&tmp))?;

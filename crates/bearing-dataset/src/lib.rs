@@ -8,7 +8,8 @@
 //!   replicate, virtual bearing), seeded, so no group straddles two splits;
 //! - [`manifest`]: one row per series file of a sweep, Parquet and CSV;
 //! - [`csv`]: a series as CSV;
-//! - [`mat`]: a series as a CWRU-style MAT file (`X097_DE_time`, `X097RPM`).
+//! - [`mat`]: a series as a CWRU-style MAT file (`X097_DE_time`, `X097RPM`);
+//! - [`replace`]: what the writers may overwrite (only what they wrote).
 //!
 //! Reading goes through `bearing_table::read_table`; everything between
 //! reading and writing is pure functions of the table's columns
@@ -30,6 +31,7 @@ pub mod frame;
 pub mod labels;
 pub mod manifest;
 pub mod mat;
+pub mod replace;
 pub mod source;
 pub mod split;
 pub mod window;

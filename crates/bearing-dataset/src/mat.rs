@@ -23,6 +23,8 @@ const MI_UINT32: u32 = 6;
 const MI_DOUBLE: u32 = 9;
 const MI_MATRIX: u32 = 14;
 const MX_DOUBLE_CLASS: u32 = 6;
+/// The start of the header text of every MAT file this tool writes.
+pub const HEADER_START: &str = "MATLAB 5.0 MAT-file, bearing-sweep";
 /// The longest variable name MATLAB accepts.
 pub const MAX_NAME: usize = 63;
 
@@ -110,9 +112,15 @@ pub fn write_mats(
     dir: &Path,
     name_of: impl Fn(usize, &Recording) -> String,
 ) -> Result<Vec<PathBuf>, DatasetError> {
+    let paths: Vec<PathBuf> = (sweep.recordings.iter().enumerate())
+        .map(|(i, r)| dir.join(format!("{}.mat", name_of(i, r))))
+        .collect();
+    crate::replace::check_files(
+        paths.iter().map(PathBuf::as_path),
+        crate::replace::Ours::Mat,
+    )?;
     std::fs::create_dir_all(dir).map_err(DatasetError::io(dir))?;
-    let mut paths = Vec::new();
-    for (i, recording) in sweep.recordings.iter().enumerate() {
+    for (i, (recording, path)) in sweep.recordings.iter().zip(&paths).enumerate() {
         let number = recording
             .row
             .float(bearing_table::CASE_INDEX)
@@ -123,9 +131,7 @@ pub fn write_mats(
             recording.case_id
         );
         let bytes = mat_bytes(&description, &recording_variables(number, recording));
-        let path = dir.join(format!("{}.mat", name_of(i, recording)));
-        std::fs::write(&path, bytes).map_err(DatasetError::io(&path))?;
-        paths.push(path);
+        std::fs::write(path, bytes).map_err(DatasetError::io(path))?;
     }
     Ok(paths)
 }

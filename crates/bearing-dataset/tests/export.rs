@@ -324,3 +324,79 @@ fn a_series_as_mat_holds_cwru_variables_bit_for_bit() {
     }
     assert_eq!(found[2].1, [recording.row.float("speed_rpm").unwrap()]);
 }
+
+/// Issue 21: the writers replace only what they wrote. A folder of the
+/// user's named like the export, a file sharing a series' name, and a
+/// `--name` that leaves the root are refused before anything is written;
+/// an earlier export, CSV or MAT file of ours is replaced.
+#[test]
+fn writers_replace_only_what_they_wrote() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = sweep(dir.path());
+    let sweep = read_sweep(&table, None).unwrap();
+    let root = dir.path().join("datasets");
+    let options = |name: &str| ExportOptions {
+        name: name.into(),
+        window: None,
+        split: None,
+    };
+
+    // Someone's folder where the export would go: kept, and nothing written.
+    let theirs = root.join("tiny");
+    std::fs::create_dir_all(&theirs).unwrap();
+    std::fs::write(theirs.join("thesis.tex"), "mine").unwrap();
+    let e = export(&sweep, &root, &options("tiny")).unwrap_err();
+    assert!(e.to_string().contains("holds thesis.tex"), "{e}");
+    assert_eq!(
+        std::fs::read_to_string(theirs.join("thesis.tex")).unwrap(),
+        "mine"
+    );
+    assert_eq!(
+        std::fs::read_dir(&root).unwrap().count(),
+        1,
+        "no temporary left"
+    );
+    let e = export(&sweep, &root, &options("../escape")).unwrap_err();
+    assert!(e.to_string().contains("one folder name"), "{e}");
+    assert!(!dir.path().join("escape").exists());
+
+    // Ours is replaced, twice over.
+    export(&sweep, &root, &options("again")).unwrap();
+    export(&sweep, &root, &options("again")).unwrap();
+    assert!(root.join("again/metadata.parquet").is_file());
+
+    // A file of the user's with a series' name.
+    for extension in ["csv", "mat"] {
+        let out = dir.path().join(extension);
+        let write = || {
+            let name = |_: usize, r: &bearing_dataset::source::Recording| r.case_id.clone();
+            match extension {
+                "csv" => bearing_dataset::csv::write_csvs(&sweep, &out, name),
+                _ => bearing_dataset::mat::write_mats(&sweep, &out, name),
+            }
+        };
+        let paths = write().unwrap();
+        let again = write().unwrap();
+        assert_eq!(again, paths, "ours is replaced");
+        std::fs::write(&paths[3], "notes").unwrap();
+        std::fs::remove_file(&paths[5]).unwrap();
+        let e = write().unwrap_err();
+        assert!(
+            e.to_string().contains("was not written by bearing-sweep"),
+            "{e}"
+        );
+        assert_eq!(std::fs::read_to_string(&paths[3]).unwrap(), "notes");
+        assert!(!paths[5].exists(), "nothing written after a refusal");
+    }
+
+    // A manifest replaces an earlier manifest, not the results table.
+    use bearing_dataset::replace::{Ours, check_files};
+    let manifest = bearing_dataset::manifest::series_manifest(&sweep);
+    let (parquet, csv) = (dir.path().join("m.parquet"), dir.path().join("m.csv"));
+    manifest.write_parquet(&parquet).unwrap();
+    std::fs::write(&csv, manifest.to_csv()).unwrap();
+    check_files([parquet.as_path()], Ours::ManifestParquet).unwrap();
+    check_files([csv.as_path()], Ours::ManifestCsv).unwrap();
+    assert!(check_files([table.as_path()], Ours::ManifestParquet).is_err());
+    assert!(check_files([csv.as_path()], Ours::SeriesCsv).is_err());
+}

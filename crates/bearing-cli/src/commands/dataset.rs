@@ -4,6 +4,7 @@
 //! and `mat` write each series as CSV or as a CWRU-style MAT file.
 
 use anyhow::Context;
+use bearing_dataset::replace::{Ours, check_files};
 use bearing_dataset::split::SplitOptions;
 use bearing_dataset::{ExportOptions, export, read_sweep};
 use bearing_sweep::store::with_suffix;
@@ -137,9 +138,12 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
                 .out
                 .unwrap_or_else(|| with_suffix(&sweep.series_dir, ".manifest.parquet"));
             refuse_extension(&out, "parquet")?;
+            let csv = out.with_extension("csv");
+            // Only an earlier manifest is replaced.
+            check_files([out.as_path()], Ours::ManifestParquet)?;
+            check_files([csv.as_path()], Ours::ManifestCsv)?;
             let frame = bearing_dataset::manifest::series_manifest(&sweep);
             frame.write_parquet(&out)?;
-            let csv = out.with_extension("csv");
             std::fs::write(&csv, frame.to_csv())
                 .with_context(|| format!("writing {}", csv.display()))?;
             eprintln!(
@@ -151,24 +155,33 @@ pub fn run(args: Args) -> anyhow::Result<ExitCode> {
         }
         Command::Csv(args) => {
             let sweep = read(&args.source)?;
-            let rows: Vec<_> = sweep.recordings.iter().map(|r| &r.row).collect();
-            let repetitions = bearing_dataset::labels::repetitions(&rows);
-            let paths = bearing_dataset::csv::write_csvs(&sweep, &args.out, |i, r| {
-                bearing_dataset::labels::readable_name(&r.row, &r.case_id, repetitions[i])
-            })?;
+            let names = readable_names(&sweep);
+            let paths =
+                bearing_dataset::csv::write_csvs(&sweep, &args.out, |i, _| names[i].clone())?;
             eprintln!("csv: {} files in {}", paths.len(), args.out.display());
         }
         Command::Mat(args) => {
             let sweep = read(&args.source)?;
-            let rows: Vec<_> = sweep.recordings.iter().map(|r| &r.row).collect();
-            let repetitions = bearing_dataset::labels::repetitions(&rows);
-            let paths = bearing_dataset::mat::write_mats(&sweep, &args.out, |i, r| {
-                bearing_dataset::labels::readable_name(&r.row, &r.case_id, repetitions[i])
-            })?;
+            let names = readable_names(&sweep);
+            let paths =
+                bearing_dataset::mat::write_mats(&sweep, &args.out, |i, _| names[i].clone())?;
             eprintln!("mat: {} files in {}", paths.len(), args.out.display());
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Each recording's file name: label, size, speed, replicate, start of
+/// the case id (`bearing_dataset::labels::readable_name`).
+fn readable_names(sweep: &bearing_dataset::Sweep) -> Vec<String> {
+    let rows: Vec<_> = sweep.recordings.iter().map(|r| &r.row).collect();
+    let repetitions = bearing_dataset::labels::repetitions(&rows);
+    sweep
+        .recordings
+        .iter()
+        .zip(repetitions)
+        .map(|(r, n)| bearing_dataset::labels::readable_name(&r.row, &r.case_id, n))
+        .collect()
 }
 
 /// An error unless `path` ends with `.extension`: a file is written in the
