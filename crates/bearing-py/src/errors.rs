@@ -5,8 +5,9 @@
 //! print and the file, line and field as attributes.
 
 use bearing_case::{FieldError, LoadError};
+use bearing_dataset::DatasetError;
 use bearing_sweep::{SweepError, panic_message};
-use pyo3::exceptions::{PyOSError, PyRuntimeError};
+use pyo3::exceptions::{PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::any::Any;
@@ -81,6 +82,19 @@ pub fn sweep_error(py: Python<'_>, error: &SweepError) -> PyErr {
                 a.set_item("total", total)
             })
         }
+        _ => raise(py, "SweepError", error.to_string(), |_| Ok(())),
+    }
+}
+
+/// `OSError` for I/O, `ValueError` for a bad option, the sweep's own
+/// exceptions for what reading the table raised, `SweepError` for every
+/// other refusal (a table or series file that is not what it should be,
+/// a folder in the way that is not an export of ours).
+pub fn dataset_error(py: Python<'_>, error: &DatasetError) -> PyErr {
+    match error {
+        DatasetError::Io(..) => PyOSError::new_err(error.to_string()),
+        DatasetError::Option(_) => PyValueError::new_err(error.to_string()),
+        DatasetError::Sweep(e) => sweep_error(py, e),
         _ => raise(py, "SweepError", error.to_string(), |_| Ok(())),
     }
 }

@@ -9,6 +9,7 @@
 //! panic anywhere becomes a Python exception, never an abort.
 
 mod arrow;
+mod dataset;
 mod errors;
 mod inputs;
 mod plan;
@@ -26,5 +27,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(inputs::catalogue, m)?)?;
     m.add_function(wrap_pyfunction!(plan::plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan::read_results, m)?)?;
+    m.add_function(wrap_pyfunction!(dataset::export_dataset, m)?)?;
+    m.add_function(wrap_pyfunction!(dataset::series_manifest, m)?)?;
     Ok(())
 }

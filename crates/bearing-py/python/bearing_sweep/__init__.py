@@ -17,7 +17,8 @@ pandas and polars read their columns without a copy)::
                                   index="defect_kind", columns="size_mm")
 
 Functions: :func:`simulate`, :func:`sweep`, :func:`plan`,
-:func:`read_results`, :func:`catalogue`, :func:`case_id`. Errors:
+:func:`read_results`, :func:`export_dataset`, :func:`series_manifest`,
+:func:`catalogue`, :func:`case_id`. Errors:
 :class:`CaseError` and :class:`SpecError` (``ValueError``, with ``file``,
 ``line`` and ``field``), :class:`SimulationError`, :class:`SweepError`,
 :class:`SweepInterrupted` (a ``KeyboardInterrupt``). The formats are the
@@ -55,8 +56,10 @@ __all__ = [
     "SweepInterrupted",
     "case_id",
     "catalogue",
+    "export_dataset",
     "plan",
     "read_results",
+    "series_manifest",
     "simulate",
     "sweep",
 ]
@@ -384,6 +387,76 @@ def read_results(path: PathLike) -> pa.Table:
     version) in ``table.schema.metadata`` and each column's unit in its
     field metadata."""
     return _table(_native.read_results(os.fspath(path)))
+
+
+def export_dataset(
+    results: PathLike,
+    root: PathLike,
+    name: str | None = None,
+    *,
+    window: int | None = None,
+    split_by: str | None = None,
+    fractions: Sequence[float] = (0.7, 0.15, 0.15),
+    seed: int = 0,
+    series_dir: PathLike | None = None,
+) -> str:
+    """Write a sweep's labelled series as a data set in the bearing-datasets
+    layout, as ``bearing dataset export`` does: ``root/name/`` with
+    ``manifest.json``, ``metadata.parquet`` and
+    ``signals/part-float64.parquet``, which
+    ``bearing_datasets.open(name, root=root)`` opens beside real data.
+
+    Args:
+        results: the sweep's results table (its spec had ``[series]``).
+        root: the data sets' root folder.
+        name: the data set's name (one folder name); the spec's by default.
+        window: cut each record into non-overlapping windows of this many
+            samples, each window a recording.
+        split_by: assign train / validation / test by whole groups:
+            ``condition``, ``replicate``, ``bearing``, ``operating``,
+            ``recording`` or a metadata column, so no group is in two
+            splits.
+        fractions: train, validation and test fractions of the groups.
+        seed: the split's seed.
+        series_dir: the series folder, if it moved from where the table
+            says.
+
+    Returns:
+        The data set's folder.
+
+    Raises:
+        ValueError: a bad option (fractions, grouping, name).
+        SweepError: the table or a series file is not what it should be, or
+            ``root/name`` exists and is not a data set exported by
+            bearing-sweep (it is never replaced then).
+        OSError: a file cannot be read or written.
+    """
+    if len(fractions) != 3:
+        raise ValueError("fractions: give three, train, validation, test")
+    written = _native.export_dataset(
+        os.fspath(results),
+        os.fspath(root),
+        name,
+        window,
+        split_by,
+        [float(f) for f in fractions],
+        seed,
+        None if series_dir is None else os.fspath(series_dir),
+    )
+    return json.loads(written)["dir"]
+
+
+def series_manifest(results: PathLike, *, series_dir: PathLike | None = None) -> pa.Table:
+    """The manifest of a sweep's series files, as ``bearing dataset
+    manifest`` writes it: one row per series file with its path (relative
+    to the table's folder), readable name, ``case_id``, label, defect size,
+    speed, loads, bearing, sample rate, length, characteristic frequencies
+    and replicate."""
+    return _table(
+        _native.series_manifest(
+            os.fspath(results), None if series_dir is None else os.fspath(series_dir)
+        )
+    )
 
 
 def catalogue() -> list:
