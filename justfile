@@ -92,3 +92,8 @@ slurm-test:
 # Write the Slurm scripts of a sweep for review, e.g. `just slurm doe-6205 32 "$SCRATCH/doe"`.
 slurm NAME SHARDS DIR:
     cargo run --release --locked -p bearing-cli -- slurm sweeps/{{NAME}}.toml --shards {{SHARDS}} --out {{DIR}}
+
+# libFuzzer on the case parser or the spec parser and plan (fuzz/README.md),
+# e.g. `just fuzz case 300`; needs cargo-fuzz and the nightly toolchain.
+fuzz TARGET SECONDS="60":
+    cd fuzz && cargo +nightly fuzz run --sanitizer none {{TARGET}} corpus/{{TARGET}} -- -max_total_time={{SECONDS}} -timeout=10
