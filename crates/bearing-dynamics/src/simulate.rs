@@ -276,19 +276,32 @@ fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> (EnvelopeSummar
     kept.clear();
     kept.extend_from_slice(spectrum);
     let motion = case.shaft_motion();
-    let (orders, order_width) = order_spectrum(
-        analyzer,
-        &signal,
-        case.envelope_band(),
-        recording.settle_time,
-        &motion,
-    );
-    let orders = summarize_orders(
-        &orders,
-        order_width,
-        &fault_orders(&case.geometry),
-        frequencies.shaft,
-    );
+    let orders_of_faults = fault_orders(&case.geometry);
+    let orders = if motion.is_constant() {
+        // Angle and time are proportional: the order spectrum is this
+        // spectrum on an axis divided by f_s (section 10), not formed again
+        // (three more FFTs a case).
+        summarize_orders(
+            &kept,
+            bin_width / frequencies.shaft,
+            &orders_of_faults,
+            frequencies.shaft,
+        )
+    } else {
+        let (orders, order_width) = order_spectrum(
+            analyzer,
+            &signal,
+            case.envelope_band(),
+            recording.settle_time,
+            &motion,
+        );
+        summarize_orders(
+            &orders,
+            order_width,
+            &orders_of_faults,
+            frequencies.shaft,
+        )
+    };
     workspace.envelope_spectrum = kept;
     workspace.envelope_bin_width = bin_width;
     workspace.envelope_signal = signal;
