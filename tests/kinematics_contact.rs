@@ -104,3 +104,38 @@ fn exact_hertz_reference_reproduces_a_textbook_value() {
         "exact reference {circular:.5e} vs circular Hertz {hertz:.5e}"
     );
 }
+
+#[test]
+fn the_contact_half_width_is_hertz_s() {
+    use bearing_dynamics::contact::contact_half_width;
+    // A ball on a flat: Hertz's radius a = (3 Q r / (4 E*))^(1/3),
+    // E* = E'/2.
+    let (radius, e_reduced, load): (f64, f64, f64) = (0.005, 2.2e11, 800.0);
+    let flat = ContactCurvature {
+        inv_rx: 1.0 / radius,
+        inv_ry: 1.0 / radius,
+    };
+    let hertz = (3.0 * load * radius / (4.0 * e_reduced / 2.0)).cbrt();
+    let got = contact_half_width(flat, e_reduced, load);
+    assert!((got / hertz - 1.0).abs() < 1e-12, "{got:e} vs {hertz:e}");
+    // On a raceway, the same approximations as the stiffness: the approach
+    // delta = (Q / K)^(2/3) is Ff b^2 / (2 Ee R) (Hamrock and Brewe).
+    let geometry = lookup("6205").unwrap().geometry();
+    let c = ContactCurvature::inner(&geometry);
+    let k = hamrock_brewe_stiffness(c, geometry.reduced_modulus());
+    let b = contact_half_width(c, geometry.reduced_modulus(), load);
+    let r = 1.0 / (c.inv_rx + c.inv_ry);
+    let a_r = c.inv_rx / c.inv_ry;
+    let (half_pi, ln) = (std::f64::consts::FRAC_PI_2, a_r.ln());
+    let (ee, ff) = (1.0 + (half_pi - 1.0) / a_r, half_pi + (half_pi - 1.0) * ln);
+    let delta = (load / k).powf(2.0 / 3.0);
+    let from_b = ff * b * b / (2.0 * ee * r);
+    assert!(
+        (from_b / delta - 1.0).abs() < 1e-12,
+        "{from_b:e} vs {delta:e}"
+    );
+    assert!(
+        b > 0.1e-3 && b < 0.3e-3,
+        "6205 inner contact at 800 N: b = {b:e}"
+    );
+}

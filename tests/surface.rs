@@ -4,8 +4,8 @@
 //! unbalance against the forced response of the linearised model.
 
 use bearing_dynamics::{
-    Case, Channel, FaultFrequencies, ModelKind, Quantity, Sample, SampleSink, SimulationOptions,
-    SurfaceTerms, Waviness, WavySurface, Workspace, simulate,
+    Case, Channel, FaultFrequencies, ModelKind, Quantity, Raceway, Roughness, Sample, SampleSink,
+    SimulationOptions, SurfaceTerms, Waviness, WavySurface, Workspace, simulate,
 };
 use std::f64::consts::PI;
 
@@ -48,6 +48,7 @@ fn with_waviness(case: &Case, surface: WavySurface, order: u32) -> Case {
                 phase: 0.3,
             }],
             unbalance: None,
+            roughness: Vec::new(),
         },
         ..case.clone()
     }
@@ -218,6 +219,7 @@ fn an_unbalance_gives_the_linearised_forced_response_at_1x() {
                 mass_radius: 1e-5,
                 phase: 0.7,
             }),
+            roughness: Vec::new(),
         },
         ..base.clone()
     };
@@ -272,5 +274,69 @@ fn an_unbalance_gives_the_linearised_forced_response_at_1x() {
     assert!(
         (simulated / linearised - 1.0).abs() <= 0.02,
         "the 1x line {simulated:.4e} m/s is not within 2 % of the linearised forced response {linearised:.4e} m/s"
+    );
+}
+
+/// The axial 6307 with roughness of rms `rms_um` on both raceways,
+/// correlation length 10 um, from `seed`.
+fn with_roughness(case: &Case, rms_um: f64, seed: u64) -> Case {
+    let rough = |raceway| Roughness {
+        raceway,
+        rms: rms_um * 1e-6,
+        correlation_length: 10e-6,
+        seed,
+        harmonics: 32,
+    };
+    Case {
+        surface: SurfaceTerms {
+            roughness: vec![rough(Raceway::Outer), rough(Raceway::Inner)],
+            ..SurfaceTerms::default()
+        },
+        ..case.clone()
+    }
+}
+
+/// In the small-amplitude limit the response is linear in the roughness:
+/// twice the rms gives twice the pedestal's velocity rms, in both models.
+#[test]
+fn roughness_velocity_rms_is_linear_in_its_rms() {
+    for model in [ModelKind::RigidRing6Dof, ModelKind::BallResolved] {
+        let mut base = axial_6307(model);
+        base.recording.record_time = 0.25;
+        let small = rms(&pedestal_velocity(&with_roughness(&base, 0.02, 7)));
+        let large = rms(&pedestal_velocity(&with_roughness(&base, 0.04, 7)));
+        let ratio = large / small;
+        println!("{model:?}: rms {small:.4e} and {large:.4e} m/s, ratio {ratio:.4}");
+        assert!(
+            small > 1e-7,
+            "{model:?}: roughness gives no vibration ({small:.3e} m/s)"
+        );
+        assert!(
+            (ratio / 2.0 - 1.0).abs() <= 0.05,
+            "{model:?}: doubling the roughness rms multiplies the velocity rms by {ratio:.4}, not 2 within 5 %"
+        );
+    }
+}
+
+/// A roughness seed selects the profile: the same seed gives the same
+/// series bit for bit, another seed another series.
+#[test]
+fn roughness_seeds_differ_and_each_is_reproducible() {
+    let mut base = axial_6307(ModelKind::RigidRing6Dof);
+    base.recording.record_time = 0.1;
+    let first = pedestal_velocity(&with_roughness(&base, 0.05, 1));
+    let again = pedestal_velocity(&with_roughness(&base, 0.05, 1));
+    let other = pedestal_velocity(&with_roughness(&base, 0.05, 2));
+    assert_eq!(first, again, "seed 1 twice gave two series");
+    let difference: Vec<f64> = first.iter().zip(&other).map(|(a, b)| a - b).collect();
+    println!(
+        "seed 1 rms {:.4e}, seed 2 rms {:.4e}, their difference's rms {:.4e} m/s",
+        rms(&first),
+        rms(&other),
+        rms(&difference)
+    );
+    assert!(
+        rms(&difference) >= 0.2 * rms(&first),
+        "seeds 1 and 2 gave nearly the same series"
     );
 }

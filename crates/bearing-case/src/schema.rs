@@ -270,8 +270,9 @@ impl NoiseSpec {
 }
 
 /// `[surface]`: waviness of the raceways and of one ball, one harmonic
-/// each, and a shaft unbalance (docs/model.md section 9). A harmonic is
-/// present when its order is given.
+/// each, a shaft unbalance, and random roughness of each raceway
+/// (docs/model.md section 9). A harmonic is present when its order is
+/// given, a roughness when its rms is.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SurfaceSpec {
@@ -299,6 +300,18 @@ pub struct SurfaceSpec {
     pub unbalance_g_mm: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub unbalance_phase_deg: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_roughness_um: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_roughness_correlation_um: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_roughness_um: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_roughness_correlation_um: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub roughness_harmonics: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub roughness_seed: Option<u64>,
 }
 
 impl SurfaceSpec {

@@ -423,3 +423,71 @@ fn a_negative_end_speed() {
     let e = parse_case_toml(&still).expect_err("a shaft that never turns");
     assert!(e.to_string().contains("the shaft must turn"), "{e}");
 }
+
+/// The shipped 6205 case with a `[surface]` table of `lines` at its end.
+fn with_surface_table(lines: &str) -> String {
+    format!("{}\n[surface]\n{lines}\n", cwru())
+}
+
+#[test]
+fn roughness_fields_are_finite_in_range_and_complete() {
+    let text = with_surface_table(
+        "outer_roughness_um = 0.05\nouter_roughness_correlation_um = 10\nroughness_seed = 3",
+    );
+    let e = rejected(
+        &text,
+        "outer_roughness_um",
+        "outer_roughness_um = nan",
+        "surface.outer_roughness_um",
+    );
+    assert!(e.message.contains("got NaN"), "{e}");
+    let e = rejected(
+        &text,
+        "outer_roughness_um",
+        "outer_roughness_um = -0.05",
+        "surface.outer_roughness_um",
+    );
+    assert!(e.message.contains("got -0.05 um"), "{e}");
+    let e = rejected(
+        &text,
+        "outer_roughness_correlation_um",
+        "outer_roughness_correlation_um = 0",
+        "surface.outer_roughness_correlation_um",
+    );
+    assert!(e.message.contains("positive"), "{e}");
+    let e = rejected(
+        &text,
+        "roughness_seed",
+        "roughness_harmonics = 0",
+        "surface.roughness_harmonics",
+    );
+    assert!(e.message.contains("1 to 4096"), "{e}");
+    rejected(
+        &text,
+        "roughness_seed",
+        "roughness_seed = -1",
+        "surface.roughness_seed",
+    );
+    // A roughness without its correlation length, and a correlation
+    // length without its roughness: the missing key's table has the line.
+    for (given, missing) in [
+        (
+            "inner_roughness_um = 0.05",
+            "surface.inner_roughness_correlation_um",
+        ),
+        (
+            "inner_roughness_correlation_um = 10",
+            "surface.inner_roughness_um",
+        ),
+    ] {
+        let text = with_surface_table(given);
+        let e = parse_case_toml(&text).expect_err(given);
+        assert_eq!(e.field, missing, "{e}");
+        assert_eq!(e.line, Some(line_starting(&text, "[surface]")), "{e}");
+    }
+    let resolved = parse_case_toml(&text).expect("a complete roughness resolves");
+    let r = &resolved.case.surface.roughness;
+    assert_eq!(r.len(), 1);
+    assert_eq!((r[0].seed, r[0].harmonics), (3, 32));
+    assert!((r[0].rms - 0.05e-6).abs() < 1e-20 && (r[0].correlation_length - 10e-6).abs() < 1e-18);
+}

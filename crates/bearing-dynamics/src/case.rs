@@ -480,7 +480,7 @@ impl Case {
         self.surface
             .validate(self.geometry.ball_count)
             .map_err(|e| case_error(&format!("surface.{}", e.field), e.message))?;
-        if !self.surface.waviness.is_empty()
+        if !(self.surface.waviness.is_empty() && self.surface.roughness.is_empty())
             && self.geometry.ball_count > crate::surface::MAX_WAVY_BALLS
         {
             return Err(case_error(

@@ -87,3 +87,16 @@ impl ContactStiffness {
         }
     }
 }
+
+/// The Hertz contact's semi-axis `b` along the rolling direction (m) at
+/// load `Q` (N), by the same approximations as the stiffness (Hamrock and
+/// Brewe): `b = (6 Ee Q R / (pi k E'))^(1/3)`, the minor semi-axis (the
+/// ellipse's long axis lies across the groove). Zero without load.
+pub fn contact_half_width(curvature: ContactCurvature, reduced_modulus: f64, load: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let r = 1.0 / (curvature.inv_rx + curvature.inv_ry);
+    let a_r = (1.0 / curvature.inv_ry) / (1.0 / curvature.inv_rx);
+    let k = a_r.powf(2.0 / PI);
+    let ee = 1.0 + (FRAC_PI_2 - 1.0) / a_r;
+    (6.0 * ee * load.max(0.0) * r / (PI * k * reduced_modulus)).cbrt()
+}

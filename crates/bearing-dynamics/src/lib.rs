@@ -94,4 +94,4 @@ pub use record::{
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{SimulationError, SimulationOptions, Workspace, simulate};
 pub use speed::{ShaftMotion, SpeedProfile};
-pub use surface::{SurfaceTerms, Unbalance, Waviness, WavySurface};
+pub use surface::{Raceway, Roughness, SurfaceTerms, Unbalance, Waviness, WavySurface};

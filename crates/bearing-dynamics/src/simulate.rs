@@ -177,6 +177,13 @@ fn simulate_clean(
     sink: &mut dyn SampleSink,
 ) -> Result<SimulationReport, SimulationError> {
     let integrator = options.integrator;
+    let resolved;
+    let case = if case.surface.roughness.is_empty() {
+        case
+    } else {
+        resolved = with_roughness_resolved(case)?;
+        &resolved
+    };
     match case.model {
         ModelKind::RigidRing6Dof => {
             let model = RigidRingModel::new(case);
@@ -195,6 +202,20 @@ fn simulate_clean(
             integrate_and_report(&Plain(&system), solution, case, integrator, workspace, sink)
         }
     }
+}
+
+/// `case` with its roughness made waviness harmonics (docs/model.md
+/// section 9), cut at the contact width of the most loaded ball of the
+/// rigid-ring model's static equilibrium (the perfect bearing's, the start
+/// of both models).
+pub fn with_roughness_resolved(case: &Case) -> Result<Case, StaticError> {
+    let statics = solve_static(&RigidRingModel::new(case))?;
+    Ok(Case {
+        surface: case
+            .surface
+            .with_roughness_resolved(&case.geometry, statics.max_ball_load),
+        ..case.clone()
+    })
 }
 
 /// Keeps every sample, for noise that needs the whole clean record.

@@ -16,9 +16,22 @@
 //! harmonic; [`WavinessTable`] is the form the rigid-ring kernel takes, one
 //! sine and cosine a harmonic and evaluation, the balls' fixed offsets
 //! tabulated.
+//!
+//! Roughness ([`Roughness`]) is a seeded random profile of a raceway with
+//! a given rms and correlation length. It is made of waviness: a finite
+//! sum of harmonics with random phases and orders drawn from the profile's
+//! spectrum, cut where the wavelength is shorter than the Hertz contact is
+//! wide ([`Roughness::harmonics`]). A trigonometric polynomial is smooth
+//! (every time derivative bounded, by `sum A (n omega)^m`), so the
+//! integrator sees a smooth right-hand side, and both models take it
+//! through the waviness path unchanged ([`SurfaceTerms::with_roughness_resolved`]).
 
+use crate::contact::{ContactCurvature, contact_half_width};
 use crate::defect::RacewayClearances;
+use crate::geometry::BearingGeometry;
 use crate::kinematics::Orbit;
+use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
 
 /// Most balls a bearing with waviness may have: the kernel keeps every
@@ -59,6 +72,162 @@ pub struct Unbalance {
     pub phase: f64,
 }
 
+/// A raceway, for the terms that are on the rings only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Raceway {
+    Outer,
+    Inner,
+}
+
+/// Random roughness of one raceway (docs/model.md section 9): a stationary
+/// Gaussian-correlated profile, autocorrelation
+/// `sigma^2 exp(-(x / beta)^2)` along the raceway, of which the contact
+/// sees the wavelengths at least as long as it is wide.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Roughness {
+    pub raceway: Raceway,
+    /// `sigma`, the rms of the whole profile (m), as a profilometer gives it.
+    pub rms: f64,
+    /// `beta`, the correlation length along the raceway (m).
+    pub correlation_length: f64,
+    /// Selects the profile; the two raceways draw from their own streams.
+    pub seed: u64,
+    /// Most harmonics the profile is made of (at least 1).
+    pub harmonics: u32,
+}
+
+/// Highest order a roughness harmonic may have, whatever the contact: a
+/// bound on the profile's work where no load filters it.
+pub const MAX_ROUGHNESS_ORDER: u64 = 100_000;
+
+/// The part of a roughness spectrum the contact sees.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoughnessSpectrum {
+    /// Variance `v_k` (m^2) of order `k = 1..`, `v[k - 1]`, up to the
+    /// contact's cut-off.
+    pub variances: Vec<f64>,
+    /// The Hertz semi-axis along the rolling direction it was cut at (m).
+    pub half_width: f64,
+}
+
+impl RoughnessSpectrum {
+    /// The rms (m) of the part the contact sees, `sqrt(sum v_k)`.
+    pub fn rms(&self) -> f64 {
+        self.variances.iter().sum::<f64>().sqrt()
+    }
+}
+
+impl Roughness {
+    /// The profile's spectrum on a raceway of radius `race_radius` (m),
+    /// cut at the wavelength `2 b` of a contact of semi-axis `half_width`
+    /// (m) along the rolling direction. On a circumference `L = 2 pi R`
+    /// the harmonic of order `k` (wavenumber `k / R`) of a stationary
+    /// profile has variance `v_k = (2 / L) S(k / R)`, `S` the Fourier
+    /// transform of the autocorrelation, here
+    /// `S(kappa) = sigma^2 beta sqrt(pi) exp(-(kappa beta / 2)^2)`; the
+    /// `v_k` of all orders add up to `sigma^2` (Poisson's sum, less the
+    /// mean, which is not roughness).
+    pub fn spectrum(&self, race_radius: f64, half_width: f64) -> RoughnessSpectrum {
+        use std::f64::consts::PI;
+        let beta = self.correlation_length;
+        let scale = self.rms * self.rms * beta * PI.sqrt() / (PI * race_radius);
+        // The contact averages out wavelengths 2 pi R / k below 2 b.
+        let contact_cut = if half_width > 0.0 {
+            (PI * race_radius / half_width).floor()
+        } else {
+            f64::INFINITY
+        };
+        // Past (k beta / 2 R)^2 = 40 the spectrum is below e^-40 of its peak.
+        let tail = (2.0 * race_radius * 40f64.sqrt() / beta).ceil();
+        let last = contact_cut.min(tail).min(MAX_ROUGHNESS_ORDER as f64) as u64;
+        let variances = (1..=last)
+            .map(|k| {
+                let x = k as f64 * beta / (2.0 * race_radius);
+                scale * (-x * x).exp()
+            })
+            .collect();
+        RoughnessSpectrum {
+            variances,
+            half_width,
+        }
+    }
+
+    /// The profile the contact sees as at most [`Self::harmonics`]
+    /// waviness harmonics. With no more orders than harmonics, every order
+    /// with its own amplitude `sqrt(2 v_k)`; otherwise the spectrum is cut
+    /// into that many runs of orders of equal variance, and each run
+    /// becomes one harmonic of the run's variance at an order drawn in the
+    /// run with probability `v_k` (stratified spectral sampling: the rms is
+    /// the spectrum's exactly, the expected spectrum the spectrum's to the
+    /// width of a run). Phases are uniform; the draws come from the
+    /// ChaCha8 stream `seed`, stream number the raceway's.
+    pub fn harmonics(&self, spectrum: &RoughnessSpectrum) -> Vec<Waviness> {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        rng.set_stream(match self.raceway {
+            Raceway::Outer => 0,
+            Raceway::Inner => 1,
+        });
+        let mut uniform = move || (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+        let surface = match self.raceway {
+            Raceway::Outer => WavySurface::Outer,
+            Raceway::Inner => WavySurface::Inner,
+        };
+        let v = &spectrum.variances;
+        let total: f64 = v.iter().sum();
+        let count = self.harmonics as usize;
+        let harmonic = |order: usize, variance: f64, uniform: &mut dyn FnMut() -> f64| Waviness {
+            surface,
+            order: order as u32,
+            amplitude: (2.0 * variance).sqrt(),
+            phase: 2.0 * std::f64::consts::PI * uniform(),
+        };
+        if total.is_nan() || total <= 0.0 {
+            return Vec::new();
+        }
+        if v.len() <= count {
+            return v
+                .iter()
+                .enumerate()
+                .map(|(k, &vk)| harmonic(k + 1, vk, &mut uniform))
+                .collect();
+        }
+        // Order k's run: where its middle falls in the cumulative
+        // variance, in count equal parts; nondecreasing in k.
+        let mut before = 0.0;
+        let runs: Vec<usize> = v
+            .iter()
+            .map(|&vk| {
+                let middle = before + 0.5 * vk;
+                before += vk;
+                ((middle / total * count as f64) as usize).min(count - 1)
+            })
+            .collect();
+        let mut out = Vec::with_capacity(count);
+        let mut start = 0;
+        while start < v.len() {
+            let end = start
+                + runs[start..]
+                    .iter()
+                    .take_while(|&&r| r == runs[start])
+                    .count();
+            let mass: f64 = v[start..end].iter().sum();
+            // The run's order, drawn by its variance.
+            let mut pick = uniform() * mass;
+            let mut order = end - 1;
+            for (j, &vj) in v[start..end].iter().enumerate() {
+                if pick < vj {
+                    order = start + j;
+                    break;
+                }
+                pick -= vj;
+            }
+            out.push(harmonic(order + 1, mass, &mut uniform));
+            start = end;
+        }
+        out
+    }
+}
+
 /// Everything beyond localized defects that a case's surfaces and shaft
 /// add; empty by default, and an empty set leaves the model as it was.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -67,6 +236,9 @@ pub struct SurfaceTerms {
     pub waviness: Vec<Waviness>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub unbalance: Option<Unbalance>,
+    /// At most one a raceway.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub roughness: Vec<Roughness>,
 }
 
 /// A problem with one surface term; `field` relative to the term.
@@ -82,7 +254,45 @@ fn surface_error(field: String, message: String) -> SurfaceError {
 
 impl SurfaceTerms {
     pub fn is_empty(&self) -> bool {
-        self.waviness.is_empty() && self.unbalance.is_none()
+        self.waviness.is_empty() && self.unbalance.is_none() && self.roughness.is_empty()
+    }
+
+    /// The roughness of `raceway`'s contact on `geometry` at ball load
+    /// `load` (N): its spectrum, cut at that contact's width.
+    pub fn roughness_spectrum(
+        roughness: &Roughness,
+        geometry: &BearingGeometry,
+        load: f64,
+    ) -> RoughnessSpectrum {
+        let (curvature, radius) = match roughness.raceway {
+            Raceway::Outer => (
+                ContactCurvature::outer(geometry),
+                geometry.outer_race_radius(),
+            ),
+            Raceway::Inner => (
+                ContactCurvature::inner(geometry),
+                geometry.inner_race_radius(),
+            ),
+        };
+        let b = contact_half_width(curvature, geometry.reduced_modulus(), load);
+        roughness.spectrum(radius, b)
+    }
+
+    /// The same terms with the roughness made waviness
+    /// ([`Roughness::harmonics`]), cut at the contacts of the most loaded
+    /// ball, `max_ball_load` (N) in the static equilibrium: the widest
+    /// contact, so no ball sees a wavelength its contact averages out.
+    pub fn with_roughness_resolved(&self, geometry: &BearingGeometry, max_ball_load: f64) -> Self {
+        let mut waviness = self.waviness.clone();
+        for r in &self.roughness {
+            let spectrum = Self::roughness_spectrum(r, geometry, max_ball_load);
+            waviness.extend(r.harmonics(&spectrum));
+        }
+        Self {
+            waviness,
+            unbalance: self.unbalance,
+            roughness: Vec::new(),
+        }
     }
 
     /// Finite values, orders at least 1, amplitudes zero or positive, ball
@@ -113,6 +323,32 @@ impl SurfaceTerms {
                 return Err(surface_error(
                     format!("waviness[{k}].ball"),
                     format!("must be below the ball count {ball_count}, got {ball}"),
+                ));
+            }
+        }
+        for (k, r) in self.roughness.iter().enumerate() {
+            if !(r.rms.is_finite() && r.rms >= 0.0) {
+                return Err(surface_error(
+                    format!("roughness[{k}].rms"),
+                    format!("must be zero or positive, got {}", r.rms),
+                ));
+            }
+            if !(r.correlation_length.is_finite() && r.correlation_length > 0.0) {
+                return Err(surface_error(
+                    format!("roughness[{k}].correlation_length"),
+                    format!("must be positive, got {}", r.correlation_length),
+                ));
+            }
+            if r.harmonics == 0 {
+                return Err(surface_error(
+                    format!("roughness[{k}].harmonics"),
+                    "must be at least 1, got 0".into(),
+                ));
+            }
+            if self.roughness[..k].iter().any(|o| o.raceway == r.raceway) {
+                return Err(surface_error(
+                    format!("roughness[{k}].raceway"),
+                    format!("one roughness a raceway, {:?} given twice", r.raceway),
                 ));
             }
         }
@@ -355,6 +591,7 @@ mod tests {
                 },
             ],
             unbalance: None,
+            roughness: Vec::new(),
         };
         let table = WavinessTable::new(&terms, &orbit, 8);
         let mut lambda = [0.0; 8];
@@ -376,5 +613,65 @@ mod tests {
                 );
             }
         }
+    }
+
+    fn roughness(seed: u64, harmonics: u32) -> Roughness {
+        Roughness {
+            raceway: Raceway::Inner,
+            rms: 0.1e-6,
+            correlation_length: 20e-6,
+            seed,
+            harmonics,
+        }
+    }
+
+    #[test]
+    fn an_uncut_roughness_spectrum_holds_the_whole_variance() {
+        // No contact to cut it: the orders' variances add up to sigma^2
+        // less the mean's share S(0) / L (Poisson's sum).
+        let (r, radius) = (roughness(0, 32), 0.025);
+        let spectrum = r.spectrum(radius, 0.0);
+        let mean_share = r.correlation_length * std::f64::consts::PI.sqrt()
+            / (2.0 * std::f64::consts::PI * radius);
+        let relative = spectrum.rms() / (r.rms * (1.0 - mean_share).sqrt()) - 1.0;
+        assert!(relative.abs() < 1e-9, "uncut rms off by {relative:e}");
+    }
+
+    #[test]
+    fn the_contact_cuts_the_spectrum_at_its_width() {
+        let (radius, b) = (0.025, 0.2e-3);
+        let spectrum = roughness(0, 32).spectrum(radius, b);
+        let last = spectrum.variances.len() as f64;
+        let wavelength = |k: f64| 2.0 * std::f64::consts::PI * radius / k;
+        assert!(wavelength(last) >= 2.0 * b && wavelength(last + 1.0) < 2.0 * b);
+    }
+
+    #[test]
+    fn roughness_harmonics_keep_the_rms_and_follow_their_seed() {
+        let spectrum = roughness(0, 32).spectrum(0.025, 0.2e-3);
+        let of = |seed, count| roughness(seed, count).harmonics(&spectrum);
+        for count in [1, 7, 32, 4096] {
+            let h = of(3, count);
+            assert!(h.len() <= count as usize);
+            let rms = (h
+                .iter()
+                .map(|w| w.amplitude * w.amplitude / 2.0)
+                .sum::<f64>())
+            .sqrt();
+            assert!(
+                (rms / spectrum.rms() - 1.0).abs() < 1e-12,
+                "{count} harmonics: rms {rms:e} vs {:e}",
+                spectrum.rms()
+            );
+            let mut orders: Vec<u32> = h.iter().map(|w| w.order).collect();
+            orders.dedup();
+            assert_eq!(orders.len(), h.len(), "an order drawn twice");
+            assert!(
+                h.iter()
+                    .all(|w| w.order as usize <= spectrum.variances.len())
+            );
+        }
+        assert_eq!(of(3, 32), of(3, 32));
+        assert_ne!(of(3, 32), of(4, 32));
     }
 }

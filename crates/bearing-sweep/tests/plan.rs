@@ -461,3 +461,38 @@ values = [1500, 2000]
         prepared.params
     );
 }
+
+/// Issue 22: a raceway's roughness is swept like any case field, its rms
+/// and seed becoming parameters of the case.
+#[test]
+fn roughness_is_a_sweep_axis() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "surface.outer_roughness_um"
+values = [0.02, 0.04]
+
+[[axes]]
+path = "surface.outer_roughness_correlation_um"
+values = [10.0]
+
+[[axes]]
+path = "surface.roughness_seed"
+values = [1, 2]
+"#,
+    );
+    assert_eq!(plan.len(), 4);
+    let prepared = plan.prepare(&plan.cases()[3]);
+    let case = prepared.resolved.expect("resolves").case;
+    let roughness = case.surface.roughness[0];
+    assert!((roughness.rms - 0.04e-6).abs() < 1e-20, "{roughness:?}");
+    assert_eq!(roughness.seed, 2);
+    for column in ["outer_roughness_um", "roughness_seed"] {
+        assert!(
+            prepared.params.iter().any(|(name, _)| name == column),
+            "{column} not in {:?}",
+            prepared.params
+        );
+    }
+}

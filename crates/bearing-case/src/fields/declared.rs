@@ -366,4 +366,28 @@ pub const SURFACE: &[Surface] = &[
         .rule(Rule::Finite)
         .default("0")
         .meaning("its angle `psi` at `t = 0`"),
+    Surface::float("outer_roughness_um", UM, |s| s.outer_roughness_um)
+        .rule(Rule::NonNegative)
+        .default("none (a smooth outer raceway)")
+        .meaning("rms `sigma` of the outer raceway's random roughness profile (autocorrelation `sigma^2 exp(-(x/beta)^2)`), of which the contact sees the wavelengths longer than its width"),
+    Surface::float("outer_roughness_correlation_um", UM, |s| s.outer_roughness_correlation_um)
+        .rule(Rule::Positive)
+        .default("required with a roughness")
+        .meaning("its correlation length `beta` along the raceway"),
+    Surface::float("inner_roughness_um", UM, |s| s.inner_roughness_um)
+        .rule(Rule::NonNegative)
+        .default("none (a smooth inner raceway)")
+        .meaning("rms `sigma` of the inner raceway's random roughness profile"),
+    Surface::float("inner_roughness_correlation_um", UM, |s| s.inner_roughness_correlation_um)
+        .rule(Rule::Positive)
+        .default("required with a roughness")
+        .meaning("its correlation length `beta` along the raceway"),
+    Surface::int("roughness_harmonics", ONE, |s| s.roughness_harmonics)
+        .rule(Rule::Other("a whole number, 1 to 4096"))
+        .default("32")
+        .meaning("most harmonics each raceway's roughness is made of (runs of its spectrum of equal variance)"),
+    Surface::int("roughness_seed", NONE, |s| s.roughness_seed)
+        .rule(Rule::Other("a whole number, 0 to 2^64 - 1"))
+        .default("0")
+        .meaning("selects the roughness profiles, one stream a raceway"),
 ];

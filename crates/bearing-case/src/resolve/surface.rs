@@ -2,14 +2,20 @@
 //! shaft unbalance (docs/model.md section 9), into the core's
 //! [`SurfaceTerms`]. A harmonic is present when its order is given; its
 //! amplitude is then required, and an amplitude without an order is an
-//! error rather than a setting silently ignored.
+//! error rather than a setting silently ignored. A raceway's roughness is
+//! present when its rms is given, and then needs its correlation length.
 
 use super::checks::err;
 use crate::error::FieldError;
 use crate::fields::{SURFACE, check_fields};
 use crate::schema::SurfaceSpec;
 use crate::units::{G_MM, UM, position_angle_to_si};
-use bearing_dynamics::{SurfaceTerms, Unbalance, Waviness, WavySurface};
+use bearing_dynamics::{Raceway, Roughness, SurfaceTerms, Unbalance, Waviness, WavySurface};
+
+/// Harmonics a raceway's roughness is made of unless the case says.
+pub const DEFAULT_ROUGHNESS_HARMONICS: u64 = 32;
+/// Most harmonics a raceway's roughness may be made of.
+pub const MAX_ROUGHNESS_HARMONICS: u64 = 4096;
 
 /// One harmonic's keys as given.
 struct Harmonic {
@@ -141,11 +147,107 @@ pub(super) fn resolve_surface(
         }
         (None, None) => None,
     };
+    let roughness = resolve_roughness(spec, &mut filled)?;
     Ok((
         filled,
         SurfaceTerms {
             waviness,
             unbalance,
+            roughness,
         },
     ))
+}
+
+/// Each raceway's roughness, its keys written into `filled`.
+fn resolve_roughness(
+    spec: &SurfaceSpec,
+    filled: &mut SurfaceSpec,
+) -> Result<Vec<Roughness>, FieldError> {
+    let given = [
+        (
+            "outer",
+            Raceway::Outer,
+            spec.outer_roughness_um,
+            spec.outer_roughness_correlation_um,
+        ),
+        (
+            "inner",
+            Raceway::Inner,
+            spec.inner_roughness_um,
+            spec.inner_roughness_correlation_um,
+        ),
+    ];
+    let any = given.iter().any(|g| g.2.is_some());
+    if !any {
+        for (name, _, _, correlation) in &given {
+            if correlation.is_some() {
+                return Err(err(
+                    format!("surface.{name}_roughness_um"),
+                    format!("give the rms `{name}_roughness_um` with its correlation length"),
+                ));
+            }
+        }
+        for (key, value) in [
+            ("roughness_harmonics", spec.roughness_harmonics.is_some()),
+            ("roughness_seed", spec.roughness_seed.is_some()),
+        ] {
+            if value {
+                return Err(err(
+                    format!("surface.{key}"),
+                    "give a raceway's roughness (`outer_roughness_um` or `inner_roughness_um`) with it",
+                ));
+            }
+        }
+        return Ok(Vec::new());
+    }
+    let harmonics = spec
+        .roughness_harmonics
+        .unwrap_or(DEFAULT_ROUGHNESS_HARMONICS);
+    if !(1..=MAX_ROUGHNESS_HARMONICS).contains(&harmonics) {
+        return Err(err(
+            "surface.roughness_harmonics",
+            format!("must be a whole number from 1 to {MAX_ROUGHNESS_HARMONICS}, got {harmonics}"),
+        ));
+    }
+    let seed = spec.roughness_seed.unwrap_or(0);
+    filled.roughness_harmonics = Some(harmonics);
+    filled.roughness_seed = Some(seed);
+    let mut out = Vec::new();
+    for (name, raceway, rms_um, correlation_um) in given {
+        let Some(rms_um) = rms_um else {
+            if correlation_um.is_some() {
+                return Err(err(
+                    format!("surface.{name}_roughness_um"),
+                    format!("give the rms `{name}_roughness_um` with its correlation length"),
+                ));
+            }
+            continue;
+        };
+        let Some(correlation_um) = correlation_um else {
+            return Err(err(
+                format!("surface.{name}_roughness_correlation_um"),
+                format!(
+                    "a roughness needs its correlation length (`{name}_roughness_correlation_um`)"
+                ),
+            ));
+        };
+        match raceway {
+            Raceway::Outer => {
+                filled.outer_roughness_um = Some(rms_um);
+                filled.outer_roughness_correlation_um = Some(correlation_um);
+            }
+            Raceway::Inner => {
+                filled.inner_roughness_um = Some(rms_um);
+                filled.inner_roughness_correlation_um = Some(correlation_um);
+            }
+        }
+        out.push(Roughness {
+            raceway,
+            rms: UM.to_si(rms_um),
+            correlation_length: UM.to_si(correlation_um),
+            seed,
+            harmonics: harmonics as u32,
+        });
+    }
+    Ok(out)
 }
