@@ -340,3 +340,26 @@ fn roughness_seeds_differ_and_each_is_reproducible() {
         "seeds 1 and 2 gave nearly the same series"
     );
 }
+
+/// What the contact keeps of a 0.05 um, 10 um roughness in the axial
+/// 6307: the cut order, the contact's semi-axis and the rms it sees.
+#[test]
+fn the_contact_keeps_the_long_wavelengths_of_the_roughness() {
+    use bearing_dynamics::rigid_ring::{RigidRingModel, solve_static};
+    let case = with_roughness(&axial_6307(ModelKind::RigidRing6Dof), 0.05, 1);
+    let statics = solve_static(&RigidRingModel::new(&case)).expect("static");
+    for r in &case.surface.roughness {
+        let spectrum = SurfaceTerms::roughness_spectrum(r, &case.geometry, statics.max_ball_load);
+        let cut = spectrum.variances.len();
+        println!(
+            "{:?}: Q_max {:.0} N, b {:.1} um, k_c {cut}, sigma_c {:.4} um of {:.4} um",
+            r.raceway,
+            statics.max_ball_load,
+            spectrum.half_width * 1e6,
+            spectrum.rms() * 1e6,
+            r.rms * 1e6
+        );
+        assert!((50..5000).contains(&cut), "cut at order {cut}");
+        assert!(spectrum.rms() < r.rms);
+    }
+}
