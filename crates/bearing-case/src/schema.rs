@@ -208,6 +208,9 @@ pub struct SimulationSpec {
     /// `theta_0`, the angle of ball 0 at `t = 0` (degrees).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cage_angle_deg: Option<f64>,
+    /// The bands of the pedestal's velocity rms, `"low-high, ..."` (Hz).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_bands_hz: Option<String>,
 }
 
 /// `[solver]`: error control of the adaptive integrator.

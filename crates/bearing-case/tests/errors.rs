@@ -491,3 +491,45 @@ fn roughness_fields_are_finite_in_range_and_complete() {
     assert_eq!((r[0].seed, r[0].harmonics), (3, 32));
     assert!((r[0].rms - 0.05e-6).abs() < 1e-20 && (r[0].correlation_length - 10e-6).abs() < 1e-18);
 }
+
+/// Issue 22: the velocity bands are a list in `[simulation]`; the ISO
+/// 15242 bands are the default, given or not.
+#[test]
+fn velocity_bands_are_a_checked_list_with_the_iso_bands_by_default() {
+    let with_bands = |bands: &str| {
+        cwru().replace(
+            "sample_rate_hz = 50000.0",
+            &format!("sample_rate_hz = 50000.0\nvelocity_bands_hz = \"{bands}\""),
+        )
+    };
+    let own = parse_case_toml(&with_bands("100-1000, 12.5-50")).expect("resolves");
+    assert_eq!(own.case.velocity_bands, vec![[100.0, 1000.0], [12.5, 50.0]]);
+    let iso = parse_case_toml(&with_bands("50-300, 300-1800, 1800-10000")).expect("resolves");
+    let default = parse_case_toml(&cwru()).expect("resolves");
+    assert!(iso.case.velocity_bands.is_empty());
+    assert_eq!(
+        iso.user, default.user,
+        "the ISO bands given are the default"
+    );
+    let text = with_bands("100-1000");
+    for (bad, says) in [
+        (
+            "velocity_bands_hz = \"1000-100\"",
+            "`1000-100` is not a band",
+        ),
+        ("velocity_bands_hz = \"100-1000, x\"", "`x` is not a band"),
+        ("velocity_bands_hz = \"nan-100\"", "is not a band"),
+        (
+            "velocity_bands_hz = \"100-30000\"",
+            "sample_rate / 2 = 25000 Hz",
+        ),
+    ] {
+        let e = rejected(
+            &text,
+            "velocity_bands_hz",
+            bad,
+            "simulation.velocity_bands_hz",
+        );
+        assert!(e.message.contains(says), "{bad}: {e}");
+    }
+}

@@ -21,12 +21,17 @@
 //! Rows: the two docs/model.md cases in both models (`x_rigid` is the wall time
 //! over the rigid-ring model's on the same case), then every defect kind
 //! and profile on the cwru-6205-outer rig in the rigid-ring model, all on
-//! the fastest instruction set the processor runs; last, the two docs/model.md
-//! cases on the baseline and the fast set in alternating runs.
+//! the fastest instruction set the processor runs; then the two docs/model.md
+//! cases on the baseline and the fast set in alternating runs; last, the
+//! cost of a healthy bearing's surface terms (docs/model.md section 9):
+//! the paper-6307 case with waviness and roughness against the same case
+//! without, in alternating runs (target at most 1.3x). `-- surface` runs
+//! that comparison alone.
 
 use bearing_dynamics::{
-    Case, InstructionSet, Integrator, ModelKind, NoSink, PedestalStatistics, SimulationOptions,
-    SimulationReport, Workspace, pedestal_deviation, simulate,
+    Case, InstructionSet, Integrator, ModelKind, NoSink, PedestalStatistics, Raceway, Roughness,
+    SimulationOptions, SimulationReport, SurfaceTerms, Waviness, WavySurface, Workspace,
+    pedestal_deviation, simulate,
 };
 use std::time::{Duration, Instant};
 
@@ -139,6 +144,10 @@ fn print_row(name: &str, model: ModelKind, row: &Row, x_rigid: f64) {
 const WARM_UP: Duration = Duration::from_millis(500);
 
 fn main() {
+    if std::env::args().any(|a| a == "surface") {
+        compare_surface_terms();
+        return;
+    }
     let mut workspace = Workspace::new();
     let warm_up = Instant::now();
     while warm_up.elapsed() < WARM_UP {
@@ -187,6 +196,7 @@ fn main() {
         print_row(&label, ModelKind::RigidRing6Dof, &row, 1.0);
     }
     compare_instruction_sets();
+    compare_surface_terms();
     println!(
         "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: docs/model.md's convergence rule (at most 0.5 %); noise: the same change for tolerances changed by a part in a million, the statistics' noise floor (tol10 is an integration error only where it is far above noise); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
     );
@@ -237,6 +247,95 @@ fn compare_instruction_sets() {
             fast[0],
             fast[REPEATS / 2],
             ratios[REPEATS / 2]
+        );
+    }
+}
+
+/// `case` with a waviness harmonic on each raceway and on one ball, and
+/// roughness on both raceways (the case format's default 32 harmonics a
+/// raceway).
+fn with_surface_terms(case: &Case) -> Case {
+    let wavy = |surface, order| Waviness {
+        surface,
+        order,
+        amplitude: 0.1e-6,
+        phase: 0.5,
+    };
+    let rough = |raceway| Roughness {
+        raceway,
+        rms: 0.05e-6,
+        correlation_length: 10e-6,
+        seed: 1,
+        harmonics: 32,
+    };
+    Case {
+        surface: SurfaceTerms {
+            waviness: vec![
+                wavy(WavySurface::Outer, 9),
+                wavy(WavySurface::Inner, 7),
+                wavy(WavySurface::Ball { ball: 0 }, 4),
+            ],
+            unbalance: None,
+            roughness: vec![rough(Raceway::Outer), rough(Raceway::Inner)],
+        },
+        ..case.clone()
+    }
+}
+
+/// The paper-6307 case with and without waviness and roughness, runs
+/// alternating; the ratio is the median of the paired ratios.
+fn compare_surface_terms() {
+    println!(
+        "\nWaviness and roughness (docs/model.md section 9) on paper-6307-ball, {REPEATS} alternating pairs (target at most 1.3x):"
+    );
+    println!(
+        "{:<22} {:>12} {:>12} {:>12} {:>12} {:>9}",
+        "model", "plain_min", "plain_med", "surface_min", "surface_med", "ratio"
+    );
+    let mut workspace = Workspace::new();
+    for model in [ModelKind::RigidRing6Dof, ModelKind::BallResolved] {
+        let plain = Case {
+            model,
+            ..Case::paper_6307_ball()
+        };
+        let surface = with_surface_terms(&plain);
+        let mut time = |case: &Case| {
+            let start = Instant::now();
+            simulate(
+                case,
+                SimulationOptions::default(),
+                &mut workspace,
+                &mut NoSink,
+            )
+            .expect("benchmark case runs");
+            start.elapsed().as_secs_f64() * 1e3
+        };
+        time(&plain);
+        time(&surface);
+        let pairs = if model == ModelKind::RigidRing6Dof {
+            REPEATS
+        } else {
+            3
+        };
+        let (mut without, mut with, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..pairs {
+            let p = time(&plain);
+            let s = time(&surface);
+            without.push(p);
+            with.push(s);
+            ratios.push(s / p);
+        }
+        for v in [&mut without, &mut with, &mut ratios] {
+            v.sort_by(f64::total_cmp);
+        }
+        println!(
+            "{:<22} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>8.2}x",
+            model.name(),
+            without[0],
+            without[pairs / 2],
+            with[0],
+            with[pairs / 2],
+            ratios[pairs / 2]
         );
     }
 }

@@ -239,7 +239,7 @@ pub struct Case {
     #[serde(default, skip_serializing_if = "SurfaceTerms::is_empty")]
     pub surface: SurfaceTerms,
     /// Bands `[low, high)` (Hz) whose pedestal velocity rms is reported
-    /// after the three of ISO 15242 (`crate::signal::bands`).
+    /// (`crate::signal::bands`); empty: the three of ISO 15242.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub velocity_bands: Vec<[f64; 2]>,
     /// A shaft speed that varies (docs/model.md section 10); `None` turns

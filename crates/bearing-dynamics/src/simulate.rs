@@ -120,8 +120,8 @@ impl SampleSink for KeepBandSeries<'_> {
     }
 }
 
-/// The rms of the workspace's band series in the ISO 15242 bands and the
-/// case's own.
+/// The rms of the workspace's band series in the case's bands, the ISO
+/// 15242 ones unless it lists its own.
 fn velocity_bands(case: &Case, workspace: &mut Workspace) -> Vec<BandRms> {
     let len = workspace.band_signal.len();
     let rate = case.recording.sample_rate;
@@ -133,12 +133,12 @@ fn velocity_bands(case: &Case, workspace: &mut Workspace) -> Vec<BandRms> {
         workspace.bands = Some(BandAnalyzer::new(len, rate));
     }
     let analyzer = workspace.bands.as_mut().expect("analyzer just set");
-    let bands: Vec<[f64; 2]> = ISO_15242_BANDS_HZ
-        .iter()
-        .chain(&case.velocity_bands)
-        .copied()
-        .collect();
-    analyzer.band_rms(&workspace.band_signal, &bands)
+    let bands: &[[f64; 2]] = if case.velocity_bands.is_empty() {
+        &ISO_15242_BANDS_HZ
+    } else {
+        &case.velocity_bands
+    };
+    analyzer.band_rms(&workspace.band_signal, bands)
 }
 
 /// How a case is simulated, beyond what the case itself says.
@@ -387,6 +387,30 @@ mod tests {
             &mut NoSink,
         )
         .expect("simulates")
+    }
+
+    /// Issue 22: a case's own bands replace the ISO 15242 ones in the
+    /// report, and one band over the whole spectrum is the series' rms.
+    #[test]
+    fn a_case_s_own_velocity_bands_are_reported() {
+        let mut case = Case::cwru_6205_outer();
+        case.recording.record_time = 0.1;
+        let iso = run(&case);
+        let bands: Vec<[f64; 2]> = iso
+            .velocity_bands
+            .iter()
+            .map(|b| [b.low_hz, b.high_hz])
+            .collect();
+        assert_eq!(bands, ISO_15242_BANDS_HZ);
+        let nyquist = case.recording.sample_rate / 2.0;
+        case.velocity_bands = vec![[300.0, 1800.0], [0.0, nyquist]];
+        let own = run(&case);
+        assert_eq!(own.velocity_bands.len(), 2);
+        assert_eq!(own.velocity_bands[0], iso.velocity_bands[1]);
+        let rms = own.channels.get(BAND_SERIES.0, BAND_SERIES.1).rms;
+        let whole = own.velocity_bands[1].rms;
+        // All but the Nyquist bin, which holds next to nothing.
+        assert!((whole / rms - 1.0).abs() < 1e-6, "{whole:e} vs {rms:e}");
     }
 
     /// Issue 27: on a 1000 to 2000 rpm ramp the order envelope's largest

@@ -161,7 +161,6 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
             "bsf": e.bsf,
             "bsf2": e.bsf2,
         },
-        // ISO 15242's low, medium and high bands, then the case's own.
         // The same envelope resampled by the shaft angle, in shaft orders.
         "order_envelope": {
             "signal": "resonator_y_acceleration",
@@ -174,6 +173,7 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
             "bsf": o.bsf,
             "bsf2": o.bsf2,
         },
+        // The case's bands, ISO 15242's low, medium and high unless it lists others.
         "velocity_bands": {
             "signal": "pedestal_y_velocity",
             "bands_hz": report.velocity_bands.iter().map(|b| [b.low_hz, b.high_hz]).collect::<Vec<_>>(),

@@ -67,6 +67,8 @@ pub struct Plan {
     cases: Vec<PlannedCase>,
     columns: Vec<ParamColumn>,
     models: Vec<String>,
+    /// The velocity bands the cases list, in plan order, once each.
+    velocity_bands: Vec<[f64; 2]>,
     series_ids: Option<HashSet<CaseId>>,
     series_id_digits: usize,
     /// The cases that do not resolve, by `case_index`, and why.
@@ -81,6 +83,7 @@ struct Inspected {
     combination: u64,
     id: CaseId,
     model: Option<&'static str>,
+    velocity_bands: Vec<[f64; 2]>,
     params: Vec<(String, ColumnValue)>,
     error: Option<String>,
 }
@@ -111,6 +114,7 @@ impl Plan {
             cases: Vec::new(),
             columns: Vec::new(),
             models: Vec::new(),
+            velocity_bands: Vec::new(),
             series_ids: None,
             series_id_digits: MIN_ID_DIGITS,
             unresolved: Vec::new(),
@@ -159,6 +163,7 @@ impl Plan {
         let mut seen: HashSet<CaseId> = HashSet::new();
         let mut columns = ColumnUnion::default();
         let mut models: Vec<String> = Vec::new();
+        let mut bands: Vec<[f64; 2]> = Vec::new();
         let mut cases = Vec::new();
         let mut start = 0;
         while start < self.combinations {
@@ -167,14 +172,19 @@ impl Plan {
                 .into_par_iter()
                 .map(|combination| {
                     let prepared = self.prepare_combination(combination);
-                    let (id, model) = match &prepared.resolved {
-                        Ok(r) => (CaseId::of_resolved(&r.user), Some(r.case.model.name())),
-                        Err(_) => (CaseId::of_unresolved(&prepared.value), None),
+                    let (id, model, velocity_bands) = match &prepared.resolved {
+                        Ok(r) => (
+                            CaseId::of_resolved(&r.user),
+                            Some(r.case.model.name()),
+                            r.case.velocity_bands.clone(),
+                        ),
+                        Err(_) => (CaseId::of_unresolved(&prepared.value), None, Vec::new()),
                     };
                     Inspected {
                         combination,
                         id,
                         model,
+                        velocity_bands,
                         params: prepared.params,
                         error: prepared.resolved.err(),
                     }
@@ -184,6 +194,7 @@ impl Plan {
                 combination,
                 id,
                 model,
+                velocity_bands,
                 params,
                 error,
             } in chunk
@@ -196,6 +207,11 @@ impl Plan {
                     && !models.iter().any(|m| m == model)
                 {
                     models.push(model.to_string());
+                }
+                for band in velocity_bands {
+                    if !bands.contains(&band) {
+                        bands.push(band);
+                    }
                 }
                 if let Some(error) = error {
                     self.unresolved.push((cases.len() as u64, error));
@@ -211,6 +227,7 @@ impl Plan {
         self.cases = cases;
         self.columns = columns.finish();
         self.models = models;
+        self.velocity_bands = bands;
     }
 
     fn check_series_ids(&self) -> Result<Option<HashSet<CaseId>>, FieldError> {
@@ -308,6 +325,12 @@ impl Plan {
     /// `docs/case-format.md`.
     pub fn columns(&self) -> &[ParamColumn] {
         &self.columns
+    }
+
+    /// The velocity bands the cases list (docs/model.md section 9), in
+    /// plan order, once each: a table column each.
+    pub fn velocity_bands(&self) -> &[[f64; 2]] {
+        &self.velocity_bands
     }
 
     /// The models the cases use, in plan order.

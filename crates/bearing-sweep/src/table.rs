@@ -18,7 +18,7 @@ use bearing_case::ColumnValue;
 use bearing_dynamics::SimulationReport;
 use bearing_table::{
     CASE_ID, CASE_INDEX, DEFECT_KIND, ERROR, LEADING, ResultColumn, ResultValue, SERIES_FILE,
-    SIZE_MM, STATUS, STATUS_FAILED, STATUS_OK, WALL_S, result_columns,
+    SIZE_MM, STATUS, STATUS_FAILED, STATUS_OK, WALL_S, result_columns_with_bands,
 };
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -68,18 +68,24 @@ pub struct TableLayout {
 
 impl TableLayout {
     pub fn new(plan: &Plan) -> Self {
-        Self::build(plan.columns().to_vec(), plan.spec().series.is_some())
+        Self::build(
+            plan.columns().to_vec(),
+            plan.spec().series.is_some(),
+            plan.velocity_bands(),
+        )
     }
 
-    /// The layout for these parameter columns, without `series_file`.
+    /// The layout for these parameter columns, without `series_file` and
+    /// bands of its own.
     pub fn with_params(params: Vec<ParamColumn>) -> Self {
-        Self::build(params, false)
+        Self::build(params, false, &[])
     }
 
     /// A parameter whose name is taken by a fixed column is left out (none
-    /// of the case format's is).
-    fn build(mut params: Vec<ParamColumn>, series_file: bool) -> Self {
-        let results = result_columns();
+    /// of the case format's is). `bands`: the velocity bands the plan's
+    /// cases list, each a column after the ISO 15242 ones.
+    fn build(mut params: Vec<ParamColumn>, series_file: bool, bands: &[[f64; 2]]) -> Self {
+        let results = result_columns_with_bands(bands);
         params.retain(|p| {
             !LEADING.contains(&p.name.as_str())
                 && p.name != WALL_S
@@ -213,6 +219,17 @@ impl TableLayout {
                 ResultValue::Count(get) => Arc::new(UInt64Array::from_iter(
                     reports.iter().map(|rep| rep.map(get)),
                 )),
+                // Null where the case does not list the band.
+                ResultValue::Band([low, high]) => {
+                    Arc::new(Float64Array::from_iter(reports.iter().map(|rep| {
+                        rep.and_then(|rep| {
+                            rep.velocity_bands
+                                .iter()
+                                .find(|b| b.low_hz == low && b.high_hz == high)
+                                .map(|b| b.rms)
+                        })
+                    })))
+                }
             };
             columns.push(array);
         }
@@ -235,13 +252,14 @@ impl TableLayout {
 }
 
 /// The first of `results` that is not finite in `report`, named with its
-/// value; counts are always finite.
+/// value; counts are always finite, and a band the case does not report
+/// or cannot (past the Nyquist frequency) is NaN by design.
 pub(crate) fn first_non_finite_of(
     results: &[ResultColumn],
     report: &SimulationReport,
 ) -> Option<String> {
     results.iter().find_map(|r| {
-        if matches!(r.value, ResultValue::Count(_)) {
+        if matches!(r.value, ResultValue::Count(_) | ResultValue::Band(_)) {
             return None;
         }
         let value = r.float(report);

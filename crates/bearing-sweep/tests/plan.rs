@@ -496,3 +496,45 @@ values = [1, 2]
         );
     }
 }
+
+/// Issue 22: a case's own velocity bands are table columns named from
+/// them, after the ISO 15242 ones, which every table has.
+#[test]
+fn velocity_bands_are_columns_named_from_the_bands() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "simulation.velocity_bands_hz"
+values = ["50-300, 300-1800, 1800-10000", "100-1000, 50-300", "12.5-40"]
+"#,
+    );
+    assert_eq!(
+        plan.velocity_bands(),
+        &[[100.0, 1000.0], [50.0, 300.0], [12.5, 40.0]]
+    );
+    let schema = bearing_sweep::TableLayout::new(&plan).schema();
+    let names: Vec<&str> = schema.fields().iter().map(|f| f.name().as_str()).collect();
+    let bands: Vec<&str> = names
+        .iter()
+        .copied()
+        .filter(|n| n.starts_with("pedestal_y_velocity_rms_") && n.ends_with("_hz_m_per_s"))
+        .collect();
+    assert_eq!(
+        bands,
+        [
+            "pedestal_y_velocity_rms_50_300_hz_m_per_s",
+            "pedestal_y_velocity_rms_300_1800_hz_m_per_s",
+            "pedestal_y_velocity_rms_1800_10000_hz_m_per_s",
+            "pedestal_y_velocity_rms_100_1000_hz_m_per_s",
+            "pedestal_y_velocity_rms_12p5_40_hz_m_per_s",
+        ]
+    );
+    for name in bands {
+        assert_eq!(
+            bearing_table::role(name),
+            bearing_table::Role::Output,
+            "{name}"
+        );
+    }
+}

@@ -71,6 +71,10 @@ pub enum ResultValue {
     Statistic(Statistic),
     Float(fn(&SimulationReport) -> f64),
     Count(fn(&SimulationReport) -> u64),
+    /// The pedestal's velocity rms in the band `[low, high)` (Hz); NaN
+    /// where the case does not report that band or it ends above the
+    /// Nyquist frequency.
+    Band([f64; 2]),
 }
 
 /// A result column: its name, unit, role and where its value comes from.
@@ -89,14 +93,56 @@ impl ResultColumn {
             ResultValue::Statistic(s) => s.value(report),
             ResultValue::Float(get) => get(report),
             ResultValue::Count(get) => get(report) as f64,
+            ResultValue::Band([low, high]) => report
+                .velocity_bands
+                .iter()
+                .find(|b| b.low_hz == low && b.high_hz == high)
+                .map_or(f64::NAN, |b| b.rms),
         }
     }
 }
 
-/// Every result column, in table order: the statistics of every series
-/// (channel-major), the envelope, the characteristic frequencies, the
-/// contact stiffness, the static solution, then how the case ran.
+/// The stem of a band's column: `pedestal_y_velocity_rms_<low>_<high>_hz`,
+/// a fractional bound written with `p` for its point (`12p5`).
+pub fn band_column_stem([low, high]: [f64; 2]) -> String {
+    let bound = |f: f64| format!("{f}").replace('.', "p");
+    format!("pedestal_y_velocity_rms_{}_{}_hz", bound(low), bound(high))
+}
+
+/// The band a column named [`band_column_stem`] plus the unit's suffix is
+/// of, if it is one.
+pub fn parse_band_column(name: &str) -> Option<[f64; 2]> {
+    let rest = name
+        .strip_prefix("pedestal_y_velocity_rms_")?
+        .strip_suffix(&format!("_hz_{}", units::M_PER_S.suffix))?;
+    let (low, high) = rest.split_once('_')?;
+    let bound = |s: &str| s.replace('p', ".").parse::<f64>().ok();
+    let band = [bound(low)?, bound(high)?];
+    (units::M_PER_S.name(&band_column_stem(band)) == name).then_some(band)
+}
+
+/// A band's result column.
+fn band_column(band: [f64; 2]) -> ResultColumn {
+    ResultColumn {
+        name: units::M_PER_S.name(&band_column_stem(band)),
+        unit: units::M_PER_S,
+        role: Role::Output,
+        value: ResultValue::Band(band),
+    }
+}
+
+/// Every fixed result column, in table order: the statistics of every
+/// series (channel-major), the envelope, the velocity in the ISO 15242
+/// bands, the characteristic frequencies, the contact stiffness, the
+/// static solution, then how the case ran.
 pub fn result_columns() -> Vec<ResultColumn> {
+    result_columns_with_bands(&[])
+}
+
+/// [`result_columns`] with a column for each of `bands` (Hz) after the
+/// ISO 15242 ones (which `bands` need not repeat): a table's columns for
+/// a plan whose cases list bands of their own.
+pub fn result_columns_with_bands(bands: &[[f64; 2]]) -> Vec<ResultColumn> {
     let mut columns: Vec<ResultColumn> = Statistic::all()
         .map(|s| ResultColumn {
             name: s.column(),
@@ -141,19 +187,18 @@ pub fn result_columns() -> Vec<ResultColumn> {
         output("envelope_bsf2_order", envelope, |r| r.orders.bsf2),
         output("envelope_band_low", units::HZ, |r| r.envelope_band.0),
         output("envelope_band_high", units::HZ, |r| r.envelope_band.1),
-        // The pedestal's vertical velocity rms in the bands of ISO 15242
-        // (docs/model.md section 9).
-        output("pedestal_y_velocity_rms_50_300_hz", units::M_PER_S, |r| {
-            r.velocity_bands[0].rms
-        }),
-        output("pedestal_y_velocity_rms_300_1800_hz", units::M_PER_S, |r| {
-            r.velocity_bands[1].rms
-        }),
-        output(
-            "pedestal_y_velocity_rms_1800_10000_hz",
-            units::M_PER_S,
-            |r| r.velocity_bands[2].rms,
-        ),
+    ]);
+    // The pedestal's vertical velocity rms in the bands of ISO 15242
+    // (docs/model.md section 9), then in the plan's own.
+    let iso = bearing_dynamics::signal::ISO_15242_BANDS_HZ;
+    columns.extend(iso.iter().map(|&band| band_column(band)));
+    columns.extend(
+        bands
+            .iter()
+            .filter(|band| !iso.contains(band))
+            .map(|&band| band_column(band)),
+    );
+    columns.extend([
         output("shaft", units::HZ, |r| r.frequencies.shaft),
         output("ftf", units::HZ, |r| r.frequencies.ftf),
         output("bpfo", units::HZ, |r| r.frequencies.bpfo),
@@ -196,6 +241,7 @@ pub fn role(name: &str) -> Role {
         DEFECT_KIND | SIZE_MM => Role::Label,
         WALL_S => Role::Run,
         _ if Statistic::parse(name).is_some() => Role::Statistic,
+        _ if parse_band_column(name).is_some() => Role::Output,
         _ => result_columns()
             .into_iter()
             .find(|c| c.name == name)
@@ -247,6 +293,10 @@ mod tests {
         assert_eq!(role("envelope_bpfo_m2_per_s4"), Role::Output);
         assert_eq!(role("envelope_bpfo_order_m2_per_s4"), Role::Output);
         assert_eq!(role("bpfo_order"), Role::Output);
+        assert_eq!(
+            role("pedestal_y_velocity_rms_12p5_400_hz_m_per_s"),
+            Role::Output
+        );
         assert_eq!(role("speed_rpm"), Role::Parameter);
         assert!(Role::Label.describes_case() && !Role::Output.describes_case());
     }

@@ -29,7 +29,8 @@ mod stat;
 
 pub use columns::{
     CASE_ID, CASE_INDEX, DEFECT_KIND, ERROR, LEADING, ResultColumn, ResultValue, Role, SERIES_FILE,
-    SIZE_MM, STATUS, STATUS_FAILED, STATUS_OK, WALL_S, result_column_names, result_columns, role,
+    SIZE_MM, STATUS, STATUS_FAILED, STATUS_OK, WALL_S, band_column_stem, parse_band_column,
+    result_column_names, result_columns, result_columns_with_bands, role,
 };
 pub use error::TableError;
 pub use read::{Metadata, TableFile, read_table, read_table_columns, string_column};

@@ -236,6 +236,11 @@ pub const SIMULATION: &[Simulation] = &[
         .default("0")
         .meaning("`theta_0`, the angle of ball 0 at `t = 0`, reduced modulo 360")
         .core("cage_angle"),
+    Simulation::text("velocity_bands_hz", |m| m.velocity_bands_hz.as_deref())
+        .rule(Rule::Other("bands `low-high` in Hz, comma-separated, `0 <= low < high <= sample_rate_hz / 2`"))
+        .default("the three of ISO 15242-2, `50-300, 300-1800, 1800-10000`")
+        .meaning("the bands `[low, high)` whose rms of the pedestal's vertical velocity is reported, each a table column named from it")
+        .core("velocity_bands"),
 ];
 
 type Solver = Field<SolverSpec>;

@@ -21,7 +21,11 @@ fn user_field(core: &str, origins: &[DefectOrigin]) -> (String, bool) {
     }
     // A field the declarations do not know: name the core's path rather
     // than guess.
-    user_path_of_core(core).unwrap_or_else(|| (core.to_string(), false))
+    // A list's item (`velocity_bands[1]`) is its list's field.
+    let list = core.split_once('[').map_or(core, |(list, _)| list);
+    user_path_of_core(core)
+        .or_else(|| user_path_of_core(list).map(|(path, _)| (path, true)))
+        .unwrap_or_else(|| (core.to_string(), false))
 }
 
 pub(super) fn map_core_error(e: CaseError, origins: &[DefectOrigin]) -> FieldError {

@@ -69,7 +69,8 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
     let (operating_spec, operating) = sections::resolve_operating(&file.operating)?;
     let (support_spec, support) = sections::resolve_support(&file.support)?;
     let (defect_specs, defects, origins) = defects::resolve_defects(&file.defects, &geometry)?;
-    let (simulation, recording, cage_angle) = sections::resolve_simulation(&file.simulation)?;
+    let (simulation, recording, cage_angle, velocity_bands) =
+        sections::resolve_simulation(&file.simulation)?;
     let (solver_spec, solver) = sections::resolve_solver(&file.solver)?;
     let (noise_spec, noise) = sections::resolve_noise(&file.noise)?;
     let (surface_spec, surface) = surface::resolve_surface(&file.surface, geometry.ball_count)?;
@@ -90,7 +91,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
         envelope,
         noise,
         surface,
-        velocity_bands: Vec::new(),
+        velocity_bands,
         speed_profile: operating_spec.end_speed_rpm.map(|end| {
             SpeedProfile::ramp(
                 recording.settle_time,

@@ -7,6 +7,7 @@ use crate::error::FieldError;
 use crate::fields::{NOISE, OPERATING, SIMULATION, SOLVER, SUPPORT, check_fields};
 use crate::schema::{NoiseSpec, OperatingSpec, SimulationSpec, SolverSpec, SupportSpec};
 use crate::units::{RPM, position_angle_to_si};
+use bearing_dynamics::signal::ISO_15242_BANDS_HZ;
 use bearing_dynamics::{
     MeasurementNoise, NoiseLevel, Operating, Recording, SolverOptions, Support,
 };
@@ -77,9 +78,45 @@ pub(super) fn resolve_support(spec: &SupportSpec) -> Result<(SupportSpec, Suppor
     Ok((filled, s))
 }
 
-pub(super) fn resolve_simulation(
-    spec: &SimulationSpec,
-) -> Result<(SimulationSpec, Recording, f64), FieldError> {
+/// The bands of `velocity_bands_hz`, `"low-high, ..."` (Hz); `None`
+/// without the key or for the ISO 15242 bands themselves (the default,
+/// which the core takes from an empty list).
+fn velocity_bands(text: Option<&str>) -> Result<Option<Vec<[f64; 2]>>, FieldError> {
+    let Some(text) = text else {
+        return Ok(None);
+    };
+    let field = "simulation.velocity_bands_hz";
+    let bands = text
+        .split(',')
+        .map(|band| {
+            let band = band.trim();
+            let parsed = band.split_once('-').and_then(|(low, high)| {
+                Some([
+                    low.trim().parse::<f64>().ok()?,
+                    high.trim().parse::<f64>().ok()?,
+                ])
+            });
+            match parsed {
+                Some([low, high])
+                    if low.is_finite() && high.is_finite() && 0.0 <= low && low < high =>
+                {
+                    Ok([low, high])
+                }
+                _ => Err(err(
+                    field,
+                    format!("`{band}` is not a band `low-high` in Hz with 0 <= low < high"),
+                )),
+            }
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((bands != ISO_15242_BANDS_HZ).then_some(bands))
+}
+
+/// `[simulation]` resolved: the filled section, the recording, the cage
+/// angle (rad) and the velocity bands (Hz; empty for ISO 15242's).
+pub(super) type Simulation = (SimulationSpec, Recording, f64, Vec<[f64; 2]>);
+
+pub(super) fn resolve_simulation(spec: &SimulationSpec) -> Result<Simulation, FieldError> {
     let d = Recording::default();
     let recording = Recording {
         settle_time: spec.settle_s.unwrap_or(d.settle_time),
@@ -92,9 +129,23 @@ pub(super) fn resolve_simulation(
         record_s: Some(recording.record_time),
         sample_rate_hz: Some(recording.sample_rate),
         cage_angle_deg: Some(cage_angle_deg),
+        velocity_bands_hz: None,
     };
     check_fields("simulation.", SIMULATION, &filled)?;
-    Ok((filled, recording, position_angle_to_si(cage_angle_deg)))
+    let bands = velocity_bands(spec.velocity_bands_hz.as_deref())?;
+    let filled = SimulationSpec {
+        velocity_bands_hz: bands
+            .is_some()
+            .then(|| spec.velocity_bands_hz.clone())
+            .flatten(),
+        ..filled
+    };
+    Ok((
+        filled,
+        recording,
+        position_angle_to_si(cage_angle_deg),
+        bands.unwrap_or_default(),
+    ))
 }
 
 pub(super) fn resolve_solver(spec: &SolverSpec) -> Result<(SolverSpec, SolverOptions), FieldError> {

@@ -69,8 +69,8 @@ pub struct SimulationReport {
     /// The band-pass used for the envelope (Hz).
     pub envelope_band: (f64, f64),
     pub sample_count: usize,
-    /// The rms of [`BAND_SERIES`] in the bands of ISO 15242 (low, medium,
-    /// high), then in the case's own `velocity_bands`.
+    /// The rms of [`BAND_SERIES`] in the case's `velocity_bands`, or in
+    /// the bands of ISO 15242 (low, medium, high) when it lists none.
     pub velocity_bands: Vec<BandRms>,
     pub solver: SolverStats,
     /// The measurement noise in the statistics, the envelope and the
