@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""docs/model.md sections 1-6 and 10 transcribed again, in Python with SciPy, for the two
+"""docs/model.md sections 1-6, 9 (waviness) and 10 transcribed again, in Python with SciPy, for the two
 benchmark cases of section 7 and variants of them (every defect kind and
 profile among them): a check of the engine's dynamics from outside it, and
 a bench for integration methods.
@@ -36,7 +36,9 @@ rectangular, half_sine or pivot, w = 0.5 mm, H = 0.1 mm, 0.2 s records),
 `paper-6307-KIND-r0.6` (the seed paper's largest outer and ball pits),
 two pits shallower than the ball's sag (`...-shallow`), and
 `cwru-6205-outer-ramp`, the outer pit on a 1000 to 2000 rpm run-up over a
-0.2 s record (section 10: the shaft angle the integral of the speed).
+0.2 s record (section 10: the shaft angle the integral of the speed), and
+`paper-6307-wavy`, the 6307's ball pit with waviness on both raceways and
+one ball (section 9), over a 0.2 s record.
 
     python3 -m venv target/methods-venv
     target/methods-venv/bin/pip install numpy scipy
@@ -97,6 +99,9 @@ class Case:
     record: float = 0.5
     sample_rate: float = 50000.0
     end_speed_rpm: float | None = None  # section 10: a ramp over the record
+    # Section 9: (surface, order n, amplitude A (m), phase psi (rad)), surface
+    # "outer", "inner" or ("ball", j); at most one a surface, as in a case file.
+    waviness: tuple = ()
 
 
 CASES = {
@@ -127,6 +132,12 @@ for _kind, _profile in (("outer", "pivot"), ("inner", "rectangular")):
     )
 # Section 10: a run-up from 1000 to 2000 rpm over the record.
 CASES["cwru-6205-outer-ramp"] = replace(CASES["cwru-6205-outer"], speed_rpm=1000.0, end_speed_rpm=2000.0, record=0.2)
+# Section 9: waviness of both raceways and of ball 0, with the ball pit.
+CASES["paper-6307-wavy"] = replace(
+    CASES["paper-6307-ball"],
+    record=0.2,
+    waviness=(("outer", 9, 0.3e-6, 0.4), ("inner", 7, 0.2e-6, -1.0), (("ball", 0), 4, 0.1e-6, 2.0)),
+)
 SHIPPED = ("cwru-6205-outer", "paper-6307-ball")  # as sweeps/cases/NAME.toml
 
 
@@ -181,7 +192,24 @@ settle_s = {number(case.settle)}
 record_s = {number(case.record)}
 sample_rate_hz = {number(case.sample_rate)}
 cage_angle_deg = 0.0
-"""
+""" + surface_toml(case)
+
+
+def surface_toml(case: Case) -> str:
+    """`[surface]` for the case's waviness, or nothing."""
+    if not case.waviness:
+        return ""
+    lines = ["[surface]"]
+    for surface, order, amplitude, phase in case.waviness:
+        name = surface if isinstance(surface, str) else "ball"
+        lines += [
+            f"{name}_waviness_order = {order}",
+            f"{name}_waviness_um = {number(amplitude * 1e6)}",
+            f"{name}_waviness_phase_deg = {number(phase * 180 / pi)}",
+        ]
+        if name == "ball":
+            lines.append(f"ball_waviness_ball = {surface[1]}")
+    return "\n".join(lines) + "\n"
 
 
 def wrap(angle):
@@ -308,6 +336,23 @@ class Model:
                 clearance[j] += self.profile(xi, rho)
         return clearance
 
+    def waviness(self, t, theta):
+        """Section 9: lambda_i + lambda_o of every ball's waviness at orbital
+        angles `theta`; the ball's spin phase phi_b = 2 pi BSF t."""
+        clearance = np.zeros(self.case.ball_count)
+        tau = self.tau(t)
+        for surface, order, amplitude, phase in self.case.waviness:
+            if surface == "outer":
+                clearance += amplitude * np.cos(order * theta + phase)
+            elif surface == "inner":
+                clearance += amplitude * np.cos(order * (theta - self.shaft_speed * tau) + phase)
+            else:
+                spin = 2 * pi * self.bsf * tau
+                clearance[surface[1]] += amplitude * (
+                    np.cos(order * spin + phase) + np.cos(order * (spin + pi) + phase)
+                )
+        return clearance
+
     def events(self, t_end):
         """Times in (0, t_end) where a ball meets a pit's edge, or a pivot
         profile's centre or depth cap: where the force jumps or kinks."""
@@ -338,7 +383,7 @@ class Model:
         distance = np.sqrt(radial * radial + dz * dz)
         deflection = distance - self.a0
         if inside is not None:
-            deflection = deflection - self.clearances(t, inside)
+            deflection = deflection - self.clearances(t, inside) - self.waviness(t, theta)
         deflection = np.maximum(deflection, 0.0)
         load = self.stiffness * deflection * np.sqrt(deflection)
         cos_alpha, sin_alpha = radial / distance, dz / distance
