@@ -254,7 +254,7 @@ fn compare_instruction_sets() {
 /// `case` with a waviness harmonic on each raceway and on one ball, and
 /// roughness on both raceways (the case format's default 32 harmonics a
 /// raceway).
-fn with_surface_terms(case: &Case) -> Case {
+fn with_surface_terms(case: &Case, harmonics: u32, waviness: bool) -> Case {
     let wavy = |surface, order| Waviness {
         surface,
         order,
@@ -266,17 +266,25 @@ fn with_surface_terms(case: &Case) -> Case {
         rms: 0.05e-6,
         correlation_length: 10e-6,
         seed: 1,
-        harmonics: 32,
+        harmonics,
     };
     Case {
         surface: SurfaceTerms {
-            waviness: vec![
-                wavy(WavySurface::Outer, 9),
-                wavy(WavySurface::Inner, 7),
-                wavy(WavySurface::Ball { ball: 0 }, 4),
-            ],
+            waviness: if waviness {
+                vec![
+                    wavy(WavySurface::Outer, 9),
+                    wavy(WavySurface::Inner, 7),
+                    wavy(WavySurface::Ball { ball: 0 }, 4),
+                ]
+            } else {
+                Vec::new()
+            },
             unbalance: None,
-            roughness: vec![rough(Raceway::Outer), rough(Raceway::Inner)],
+            roughness: if harmonics > 0 {
+                vec![rough(Raceway::Outer), rough(Raceway::Inner)]
+            } else {
+                Vec::new()
+            },
         },
         ..case.clone()
     }
@@ -289,16 +297,46 @@ fn compare_surface_terms() {
         "\nWaviness and roughness (docs/model.md section 9) on paper-6307-ball, {REPEATS} alternating pairs (target at most 1.3x):"
     );
     println!(
-        "{:<22} {:>12} {:>12} {:>12} {:>12} {:>9}",
-        "model", "plain_min", "plain_med", "surface_min", "surface_med", "ratio"
+        "{:<22} {:<22} {:>10} {:>10} {:>12} {:>12} {:>9} {:>9}",
+        "model",
+        "terms",
+        "plain_min",
+        "plain_med",
+        "surface_min",
+        "surface_med",
+        "rhs_ratio",
+        "ratio"
     );
     let mut workspace = Workspace::new();
-    for model in [ModelKind::RigidRing6Dof, ModelKind::BallResolved] {
+    let variants = [
+        ("waviness, 3 harmonics", 0, true),
+        ("roughness, 8 a raceway", 8, false),
+        ("both, 32 a raceway", 32, true),
+    ];
+    for (model, (terms, harmonics, waviness)) in [ModelKind::RigidRing6Dof, ModelKind::BallResolved]
+        .into_iter()
+        .flat_map(|m| variants.iter().map(move |v| (m, *v)))
+    {
+        if model == ModelKind::BallResolved && harmonics != 32 {
+            continue;
+        }
         let plain = Case {
             model,
             ..Case::paper_6307_ball()
         };
-        let surface = with_surface_terms(&plain);
+        let surface = with_surface_terms(&plain, harmonics, waviness);
+        let rhs = |case: &Case| {
+            simulate(
+                case,
+                SimulationOptions::default(),
+                &mut Workspace::new(),
+                &mut NoSink,
+            )
+            .expect("benchmark case runs")
+            .solver
+            .rhs_evals as f64
+        };
+        let rhs_ratio = rhs(&surface) / rhs(&plain);
         let mut time = |case: &Case| {
             let start = Instant::now();
             simulate(
@@ -329,7 +367,7 @@ fn compare_surface_terms() {
             v.sort_by(f64::total_cmp);
         }
         println!(
-            "{:<22} {:>12.2} {:>12.2} {:>12.2} {:>12.2} {:>8.2}x",
+            "{:<22} {terms:<22} {:>10.2} {:>10.2} {:>12.2} {:>12.2} {rhs_ratio:>8.2}x {:>8.2}x",
             model.name(),
             without[0],
             without[pairs / 2],
