@@ -96,6 +96,22 @@ pub struct OperatingSpec {
     /// `speed_rpm` at its start; absent: a constant speed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub end_speed_rpm: Option<f64>,
+    /// Mean slip of the cage against its kinematic speed, a fraction.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slip: Option<f64>,
+    /// Relative standard deviation of the cage speed's fluctuation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slip_std: Option<f64>,
+    /// Correlation time (s) of the fluctuation and the ball jitter.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slip_correlation_time_s: Option<f64>,
+    /// Standard deviation of each ball's offset in its pocket, a fraction
+    /// of the ball spacing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ball_jitter: Option<f64>,
+    /// Selects the slip's random fluctuation and jitter.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slip_seed: Option<u64>,
 }
 
 /// `[support]`: docs/model.md section 5 masses, stiffnesses and damping.

@@ -533,3 +533,44 @@ fn velocity_bands_are_a_checked_list_with_the_iso_bands_by_default() {
         assert!(e.message.contains(says), "{bad}: {e}");
     }
 }
+
+/// Issue 27: the slip's fields are checked against their ranges, and a
+/// correlation time too short for the jitter asked is refused at its line.
+#[test]
+fn slip_out_of_range() {
+    let e = rejected(&cwru(), "axial_load_n", "slip = 0.2", "operating.slip");
+    assert!(e.message.contains("0.1"), "{e}");
+    let e = rejected(
+        &cwru(),
+        "axial_load_n",
+        "slip_std = -0.01",
+        "operating.slip_std",
+    );
+    assert!(e.message.contains("0.05"), "{e}");
+    let e = rejected(
+        &cwru(),
+        "axial_load_n",
+        "slip_correlation_time_s = 1e-5\nball_jitter = 0.01",
+        "operating.slip_correlation_time_s",
+    );
+    assert!(e.message.contains("too short"), "{e}");
+    let e = rejected(
+        &cwru(),
+        "axial_load_n",
+        "slip_correlation_time_s = inf",
+        "operating.slip_correlation_time_s",
+    );
+    assert!(e.message.contains("positive"), "{e}");
+    // In range: the case slips.
+    let good = cwru().replace(
+        "axial_load_n = 0.0",
+        "slip = 0.02\nslip_std = 0.01\nball_jitter = 0.005\nslip_seed = 3",
+    );
+    let case = parse_case_toml(&good).expect("valid").case;
+    let slip = case.slip.expect("a slip");
+    assert_eq!(
+        (slip.mean, slip.cage_std, slip.ball_jitter, slip.seed),
+        (0.02, 0.01, 0.005, 3)
+    );
+    assert_eq!(slip.correlation_time, 0.01);
+}

@@ -45,6 +45,7 @@ impl Case {
             surface: Default::default(),
             velocity_bands: Vec::new(),
             speed_profile: None,
+            slip: None,
         }
     }
 
@@ -63,6 +64,24 @@ impl Case {
             2000.0 * rpm,
         ));
         case
+    }
+
+    /// `cwru-6205-outer` with 1 % mean slip, a cage speed fluctuating by
+    /// 1 % (relative standard deviation) with a 20 ms correlation time,
+    /// and balls jittering by 0.5 % of their spacing in their pockets:
+    /// the slipping case of the tests and benchmarks (docs/model.md
+    /// section 11).
+    pub fn cwru_6205_outer_slipping(seed: u64) -> Self {
+        Case {
+            slip: Some(crate::slip::Slip {
+                mean: 0.01,
+                cage_std: 0.01,
+                correlation_time: 0.02,
+                ball_jitter: 0.005,
+                seed,
+            }),
+            ..Case::cwru_6205_outer()
+        }
     }
 
     /// The cwru-6205-outer rig with its defect replaced by one of every
@@ -139,6 +158,7 @@ impl Case {
             surface: Default::default(),
             velocity_bands: Vec::new(),
             speed_profile: None,
+            slip: None,
         }
     }
 }

@@ -4,6 +4,8 @@
 
 use crate::defect::{Defect, DefectError};
 use crate::geometry::{BearingGeometry, GeometryError};
+use crate::kinematics::FaultFrequencies;
+use crate::slip::Slip;
 use crate::speed::{ShaftMotion, SpeedProfile};
 use crate::surface::SurfaceTerms;
 use serde::{Deserialize, Serialize};
@@ -247,6 +249,10 @@ pub struct Case {
     /// `operating.shaft_speed` is its speed at `t = 0`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed_profile: Option<SpeedProfile>,
+    /// Slip of the cage and balls against the kinematics (docs/model.md
+    /// section 11); `None` (or all zero): pure rolling.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slip: Option<Slip>,
 }
 
 /// What is wrong with a case. `field` is a path into [`Case`] such as
@@ -412,6 +418,11 @@ impl Case {
                 ));
             }
         }
+        if let Some(slip) = &self.slip {
+            let cage = crate::kinematics::cage_speed(&self.geometry, self.reference_speed());
+            slip.validate(cage, self.geometry.ball_count)
+                .map_err(|(field, message)| case_error(&format!("slip.{field}"), message))?;
+        }
         check("cage_angle", self.cage_angle, true, "must be finite")?;
         let v = &self.solver;
         check(
@@ -545,6 +556,30 @@ impl Case {
     /// record.
     pub fn reference_speed(&self) -> f64 {
         self.shaft_motion().reference_speed()
+    }
+
+    /// Whether the cage and balls slip against the kinematics (section
+    /// 11).
+    pub fn is_slipping(&self) -> bool {
+        self.slip.is_some_and(|s| !s.is_none())
+    }
+
+    /// The characteristic frequencies at the reference speed (Hz): the
+    /// kinematic ones, or with slip those of the slipping cage
+    /// ([`FaultFrequencies::slipped`]).
+    pub fn frequencies(&self) -> FaultFrequencies {
+        self.slipped(FaultFrequencies::new(
+            &self.geometry,
+            self.reference_speed(),
+        ))
+    }
+
+    /// `frequencies`, slipped if the case slips.
+    pub fn slipped(&self, frequencies: FaultFrequencies) -> FaultFrequencies {
+        match self.slip {
+            Some(slip) if !slip.is_none() => frequencies.slipped(slip.mean),
+            _ => frequencies,
+        }
     }
 
     /// The envelope band-pass (Hz): the configured ends, or 0.6 to 1.4 times

@@ -51,7 +51,9 @@
 //! anything that changes how balls and rings turn is [`kinematics::Orbit`],
 //! which the ball angles and the defect events of both models read, and
 //! [`speed::ShaftMotion`], the shaft angle whose kinematic time they read
-//! them at (a varying speed, docs/model.md section 10).
+//! them at (a varying speed, docs/model.md section 10); [`slip`] is the
+//! cage's and the balls' deviation from those kinematics (section 11),
+//! which `Orbit` carries.
 //!
 //! The hot path is one function per instruction set: the sampling loop,
 //! the stepper, the model's right-hand side and the contact kernel are
@@ -74,6 +76,7 @@ pub mod record;
 pub mod rigid_ring;
 pub mod signal;
 pub mod simulate;
+pub mod slip;
 pub mod speed;
 pub mod supports;
 pub mod surface;
@@ -93,5 +96,6 @@ pub use record::{
 };
 pub use signal::{ChannelStats, EnvelopeSummary};
 pub use simulate::{SimulationError, SimulationOptions, Workspace, simulate};
+pub use slip::Slip;
 pub use speed::{ShaftMotion, SpeedProfile};
 pub use surface::{Raceway, Roughness, SurfaceTerms, Unbalance, Waviness, WavySurface};

@@ -14,7 +14,6 @@ use crate::ball_resolved::{BallResolvedModel, BallResolvedOptions, BallResolvedS
 use crate::case::{Case, CaseError, MeasurementNoise, ModelKind};
 use crate::contact::ContactStiffness;
 use crate::integrate::{FastPath, InstructionSet, IntegrationError, Integrator, Plain, integrate};
-use crate::kinematics::FaultFrequencies;
 use crate::record::{
     AppliedNoise, BAND_SERIES, ChannelTable, ENVELOPE_SERIES, SERIES_COUNT, Sample, SampleSink,
     SimulationReport, StaticSolution, series_index,
@@ -287,7 +286,7 @@ fn simulate_measured(
 /// spectrum (`crate::signal::orders`).
 fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> (EnvelopeSummary, OrderSummary) {
     let recording = case.recording;
-    let frequencies = FaultFrequencies::new(&case.geometry, case.reference_speed());
+    let frequencies = case.frequencies();
     let signal = std::mem::take(&mut workspace.envelope_signal);
     let mut kept = std::mem::take(&mut workspace.envelope_spectrum);
     let analyzer = workspace.analyzer(signal.len(), recording.sample_rate);
@@ -297,7 +296,7 @@ fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> (EnvelopeSummar
     kept.clear();
     kept.extend_from_slice(spectrum);
     let motion = case.shaft_motion();
-    let orders_of_faults = fault_orders(&case.geometry);
+    let orders_of_faults = case.slipped(fault_orders(&case.geometry));
     let orders = if motion.is_constant() {
         // Angle and time are proportional: the order spectrum is this
         // spectrum on an axis divided by f_s (section 10), not formed again
@@ -364,9 +363,10 @@ fn integrate_and_report<D: FastPath>(
         envelope,
         orders,
         envelope_band: case.envelope_band(),
-        frequencies: FaultFrequencies::new(&case.geometry, case.reference_speed()),
-        fault_orders: fault_orders(&case.geometry),
+        frequencies: case.frequencies(),
+        fault_orders: case.slipped(fault_orders(&case.geometry)),
         constant_speed: case.speed_profile.is_none(),
+        slipped: case.is_slipping(),
         sample_count: case.recording.sample_count(),
         velocity_bands,
         solver: integrated.solver,
@@ -459,5 +459,87 @@ mod tests {
         }
         assert!((o.peak_order * f.shaft - e.peak_frequency_hz).abs() < 1e-6);
         assert!((report.fault_orders.bpfo * f.shaft - f.bpfo).abs() < 1e-9);
+    }
+
+    /// Issue 27: with a mean slip of 2 % the envelope's line near BPFO sits
+    /// at 0.98 times the kinematic BPFO, within one bin, in both models;
+    /// the report says its frequencies are the slipped ones.
+    #[test]
+    fn a_mean_slip_moves_the_bpfo_line() {
+        for model in [ModelKind::RigidRing6Dof, ModelKind::BallResolved] {
+            // Two seconds: bins of 0.5 Hz, a 2 % shift of BPFO four of them.
+            let mut kinematic = Case {
+                model,
+                ..Case::cwru_6205_outer()
+            };
+            kinematic.recording.record_time = 2.0;
+            let case = Case {
+                slip: Some(crate::slip::Slip {
+                    mean: 0.02,
+                    cage_std: 0.0,
+                    correlation_time: 0.01,
+                    ball_jitter: 0.0,
+                    seed: 0,
+                }),
+                ..kinematic.clone()
+            };
+            let bpfo = kinematic.frequencies().bpfo;
+            let mut workspace = Workspace::new();
+            let report = simulate(
+                &case,
+                SimulationOptions::default(),
+                &mut workspace,
+                &mut NoSink,
+            )
+            .expect("simulates");
+            let (spectrum, width) = (&workspace.envelope_spectrum, workspace.envelope_bin_width);
+            // The largest bin within 5 % of the kinematic BPFO.
+            let bins = ((0.95 * bpfo / width) as usize)..((1.05 * bpfo / width) as usize);
+            let peak = bins
+                .max_by(|&a, &b| spectrum[a].total_cmp(&spectrum[b]))
+                .expect("bins");
+            let line = peak as f64 * width;
+            assert!(
+                (line - 0.98 * bpfo).abs() <= width,
+                "{model:?}: line at {line} Hz, 0.98 BPFO {} Hz, bins of {width} Hz",
+                0.98 * bpfo
+            );
+            // Two bins or more from the kinematic line: the test tells them apart.
+            assert!(0.02 * bpfo > 2.0 * width);
+            assert!(report.slipped);
+            assert!((report.frequencies.bpfo - 0.98 * bpfo).abs() < 1e-9);
+            assert!((report.envelope.peak_frequency_hz / report.frequencies.bpfo).round() >= 1.0);
+        }
+    }
+
+    /// Issue 27: with 1 % slip, a fluctuating cage and jittering balls, the
+    /// squared envelope spectrum still peaks in the slipped BPFO's harmonic
+    /// family, within a bin per harmonic; two seeds give different records,
+    /// each the same when run again.
+    #[test]
+    fn a_slipping_bearing_keeps_its_bpfo_family_and_its_seed() {
+        let case = Case::cwru_6205_outer_slipping(1);
+        let report = run(&case);
+        let (e, f) = (&report.envelope, &report.frequencies);
+        let harmonic = (e.peak_frequency_hz / f.bpfo).round().max(1.0);
+        let width = 1.0 / case.recording.record_time;
+        assert!(
+            (e.peak_frequency_hz - harmonic * f.bpfo).abs() <= harmonic * width,
+            "peak at {} Hz, slipped BPFO {} Hz",
+            e.peak_frequency_hz,
+            f.bpfo
+        );
+        assert!(
+            e.bpfo >= 10.0 * e.median,
+            "BPFO {} median {}",
+            e.bpfo,
+            e.median
+        );
+        assert_eq!(run(&case).channels, report.channels);
+        let other = run(&Case::cwru_6205_outer_slipping(2));
+        assert_ne!(other.channels, report.channels);
+        let plain = run(&Case::cwru_6205_outer());
+        assert_ne!(plain.channels, report.channels);
+        assert!(!plain.slipped);
     }
 }

@@ -559,6 +559,7 @@ mod tests {
         let orbit = Orbit {
             first_ball_angle: 0.3,
             cage_speed: 120.0,
+            slip: None,
             ball_spacing: 2.0 * std::f64::consts::PI / 8.0,
             shaft_speed: 314.0,
         };

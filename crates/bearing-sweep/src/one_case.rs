@@ -190,6 +190,12 @@ pub fn report_json(report: &SimulationReport, wall_s: f64) -> Value {
     if let Some(noise) = &report.noise {
         object["noise"] = noise_json(noise);
     }
+    // A slipping cage (docs/model.md section 11): the frequencies and
+    // orders are its, not the kinematic ones; without the key they are
+    // kinematic.
+    if report.slipped {
+        object["speed"]["frequencies"] = json!("slipped");
+    }
     without_negative_zeros(&mut object);
     object
 }

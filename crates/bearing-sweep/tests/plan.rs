@@ -538,3 +538,42 @@ values = ["50-300, 300-1800, 1800-10000", "100-1000, 50-300", "12.5-40"]
         );
     }
 }
+
+/// Issue 27: every slip parameter is a case field, so a sweep sets it and
+/// its column is a parameter; the case gets the slip.
+#[test]
+fn slip_parameters_are_sweep_axes() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "operating.slip"
+values = [0.01, 0.02]
+
+[[axes]]
+path = "operating.slip_std"
+values = [0.0, 0.01]
+
+[[axes]]
+path = "operating.slip_seed"
+values = [1, 2]
+"#,
+    );
+    assert_eq!(plan.len(), 8);
+    let last = &plan.cases()[7];
+    assert_eq!(
+        describe(&plan, 7),
+        "operating.slip=0.02 operating.slip_std=0.01 operating.slip_seed=2"
+    );
+    let prepared = plan.prepare(last);
+    let case = prepared.resolved.expect("resolves").case;
+    let slip = case.slip.expect("a slip");
+    assert_eq!((slip.mean, slip.cage_std, slip.seed), (0.02, 0.01, 2));
+    for name in ["slip", "slip_std", "slip_seed"] {
+        assert!(
+            prepared.params.iter().any(|(n, _)| n == name),
+            "{name}: {:?}",
+            prepared.params
+        );
+    }
+}

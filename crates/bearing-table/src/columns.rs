@@ -208,6 +208,11 @@ pub fn result_columns_with_bands(bands: &[[f64; 2]]) -> Vec<ResultColumn> {
         output("bpfo", units::ORDER, |r| r.fault_orders.bpfo),
         output("bpfi", units::ORDER, |r| r.fault_orders.bpfi),
         output("bsf", units::ORDER, |r| r.fault_orders.bsf),
+        // 1 where the frequencies and orders above are a slipping cage's
+        // (docs/model.md section 11), 0 where they are kinematic.
+        count("frequencies_slipped", Role::Output, |r| {
+            u64::from(r.slipped)
+        }),
         output("contact_stiffness", units::N_PER_M1_5, |r| {
             r.stiffness.combined
         }),
@@ -257,8 +262,9 @@ mod tests {
     fn result_columns_are_unique_and_have_units() {
         let columns = result_columns();
         // Six channels x three quantities x five statistics, 23 others,
-        // the three ISO 15242 band velocities and 11 in shaft orders.
-        assert_eq!(columns.len(), 6 * 3 * 5 + 23 + 3 + 11);
+        // the three ISO 15242 band velocities, 11 in shaft orders and
+        // whether the frequencies are slipped.
+        assert_eq!(columns.len(), 6 * 3 * 5 + 23 + 3 + 11 + 1);
         let mut names: Vec<&str> = columns.iter().map(|c| c.name.as_str()).collect();
         names.sort_unstable();
         names.dedup();

@@ -109,6 +109,31 @@ pub const OPERATING: &[Operating] = &[
         .default("none (a constant speed)")
         .meaning("speed at the record's end: the speed ramps linearly from `speed_rpm` at the record's start to this at its end, held at `speed_rpm` while the case settles ([model.md](model.md) section 10); the frequencies in Hz are then at the record's mean speed")
         .core("speed_profile[1]"),
+    Operating::float("slip", ONE, |o| o.slip)
+        .rule(Rule::HalfOpen(0.0, bearing_dynamics::slip::MAX_MEAN_SLIP))
+        .default("0")
+        .meaning("mean slip `s`: the cage turns `(1 - s)` times its kinematic speed, so FTF and BPFO are `(1 - s)` times theirs and BPFI is `Z f_s - BPFO`; BSF keeps its kinematic value ([model.md](model.md) section 11). Measured outer-race lines sit 1-3 % below the kinematic BPFO")
+        .core("slip.mean"),
+    Operating::float("slip_std", ONE, |o| o.slip_std)
+        .rule(Rule::HalfOpen(0.0, bearing_dynamics::slip::MAX_CAGE_STD))
+        .default("0")
+        .meaning("relative standard deviation of the cage speed's random fluctuation about its mean (typically 0.005 to 0.02), a smooth process of correlation time `slip_correlation_time_s`")
+        .core("slip.cage_std"),
+    Operating::float("slip_correlation_time_s", S, |o| o.slip_correlation_time_s)
+        .rule(Rule::Positive)
+        .default("0.01")
+        .meaning("correlation time `T_c` of the cage fluctuation and the ball jitter (kinematic time; autocorrelation `exp(-tau^2 / (2 T_c^2))`); too short for the jitter asked, and a ball could move against its cage: refused")
+        .core("slip.correlation_time"),
+    Operating::float("ball_jitter", ONE, |o| o.ball_jitter)
+        .rule(Rule::HalfOpen(0.0, bearing_dynamics::slip::MAX_BALL_JITTER))
+        .default("0")
+        .meaning("standard deviation of each ball's angular offset in its pocket, a fraction of the ball spacing `2 pi / Z`; independent between balls")
+        .core("slip.ball_jitter"),
+    Operating::int("slip_seed", NONE, |o| o.slip_seed)
+        .rule(Rule::Other("a whole number, 0 to 2^64 - 1"))
+        .default("0")
+        .meaning("selects the slip's random fluctuation and jitter; the same seed scales one realisation whatever `slip_std` and `ball_jitter` are")
+        .core("slip.seed"),
 ];
 
 type Support = Field<SupportSpec>;

@@ -100,6 +100,7 @@ pub(crate) fn resolve(file: &CaseFile) -> Result<ResolvedCase, FieldError> {
                 RPM.to_si(end),
             )
         }),
+        slip: sections::resolve_slip(&operating_spec),
     };
     case.validate()
         .map_err(|e| backstop::map_core_error(e, &origins))?;

@@ -9,7 +9,7 @@ use crate::schema::{NoiseSpec, OperatingSpec, SimulationSpec, SolverSpec, Suppor
 use crate::units::{RPM, position_angle_to_si};
 use bearing_dynamics::signal::ISO_15242_BANDS_HZ;
 use bearing_dynamics::{
-    MeasurementNoise, NoiseLevel, Operating, Recording, SolverOptions, Support,
+    MeasurementNoise, NoiseLevel, Operating, Recording, Slip, SolverOptions, Support,
 };
 
 pub(super) fn resolve_operating(
@@ -33,6 +33,7 @@ pub(super) fn resolve_operating(
         radial_load_n: Some(radial),
         axial_load_n: Some(axial),
         end_speed_rpm: spec.end_speed_rpm,
+        ..spec.clone()
     };
     check_fields("operating.", OPERATING, &filled)?;
     let operating = Operating {
@@ -42,6 +43,26 @@ pub(super) fn resolve_operating(
     };
     Ok((filled, operating))
 }
+
+/// The slip `[operating]` asks for (docs/model.md section 11), `None`
+/// when it gives none of the mean, the fluctuation or the jitter.
+pub(super) fn resolve_slip(spec: &OperatingSpec) -> Option<Slip> {
+    if spec.slip.is_none() && spec.slip_std.is_none() && spec.ball_jitter.is_none() {
+        return None;
+    }
+    Some(Slip {
+        mean: spec.slip.unwrap_or(0.0),
+        cage_std: spec.slip_std.unwrap_or(0.0),
+        correlation_time: spec
+            .slip_correlation_time_s
+            .unwrap_or(DEFAULT_SLIP_CORRELATION_TIME),
+        ball_jitter: spec.ball_jitter.unwrap_or(0.0),
+        seed: spec.slip_seed.unwrap_or(0),
+    })
+}
+
+/// `slip_correlation_time_s` when the file gives none (s).
+const DEFAULT_SLIP_CORRELATION_TIME: f64 = 0.01;
 
 pub(super) fn resolve_support(spec: &SupportSpec) -> Result<(SupportSpec, Support), FieldError> {
     // The support is in SI units already (kg, N/m, N s/m).

@@ -210,22 +210,22 @@ impl BallResolvedModel {
         let stiffness = ContactStiffness::new(g);
         let d = g.ball_diameter;
         let ball_mass = options.ball_density * std::f64::consts::PI * d * d * d / 6.0;
+        let orbit = Orbit::of_case(case, shaft_speed);
         let cage = cage_speed(g, shaft_speed);
         let start_cage = if motion.is_constant() {
             cage
         } else {
             cage_speed(g, motion.speed(0.0))
         };
+        let start_cage = match &orbit.slip {
+            None => start_cage,
+            Some(_) => start_cage * orbit.cage_rate(0.0),
+        };
         let zeta = options.contact_damping_ratio;
         let restraint_omega = 2.0 * std::f64::consts::PI * options.restraint_frequency;
         Self {
             ball_count: g.ball_count,
-            orbit: Orbit {
-                first_ball_angle: case.cage_angle,
-                cage_speed: cage,
-                ball_spacing,
-                shaft_speed,
-            },
+            orbit,
             spacing_cos: ball_spacing.cos(),
             spacing_sin: ball_spacing.sin(),
             pitch_radius: g.pitch_diameter / 2.0,
@@ -316,14 +316,15 @@ impl BallResolvedModel {
         self.orbit.ball_spacing
     }
 
-    /// `theta_j(t) = theta_0 + 2 pi j / Z + omega_c t`.
+    /// `theta_j(t) = theta_0 + 2 pi j / Z + omega_c t`, slipping as
+    /// docs/model.md section 11 has it.
     pub fn ball_angle(&self, ball: usize, t: f64) -> f64 {
         self.orbit.ball_angle(ball, t)
     }
 
     /// How its balls and inner ring turn, for the defect event times.
-    pub fn orbit(&self) -> Orbit {
-        self.orbit
+    pub fn orbit(&self) -> &Orbit {
+        &self.orbit
     }
 
     /// How the shaft turns.
@@ -332,16 +333,21 @@ impl BallResolvedModel {
     }
 
     /// The kinematic time `tau` of time `t` and the cage's speed `omega_c`
-    /// then (rad/s). The terms of the cage's angular acceleration are left
-    /// out (docs/model.md section 10).
+    /// then (rad/s), a slipping cage's (section 11) included. The terms of
+    /// the cage's angular acceleration are left out (docs/model.md section
+    /// 10), and so is a jittering ball's own rate in its pocket.
     #[inline]
     fn kinematics_at(&self, t: f64) -> (f64, f64) {
-        match &self.motion {
+        let (tau, omega) = match &self.motion {
             ShaftMotion::Constant { .. } => (t, self.orbit.cage_speed),
             motion => (
                 motion.kinematic_time(t),
                 self.orbit.cage_speed * motion.speed(t) / self.orbit.shaft_speed,
             ),
+        };
+        match &self.orbit.slip {
+            None => (tau, omega),
+            Some(slip) => (tau, omega * slip.cage_rate(tau)),
         }
     }
 
@@ -384,10 +390,10 @@ impl BallResolvedModel {
         // The kinematics at the kinematic time, the orbit's rate at `t`.
         let (tau, omega) = self.kinematics_at(t);
         let centrifugal_rate = match self.motion {
-            ShaftMotion::Constant { .. } => self.centrifugal_rate,
+            ShaftMotion::Constant { .. } if self.orbit.slip.is_none() => self.centrifugal_rate,
             _ => self.ball_mass * omega * omega,
         };
-        let theta_first = self.ball_angle(0, tau);
+        let theta_first = self.orbit.cage_angle(tau);
         let mut touched = [(usize::MAX, 0.0, 0.0); MAX_DEFECTS];
         if with_defects {
             for (slot, defect) in touched.iter_mut().zip(&self.defects) {
@@ -398,6 +404,12 @@ impl BallResolvedModel {
                     tau,
                     self.orbit.shaft_speed,
                 );
+                // A ball off its even place is where its jitter has it.
+                let theta = if self.orbit.has_jitter() {
+                    self.ball_angle(ball, tau)
+                } else {
+                    theta
+                };
                 let c = defect.raceway_clearances(ball, theta, tau, self.orbit.shaft_speed);
                 *slot = (ball, c.inner, c.outer);
             }
@@ -477,17 +489,26 @@ impl BallResolvedModel {
     }
 
     /// `(cos theta_j, sin theta_j)` of every ball at time `t`: one
-    /// `sin_cos`, then a fixed rotation per ball, as the rigid-ring model.
+    /// `sin_cos`, then a fixed rotation per ball, as the rigid-ring model;
+    /// a ball that jitters (section 11) is turned on by its offset.
     #[inline]
-    fn directions(&self, t: f64) -> impl Iterator<Item = (f64, f64)> + use<> {
-        let (mut sin_theta, mut cos_theta) = self.ball_angle(0, t).sin_cos();
+    fn directions(&self, t: f64) -> impl Iterator<Item = (f64, f64)> + '_ {
+        let (mut sin_theta, mut cos_theta) = self.orbit.cage_angle(t).sin_cos();
         let (spacing_cos, spacing_sin) = (self.spacing_cos, self.spacing_sin);
-        (0..self.ball_count).map(move |_| {
+        let jitter = self.orbit.slip.as_deref().filter(|s| s.has_jitter());
+        (0..self.ball_count).map(move |ball| {
             let current = (cos_theta, sin_theta);
             let next_cos = cos_theta * spacing_cos - sin_theta * spacing_sin;
             sin_theta = sin_theta * spacing_cos + cos_theta * spacing_sin;
             cos_theta = next_cos;
-            current
+            match jitter {
+                None => current,
+                Some(slip) => {
+                    let (s, c) = slip.ball_offset(ball, t).sin_cos();
+                    let (cos_b, sin_b) = current;
+                    (cos_b * c - sin_b * s, sin_b * c + cos_b * s)
+                }
+            }
         })
     }
 

@@ -111,6 +111,11 @@ impl Dynamics for BallResolvedSystem {
         } else {
             passage * motion.reference_speed() / motion.max_speed()
         };
+        // A fluctuating cage can pass a defect faster.
+        let passage = match &model.orbit().slip {
+            None => passage,
+            Some(_) => passage / model.orbit().fastest_rate(),
+        };
         (passage / 4.0).min(stable_step(self))
     }
 
@@ -125,7 +130,7 @@ impl Dynamics for BallResolvedSystem {
         let tau = crate::defect::next_kink_time_of(
             model.defects(),
             motion.kinematic_time(t),
-            &model.orbit(),
+            model.orbit(),
         );
         motion.time_at_kinematic(tau)
     }

@@ -7,6 +7,7 @@
 use super::definition::{Defect, DefectLocation, DefectProfile};
 use super::resolved::ResolvedDefect;
 use crate::kinematics::Orbit;
+use crate::slip::{SlipProcess, increasing_root};
 use std::f64::consts::PI;
 
 /// Kinks closer together in time than this (s) are one event.
@@ -36,18 +37,13 @@ impl ResolvedDefect {
     /// An integrator that ends a step on each of these never straddles a
     /// discontinuity, so its error estimate is not spent on locating it.
     pub fn next_kink_time(&self, t: f64, orbit: &Orbit) -> f64 {
-        let Orbit {
-            first_ball_angle: cage_angle,
-            cage_speed,
-            ball_spacing: spacing,
-            shaft_speed,
-        } = *orbit;
-        let Defect {
-            width,
-            depth,
-            profile,
-            location,
-        } = self.defect;
+        let (cage_angle, cage_speed, spacing, shaft_speed) = (
+            orbit.first_ball_angle,
+            orbit.cage_speed,
+            orbit.ball_spacing,
+            orbit.shaft_speed,
+        );
+        let location = self.defect.location;
         // Each contact's position relative to the defect is a phase
         // `start + rate t` (rad), repeating every `period`; kinks sit at
         // arc lengths `u` from the centre, i.e. phases `u / radius`.
@@ -78,20 +74,18 @@ impl ResolvedDefect {
         if rate == 0.0 {
             return f64::INFINITY;
         }
-        let half_width = 0.5 * width;
+        // A slipping cage moves a raceway contact's phase nonlinearly; a
+        // ball's spin keeps its kinematic rate.
+        if let (Some(slip), DefectLocation::Outer { angle } | DefectLocation::Inner { angle }) =
+            (&orbit.slip, location)
+        {
+            let (_, radius, rho) = tracks[0];
+            return self.next_slipping_kink(t, orbit, slip, angle, radius, rho);
+        }
         let phase_now = start + rate * t;
         let mut next = f64::INFINITY;
         for &(track, radius, rho) in tracks {
-            let mut kinks = [half_width, f64::NAN, f64::NAN];
-            if profile == DefectProfile::Pivot {
-                kinks[1] = 0.0;
-                // 0.5 rho (w/2 - |u|)^2 = H inside the pit.
-                let capped = half_width - (2.0 * depth / rho).sqrt();
-                if capped > 0.0 {
-                    kinks[2] = capped;
-                }
-            }
-            for u in kinks.into_iter().filter(|u| !u.is_nan()) {
+            for u in self.kink_offsets(rho).into_iter().filter(|u| !u.is_nan()) {
                 for kink in [track + u / radius, track - u / radius] {
                     // Phase still to travel to the kink, forwards in the
                     // direction of motion, within one period.
@@ -104,6 +98,98 @@ impl ResolvedDefect {
                     next = next.min(t + wait);
                 }
             }
+        }
+        next
+    }
+
+    /// The arc lengths `u` (m) from the centre at which the clearance kinks,
+    /// on a track of relative curvature `rho`: the edges, and for a pivot
+    /// pit its centre and where the pivot path meets the depth cap (`NaN`
+    /// where there is none).
+    fn kink_offsets(&self, rho: f64) -> [f64; 3] {
+        let Defect {
+            width,
+            depth,
+            profile,
+            ..
+        } = self.defect;
+        let half_width = 0.5 * width;
+        let mut kinks = [half_width, f64::NAN, f64::NAN];
+        if profile == DefectProfile::Pivot {
+            kinks[1] = 0.0;
+            // 0.5 rho (w/2 - |u|)^2 = H inside the pit.
+            let capped = half_width - (2.0 * depth / rho).sqrt();
+            if capped > 0.0 {
+                kinks[2] = capped;
+            }
+        }
+        kinks
+    }
+
+    /// [`Self::next_kink_time`] of a raceway defect at `angle` (rad, an
+    /// inner one turning with the shaft) under a slipping cage: each
+    /// ball's phase `theta_j(tau) - angle (- omega_s tau)` is monotone
+    /// (the slip's ranges are validated so), and the next kink is the root
+    /// of that phase reaching the nearest kink ahead, ball by ball (every
+    /// ball for balls that jitter, else ball 0 modulo the spacing).
+    fn next_slipping_kink(
+        &self,
+        t: f64,
+        orbit: &Orbit,
+        slip: &SlipProcess,
+        angle: f64,
+        radius: f64,
+        rho: f64,
+    ) -> f64 {
+        let inner = matches!(self.defect.location, DefectLocation::Inner { .. });
+        let (sign, shaft) = if inner {
+            (-1.0, orbit.shaft_speed)
+        } else {
+            (1.0, 0.0)
+        };
+        // g(tau) = sign * phase, increasing, between these rates (rad/s).
+        let jitter = slip.jitter_rate_bound();
+        let (nominal, least) = if inner {
+            (
+                shaft - orbit.cage_speed * slip.mean_rate(),
+                shaft
+                    - orbit.cage_speed * (2.0 * slip.mean_rate() - slip.slowest_rate_bound())
+                    - jitter,
+            )
+        } else {
+            (
+                orbit.cage_speed * slip.mean_rate(),
+                orbit.cage_speed * slip.slowest_rate_bound() - jitter,
+            )
+        };
+        if least.is_nan() || least <= 0.0 {
+            return f64::INFINITY;
+        }
+        let (balls, period) = if slip.has_jitter() {
+            ((2.0 * PI / orbit.ball_spacing).round() as usize, 2.0 * PI)
+        } else {
+            (1, orbit.ball_spacing)
+        };
+        let kinks = self.kink_offsets(rho);
+        let mut next = f64::INFINITY;
+        for ball in 0..balls {
+            let g = |tau: f64| sign * (orbit.ball_angle(ball, tau) - angle - shaft * tau);
+            let dg = |tau: f64| sign * (orbit.ball_rate(ball, tau) - shaft);
+            let now = g(t);
+            let mut ahead = f64::INFINITY;
+            for u in kinks.into_iter().filter(|u| !u.is_nan()) {
+                for kink in [u / radius, -u / radius] {
+                    let mut to_go = (sign * kink - now).rem_euclid(period);
+                    if to_go / nominal < EVENT_RESOLUTION {
+                        to_go += period;
+                    }
+                    ahead = ahead.min(to_go);
+                }
+            }
+            let level = now + ahead;
+            let upper = t + ahead / least * (1.0 + 1e-9) + EVENT_RESOLUTION;
+            let guess = t + ahead / nominal;
+            next = next.min(increasing_root(g, dg, level, t, guess, upper));
         }
         next
     }
@@ -127,6 +213,7 @@ mod tests {
             cage_speed,
             ball_spacing: spacing,
             shaft_speed,
+            slip: None,
         };
         for location in EVERY_LOCATION {
             for (profile, depth, per_track) in [

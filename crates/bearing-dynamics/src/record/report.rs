@@ -58,6 +58,11 @@ pub struct SimulationReport {
     pub fault_orders: FaultFrequencies,
     /// Whether the shaft turned at a constant speed (no speed profile).
     pub constant_speed: bool,
+    /// Whether `frequencies` and `fault_orders` are those of a slipping
+    /// cage ([`crate::FaultFrequencies::slipped`]) rather than the
+    /// kinematic ones.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub slipped: bool,
     pub stiffness: ContactStiffness,
     pub statics: StaticSolution,
     pub channels: ChannelTable,

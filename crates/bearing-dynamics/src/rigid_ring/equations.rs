@@ -9,7 +9,7 @@ use super::lanes::{BallBlock, ball_blocks};
 use crate::case::{Case, Support};
 use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
-use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
+use crate::kinematics::{FaultFrequencies, Orbit};
 use crate::speed::ShaftMotion;
 use crate::supports::SupportEquations;
 use crate::surface::{SurfaceTerms, WavinessTable};
@@ -89,12 +89,8 @@ impl RigidRingModel {
         let spin_rate = 2.0 * std::f64::consts::PI * frequencies.bsf;
         let ball_spacing = 2.0 * std::f64::consts::PI / geometry.ball_count as f64;
         let a0 = geometry.curvature_centre_distance();
-        let orbit = Orbit {
-            first_ball_angle: case.cage_angle,
-            cage_speed: cage_speed(geometry, shaft_speed),
-            ball_spacing,
-            shaft_speed,
-        };
+        let orbit = Orbit::of_case(case, shaft_speed);
+        let waviness = WavinessTable::new(&case.surface, &orbit, geometry.ball_count);
         Self {
             ball_count: geometry.ball_count,
             orbit,
@@ -109,7 +105,7 @@ impl RigidRingModel {
                 .collect(),
             supports: SupportEquations::new(case),
             surface: case.surface.clone(),
-            waviness: WavinessTable::new(&case.surface, &orbit, geometry.ball_count),
+            waviness,
             spin_rate,
             max_static_deflection: MAX_DEFLECTION_OF_BALL_DIAMETER * geometry.ball_diameter,
             motion,
@@ -212,14 +208,15 @@ impl RigidRingModel {
     }
 
     /// `theta_j = theta_0 + 2 pi j / Z + omega_c tau` at kinematic time
-    /// `tau` (section 10; `omega_c t` at constant speed).
+    /// `tau` (section 10; `omega_c t` at constant speed), slipping as
+    /// section 11 has it.
     pub fn ball_angle(&self, ball: usize, t: f64) -> f64 {
         self.orbit.ball_angle(ball, t)
     }
 
     /// How its balls and inner ring turn, for the defect event times.
-    pub fn orbit(&self) -> Orbit {
-        self.orbit
+    pub fn orbit(&self) -> &Orbit {
+        &self.orbit
     }
 
     /// Visits every ball's contact geometry at kinematic time `t` for the relative

@@ -36,6 +36,13 @@ pub struct StepContext {
     cos_cage: f64,
 }
 
+impl StepContext {
+    /// False where every defect is known to be empty.
+    pub fn with_defects(&self) -> bool {
+        self.with_defects
+    }
+}
+
 impl RigidRingModel {
     /// The [`StepContext`] of a step starting at `t`; `with_defects` false
     /// for a step throughout which every defect is empty.
@@ -51,11 +58,14 @@ impl RigidRingModel {
 
     /// Ball 0's angle's sine and cosine at time `t`, turned from the ones at
     /// the start of `step` (docs/model.md's `theta_j` is linear in `t`, so the
-    /// turn is `omega_c (t - t_start)`); a full sine and cosine if the turn
-    /// is too large for the short series.
+    /// turn is `omega_c (t - t_start)`, or the slipping cage's turn); a full
+    /// sine and cosine if the turn is too large for the short series. The
+    /// kernel keeps the balls evenly spaced: balls that jitter in their
+    /// pockets take the ball-by-ball form instead
+    /// ([`super::RigidRingSystem`]).
     #[inline(always)]
     fn cage_sin_cos(&self, step: &StepContext, t: f64) -> (f64, f64) {
-        let turn = self.orbit.cage_speed * (t - step.time);
+        let turn = self.orbit.cage_turn(step.time, t);
         if turn.abs() > crate::fastmath::SMALL_ANGLE || turn.is_nan() {
             return crate::fastmath::sin_cos(self.ball_angle(0, t));
         }

@@ -43,7 +43,14 @@ impl RigidRingSystem<'_> {
         // The contact sees the kinematics, which depend on time only
         // through the shaft angle (section 10).
         let tau = self.model.kinematic_time(t);
-        let f = self.model.contact_forces_with::<AVX2>(step, tau, relative);
+        // Balls off their even spacing (section 11) leave the kernel's
+        // fixed offsets: each ball's own angle, as section 3 writes it.
+        let f = if self.model.orbit.has_jitter() {
+            self.model
+                .ball_by_ball_forces(tau, relative, step.with_defects())
+        } else {
+            self.model.contact_forces_with::<AVX2>(step, tau, relative)
+        };
         // The balls are massless: the outer ring gets the inner ring's
         // force back.
         let mut contact = RingForces {
@@ -117,6 +124,11 @@ impl Dynamics for RigidRingSystem<'_> {
             ShaftMotion::Constant { .. } => passage,
             motion => passage * motion.reference_speed() / motion.max_speed(),
         };
+        // A fluctuating cage can pass a defect faster.
+        let passage = match &model.orbit().slip {
+            None => passage,
+            Some(_) => passage / model.orbit().fastest_rate(),
+        };
         // Steps end on every defect edge (`next_event`), so no step can
         // jump a defect; half a passage only keeps a few steps inside it.
         (passage / 2.0).min(self.stable_step())
@@ -130,7 +142,7 @@ impl Dynamics for RigidRingSystem<'_> {
         let tau = crate::defect::next_kink_time_of(
             model.defects(),
             motion.kinematic_time(t),
-            &model.orbit(),
+            model.orbit(),
         );
         motion.time_at_kinematic(tau)
     }
@@ -159,7 +171,8 @@ impl FastPath for RigidRingSystem<'_> {
         if model.defects().is_empty() {
             return Stretch::Healthy;
         }
-        if !t1.is_finite() {
+        // The kernel's look assumes evenly spaced balls.
+        if !t1.is_finite() || model.orbit().has_jitter() {
             return Stretch::MayTouchDefects;
         }
         let middle = 0.5 * (t0 + t1);
@@ -305,5 +318,124 @@ mod tests {
         }
         // BPFO is 60 to 120 Hz on the ramp: about 48 entries in 0.55 s.
         assert!(entries > 40, "{entries} entries");
+    }
+
+    /// The first event of every passage of a ball over `case`'s outer
+    /// defect, from the model's event times, up to `end` (s): events closer
+    /// than a tenth of the ball pass period are one passage.
+    fn outer_impacts(case: &Case, end: f64) -> Vec<f64> {
+        let model = RigidRingModel::new(case);
+        let system = RigidRingSystem {
+            model: &model,
+            equilibrium: [0.0; DOF],
+        };
+        let gap = 0.1 / case.frequencies().bpfo;
+        let (mut impacts, mut t, mut last) = (Vec::new(), 0.0, f64::NEG_INFINITY);
+        while t < end {
+            t = system.next_event(t);
+            if t - last > gap {
+                impacts.push(t);
+            }
+            last = t;
+        }
+        impacts
+    }
+
+    /// Relative standard deviation of the intervals between `times`.
+    fn interval_spread(times: &[f64]) -> f64 {
+        let intervals: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+        let n = intervals.len() as f64;
+        let mean = intervals.iter().sum::<f64>() / n;
+        let var = intervals.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / n;
+        var.sqrt() / mean
+    }
+
+    fn slipping(mean: f64, cage_std: f64, ball_jitter: f64, seed: u64) -> Case {
+        Case {
+            slip: Some(crate::slip::Slip {
+                mean,
+                cage_std,
+                correlation_time: 0.05,
+                ball_jitter,
+                seed,
+            }),
+            ..Case::cwru_6205_outer()
+        }
+    }
+
+    /// Issue 27: with a slip of 1 % (mean and fluctuation), the relative
+    /// standard deviation of the intervals between 2000 outer-race impacts
+    /// (the model's event times) is within 10 % of the 1 % set, their mean
+    /// rate is the slipped BPFO, and balls jittering by `J` of their spacing
+    /// alone spread them by `sqrt(2) J` (consecutive impacts are two
+    /// balls). The fluctuation's correlation time, 50 ms, is long against
+    /// the 9 ms between impacts, so an interval sees the speed of its time.
+    #[test]
+    fn slip_spreads_the_impacts_by_the_fluctuation_set() {
+        for seed in [1, 2, 3] {
+            let case = slipping(0.01, 0.01, 0.0, seed);
+            case.validate().expect("valid");
+            let impacts = outer_impacts(&case, 2000.0 / case.frequencies().bpfo);
+            assert!(impacts.len() >= 1990, "{} impacts", impacts.len());
+            let spread = interval_spread(&impacts);
+            assert!(
+                (spread / 0.01 - 1.0).abs() < 0.1,
+                "seed {seed}: spread {spread}"
+            );
+            let rate = (impacts.len() - 1) as f64 / (impacts[impacts.len() - 1] - impacts[0]);
+            let bpfo = case.frequencies().bpfo;
+            assert!(
+                (rate / bpfo - 1.0).abs() < 2e-3,
+                "rate {rate} Hz, BPFO {bpfo} Hz"
+            );
+            assert!((bpfo / Case::cwru_6205_outer().frequencies().bpfo - 0.99).abs() < 1e-12);
+        }
+        let jitter = 0.005;
+        let case = slipping(0.0, 0.0, jitter, 4);
+        let impacts = outer_impacts(&case, 1000.0 / case.frequencies().bpfo);
+        let spread = interval_spread(&impacts);
+        let expected = std::f64::consts::SQRT_2 * jitter;
+        assert!(
+            (spread / expected - 1.0).abs() < 0.1,
+            "jitter: spread {spread}, expected {expected}"
+        );
+        // Without slip every interval is the kinematic one.
+        let impacts = outer_impacts(&Case::cwru_6205_outer(), 0.5);
+        assert!(interval_spread(&impacts) < 1e-9);
+    }
+
+    /// The slipping events land where a ball's contact meets a kink, for
+    /// balls that jitter too: on a rectangular pit, every event has a
+    /// contact on an edge.
+    #[test]
+    fn slipping_events_land_on_the_kinks() {
+        let mut case = slipping(0.02, 0.01, 0.005, 9);
+        case.defects[0].profile = crate::defect::DefectProfile::Rectangular;
+        let model = RigidRingModel::new(&case);
+        let system = RigidRingSystem {
+            model: &model,
+            equilibrium: [0.0; DOF],
+        };
+        let DefectLocation::Outer { angle } = case.defects[0].location else {
+            panic!("an outer pit")
+        };
+        let radius = case.geometry.outer_race_radius();
+        let half_width = 0.5 * case.defects[0].width;
+        let mut t = 0.0;
+        for _ in 0..300 {
+            t = system.next_event(t);
+            let nearest = (0..model.ball_count())
+                .map(|j| {
+                    let u =
+                        radius * crate::defect::profile::wrap_angle(model.ball_angle(j, t) - angle);
+                    (u.abs() - half_width).abs()
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                nearest < 1e-9,
+                "an event at {t} s with no contact on an edge (nearest {nearest:e} m)"
+            );
+        }
+        assert!(t > 25.0 / case.frequencies().bpfo, "300 events by {t} s");
     }
 }
