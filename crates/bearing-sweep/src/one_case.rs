@@ -232,3 +232,36 @@ fn noise_json(noise: &AppliedNoise) -> Value {
         "levels": levels,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use bearing_dynamics::{Case, NoSink, SimulationOptions, Workspace, simulate};
+
+    fn json_of(case: &Case) -> Value {
+        let report = simulate(
+            case,
+            SimulationOptions::default(),
+            &mut Workspace::new(),
+            &mut NoSink,
+        )
+        .expect("simulates");
+        report_json(&report, 0.0)
+    }
+
+    /// Issue 27: the JSON says when its frequencies are a slipping cage's;
+    /// without the key they are kinematic.
+    #[test]
+    fn the_json_says_the_frequencies_are_slipped() {
+        let mut case = Case::cwru_6205_outer_slipping(1);
+        case.recording.record_time = 0.05;
+        let slipped = json_of(&case);
+        assert_eq!(slipped["speed"]["frequencies"], "slipped");
+        case.slip = None;
+        let kinematic = json_of(&case);
+        assert!(kinematic["speed"].get("frequencies").is_none());
+        let ratio = slipped["frequencies_hz"]["bpfo"].as_f64().unwrap()
+            / kinematic["frequencies_hz"]["bpfo"].as_f64().unwrap();
+        assert!((ratio - 0.99).abs() < 1e-12, "{ratio}");
+    }
+}
