@@ -142,7 +142,16 @@ pub struct SlipProcess {
     /// Each ball's offset `epsilon_j(tau)` (rad), `JITTER_TERMS` terms a
     /// ball; empty without jitter.
     jitter: Vec<Term>,
+    /// `sum a_k sin(phi_k) / omega_k`, so that `c(0) = 0`.
+    origin: f64,
+    /// The highest cage term frequency (rad/s), 0 without terms.
+    fastest: f64,
 }
+
+/// How far the cage's Taylor series ([`SlipProcess::cage_series`]) is
+/// used: `omega_max h` at most this, where its first neglected term is
+/// under `3e-9 a_k / omega_k` per term.
+pub const SERIES_REACH: f64 = 0.05;
 
 impl SlipProcess {
     /// The process of `slip` for `ball_count` balls. Cage terms are drawn
@@ -175,13 +184,19 @@ impl SlipProcess {
         } else {
             Vec::new()
         };
+        let cage: Vec<Term> = if slip.cage_std > 0.0 {
+            cage
+        } else {
+            Vec::new()
+        };
         Self {
             mean_rate: 1.0 - slip.mean,
-            cage: if slip.cage_std > 0.0 {
-                cage
-            } else {
-                Vec::new()
-            },
+            origin: cage
+                .iter()
+                .map(|t| t.amplitude / t.rate * crate::fastmath::sin_cos(t.phase).0)
+                .sum(),
+            fastest: cage.iter().map(|t| t.rate).fold(0.0, f64::max),
+            cage,
             jitter,
         }
     }
@@ -217,13 +232,40 @@ impl SlipProcess {
     /// it.
     #[inline]
     pub fn cage_time(&self, tau: f64) -> f64 {
-        let mut sum = self.mean_rate * tau;
+        let mut sum = 0.0;
         for term in &self.cage {
             sum += term.amplitude / term.rate
-                * (crate::fastmath::sin_cos(term.rate * tau + term.phase).0
-                    - crate::fastmath::sin_cos(term.phase).0);
+                * crate::fastmath::sin_cos(term.rate * tau + term.phase).0;
         }
-        sum
+        self.mean_rate * tau + (sum - self.origin)
+    }
+
+    /// `c(tau)` and its Taylor coefficients there, `[c, c', c''/2,
+    /// c'''/6, c''''/24]`: one sine and cosine a term for a whole
+    /// integrator step, whose evaluations then take `c(tau + h)` as the
+    /// polynomial in `h` while `omega_max |h| <= SERIES_REACH`
+    /// ([`Self::series_reach`]).
+    pub fn cage_series(&self, tau: f64) -> [f64; 5] {
+        let (mut c0, mut c1, mut c2, mut c3, mut c4) = (0.0, self.mean_rate, 0.0, 0.0, 0.0);
+        for t in &self.cage {
+            let (sin, cos) = crate::fastmath::sin_cos(t.rate * tau + t.phase);
+            let w = t.rate;
+            c0 += t.amplitude / w * sin;
+            c1 += t.amplitude * cos;
+            c2 -= t.amplitude * w * sin / 2.0;
+            c3 -= t.amplitude * w * w * cos / 6.0;
+            c4 += t.amplitude * w * w * w * sin / 24.0;
+        }
+        [self.mean_rate * tau + (c0 - self.origin), c1, c2, c3, c4]
+    }
+
+    /// The largest `|h|` (s) for which [`Self::cage_series`] is used.
+    pub fn series_reach(&self) -> f64 {
+        if self.fastest > 0.0 {
+            SERIES_REACH / self.fastest
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// `d cage_time / d tau = 1 - s + x(tau)`: the cage's rate over its

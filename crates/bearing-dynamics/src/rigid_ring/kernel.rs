@@ -34,6 +34,11 @@ pub struct StepContext {
     time: f64,
     sin_cage: f64,
     cos_cage: f64,
+    /// A slipping cage's Taylor coefficients at the step's start
+    /// (`crate::slip::SlipProcess::cage_series`, less `c` itself) and
+    /// how far they are used (s); zeros and 0 without slip.
+    cage_series: [f64; 4],
+    series_reach: f64,
 }
 
 impl StepContext {
@@ -47,12 +52,25 @@ impl RigidRingModel {
     /// The [`StepContext`] of a step starting at `t`; `with_defects` false
     /// for a step throughout which every defect is empty.
     pub fn step_context(&self, t: f64, with_defects: bool) -> StepContext {
-        let (sin_cage, cos_cage) = crate::fastmath::sin_cos(self.ball_angle(0, t));
+        let (cage_series, series_reach, cage_angle) = match &self.orbit.slip {
+            None => ([0.0; 4], 0.0, self.ball_angle(0, t)),
+            Some(slip) => {
+                let [c, c1, c2, c3, c4] = slip.cage_series(t);
+                (
+                    [c1, c2, c3, c4],
+                    slip.series_reach(),
+                    self.orbit.first_ball_angle + self.orbit.cage_speed * c,
+                )
+            }
+        };
+        let (sin_cage, cos_cage) = crate::fastmath::sin_cos(cage_angle);
         StepContext {
             with_defects,
             time: t,
             sin_cage,
             cos_cage,
+            cage_series,
+            series_reach,
         }
     }
 
@@ -65,7 +83,19 @@ impl RigidRingModel {
     /// ([`super::RigidRingSystem`]).
     #[inline(always)]
     fn cage_sin_cos(&self, step: &StepContext, t: f64) -> (f64, f64) {
-        let turn = self.orbit.cage_turn(step.time, t);
+        let turn = match &self.orbit.slip {
+            None => self.orbit.cage_speed * (t - step.time),
+            Some(_) => {
+                // The slipping cage's turn from its Taylor series at the
+                // step's start, near it; the closed form beyond.
+                let h = t - step.time;
+                if h.abs() > step.series_reach {
+                    return crate::fastmath::sin_cos(self.ball_angle(0, t));
+                }
+                let [c1, c2, c3, c4] = step.cage_series;
+                self.orbit.cage_speed * h * (c1 + h * (c2 + h * (c3 + h * c4)))
+            }
+        };
         if turn.abs() > crate::fastmath::SMALL_ANGLE || turn.is_nan() {
             return crate::fastmath::sin_cos(self.ball_angle(0, t));
         }
@@ -333,9 +363,16 @@ mod tests {
     use super::*;
     use crate::case::Case;
 
+    /// Also for a slipping cage (docs/model.md section 11), whose turn the
+    /// kernel takes from its Taylor series at the step's start.
     #[test]
     fn contact_kernel_matches_the_ball_by_ball_sum() {
-        for case in [Case::cwru_6205_outer(), Case::paper_6307_ball()] {
+        let mut slipping = Case::cwru_6205_outer_slipping(5);
+        if let Some(slip) = slipping.slip.as_mut() {
+            slip.ball_jitter = 0.0;
+            slip.cage_std = 0.03;
+        }
+        for case in [Case::cwru_6205_outer(), Case::paper_6307_ball(), slipping] {
             let model = RigidRingModel::new(&case);
             let statics = super::super::statics::solve_static(&model).expect("static start");
             let [xs, ys, zs, xp, yp, _] = statics.positions;
