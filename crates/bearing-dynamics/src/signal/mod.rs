@@ -13,6 +13,7 @@
 //! the band and taking the spectrum of the envelope brings it back as a line
 //! at the fault frequency, which [`summarize`] reads off.
 
+pub mod antialias;
 pub mod bands;
 pub mod envelope;
 pub mod orders;
