@@ -16,6 +16,7 @@
 pub mod antialias;
 pub mod bands;
 pub mod envelope;
+pub mod mounting;
 pub mod orders;
 pub mod stats;
 
