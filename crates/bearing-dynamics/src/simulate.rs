@@ -315,12 +315,7 @@ fn envelope_of_signal(case: &Case, workspace: &mut Workspace) -> (EnvelopeSummar
             recording.settle_time,
             &motion,
         );
-        summarize_orders(
-            &orders,
-            order_width,
-            &orders_of_faults,
-            frequencies.shaft,
-        )
+        summarize_orders(&orders, order_width, &orders_of_faults, frequencies.shaft)
     };
     workspace.envelope_spectrum = kept;
     workspace.envelope_bin_width = bin_width;
