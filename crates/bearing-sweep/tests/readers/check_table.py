@@ -50,7 +50,7 @@ SUFFIX = {
     "m": "m", "mm": "mm", "um": "um", "deg": "deg", "rpm": "rpm", "GPa": "gpa",
     "kg": "kg", "N": "n", "N/m": "n_per_m", "N s/m": "ns_per_m", "N/m^1.5": "n_per_m1_5",
     "s": "s", "Hz": "hz", "m/s": "m_per_s", "m/s^2": "m_per_s2", "m^2/s^4": "m2_per_s4",
-    "dB": "db",
+    "dB": "db", "order": "order",
 }
 # Columns every client must show by these names: the unit is in the name.
 NAMED_WITH_UNITS = [
