@@ -594,19 +594,22 @@ fn issue_7_a_4_shard_array_of_the_smoke_spec_merges_into_the_local_table() {
     let results = dir.join("results.parquet");
     assert_eq!(comparable(&results), comparable(&local));
     assert_unique(&case_ids(&results));
-    // The labelled time series of the shards land in one folder, as locally.
-    let names = |d: &Path| {
-        let mut names: Vec<_> = std::fs::read_dir(d)
+    // Each shard keeps its labelled series beside its table
+    // (part-K.series/); together they are the local run's, by name.
+    let names = |d: &Path| -> Vec<_> {
+        std::fs::read_dir(d)
             .unwrap()
             .map(|e| e.unwrap().file_name())
-            .collect();
-        names.sort();
-        names
+            .collect()
     };
-    assert_eq!(
-        names(&dir.join("series")),
-        names(&tmp.path().join("series"))
-    );
+    let mut shards: Vec<_> = (0..4)
+        .flat_map(|k| names(&dir.join(format!("part-{k}.series"))))
+        .collect();
+    shards.sort();
+    let mut local = names(&tmp.path().join("local.series"));
+    local.sort();
+    assert_eq!(shards, local);
+    assert_eq!(local.len(), 7);
 }
 
 #[test]
