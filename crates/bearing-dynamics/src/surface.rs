@@ -30,6 +30,7 @@ use crate::contact::{ContactCurvature, contact_half_width};
 use crate::defect::RacewayClearances;
 use crate::geometry::BearingGeometry;
 use crate::kinematics::Orbit;
+use crate::speed::ShaftMotion;
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
@@ -406,6 +407,28 @@ impl SurfaceTerms {
         let magnitude = u.mass_radius * shaft_speed * shaft_speed;
         let (sin, cos) = (shaft_speed * t + u.phase).sin_cos();
         Some([magnitude * cos, magnitude * sin])
+    }
+
+    /// The unbalance force at time `t` on a shaft turning as `motion`,
+    /// whose reference speed is `reference_speed` (rad/s): `m e
+    /// omega_s(t)^2` at the shaft angle (docs/model.md section 10 leaves
+    /// out the tangential `m e omega_s'` of a changing speed). At a constant
+    /// speed, [`Self::unbalance_force`] itself.
+    #[inline(always)]
+    pub fn unbalance_force_turning(
+        &self,
+        motion: &ShaftMotion,
+        t: f64,
+        reference_speed: f64,
+    ) -> Option<[f64; 2]> {
+        match motion {
+            ShaftMotion::Constant { .. } => self.unbalance_force(t, reference_speed),
+            motion => {
+                let [x, y] = self.unbalance_force(motion.kinematic_time(t), reference_speed)?;
+                let ratio = motion.speed(t) / reference_speed;
+                Some([x * ratio * ratio, y * ratio * ratio])
+            }
+        }
     }
 }
 

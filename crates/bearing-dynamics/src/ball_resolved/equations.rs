@@ -355,16 +355,8 @@ impl BallResolvedModel {
     /// model's.
     #[inline]
     fn unbalance_force(&self, t: f64) -> Option<[f64; 2]> {
-        match &self.motion {
-            ShaftMotion::Constant { .. } => self.surface.unbalance_force(t, self.orbit.shaft_speed),
-            motion => {
-                let [x, y] = self
-                    .surface
-                    .unbalance_force(motion.kinematic_time(t), self.orbit.shaft_speed)?;
-                let ratio = motion.speed(t) / self.orbit.shaft_speed;
-                Some([x * ratio * ratio, y * ratio * ratio])
-            }
-        }
+        self.surface
+            .unbalance_force_turning(&self.motion, t, self.orbit.shaft_speed)
     }
 
     /// Visits every ball at time `t` for the state's positions `pos(k)` and

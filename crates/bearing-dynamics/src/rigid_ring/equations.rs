@@ -133,16 +133,8 @@ impl RigidRingModel {
     /// tangential `m e omega_s'` of a changing speed).
     #[inline(always)]
     pub fn unbalance_force(&self, t: f64) -> Option<[f64; 2]> {
-        match &self.motion {
-            ShaftMotion::Constant { .. } => self.surface.unbalance_force(t, self.orbit.shaft_speed),
-            motion => {
-                let [x, y] = self
-                    .surface
-                    .unbalance_force(motion.kinematic_time(t), self.orbit.shaft_speed)?;
-                let ratio = motion.speed(t) / self.orbit.shaft_speed;
-                Some([x * ratio * ratio, y * ratio * ratio])
-            }
-        }
+        self.surface
+            .unbalance_force_turning(&self.motion, t, self.orbit.shaft_speed)
     }
 
     /// The same model with `K_n` multiplied by `factor`: for stability
