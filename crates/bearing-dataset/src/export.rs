@@ -549,11 +549,11 @@ pub fn export(
     options: &ExportOptions,
 ) -> Result<Exported, DatasetError> {
     let layout = layout(sweep, options)?;
-    let plain = Path::new(&options.name).components().count() == 1
-        && matches!(
-            Path::new(&options.name).components().next(),
-            Some(std::path::Component::Normal(_))
-        );
+    let mut parts = Path::new(&options.name).components();
+    let plain = matches!(
+        (parts.next(), parts.next()),
+        (Some(std::path::Component::Normal(_)), None)
+    );
     if !plain {
         return Err(DatasetError::Option(format!(
             "--name `{}`: a data set's name is one folder name (no `/`, not `..`)",
