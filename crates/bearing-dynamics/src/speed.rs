@@ -223,6 +223,48 @@ impl ShaftMotion {
         }
     }
 
+    /// The clock of the segment holding `t`, for the evaluations of one
+    /// integrator step: [`KinematicClock::kinematic_time`] gives
+    /// [`Self::kinematic_time`] bit for bit, without the search for the
+    /// segment, while a step stays on it.
+    #[inline(always)]
+    pub fn clock_at(&self, t: f64) -> KinematicClock {
+        match self {
+            ShaftMotion::Constant { .. } => KinematicClock::Identity,
+            ShaftMotion::Profile {
+                times,
+                speeds,
+                angles,
+                slopes,
+                per_reference,
+                ..
+            } => {
+                // Before the first knot (negative times) no segment: every
+                // time falls back on the motion.
+                if t < times[0] {
+                    return KinematicClock::Segment {
+                        origin: f64::INFINITY,
+                        end: f64::INFINITY,
+                        angle: 0.0,
+                        speed: 0.0,
+                        half_slope: 0.0,
+                        per_reference: *per_reference,
+                    };
+                }
+                let k = Self::segment(times, t);
+                let last = k + 1 == times.len();
+                KinematicClock::Segment {
+                    origin: times[k],
+                    end: if last { f64::INFINITY } else { times[k + 1] },
+                    angle: angles[k],
+                    speed: speeds[k],
+                    half_slope: if last { 0.0 } else { 0.5 * slopes[k] },
+                    per_reference: *per_reference,
+                }
+            }
+        }
+    }
+
     /// The first time `t` at which `phi_s(t) = omega_ref tau`, the inverse
     /// of [`Self::kinematic_time`]: per segment the root of `omega_k dt +
     /// a_k dt^2 / 2 = d phi`, written `2 d phi / (omega_k + sqrt(omega_k^2 + 2
@@ -294,6 +336,54 @@ impl ShaftMotion {
     }
 }
 
+/// [`ShaftMotion::kinematic_time`] on one knot segment
+/// ([`ShaftMotion::clock_at`]): the segment's quadratic, and the full
+/// motion for a time off the segment (a step's stage past a knot). The
+/// rigid-ring model evaluates the kinematic time on every right-hand side;
+/// the search for the segment and the motion's tables behind two
+/// references cost more than the quadratic itself.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum KinematicClock {
+    /// A constant speed: `tau = t`.
+    Identity,
+    /// `tau = (angle + speed dt + half_slope dt^2) per_reference` with
+    /// `dt = t - origin`, for `origin <= t < end`.
+    Segment {
+        origin: f64,
+        end: f64,
+        angle: f64,
+        speed: f64,
+        half_slope: f64,
+        per_reference: f64,
+    },
+}
+
+impl KinematicClock {
+    /// `tau(t)` (s), [`ShaftMotion::kinematic_time`] of `motion` (the
+    /// motion this clock was taken from) bit for bit.
+    #[inline(always)]
+    pub fn kinematic_time(&self, motion: &ShaftMotion, t: f64) -> f64 {
+        match *self {
+            KinematicClock::Identity => t,
+            KinematicClock::Segment {
+                origin,
+                end,
+                angle,
+                speed,
+                half_slope,
+                per_reference,
+            } => {
+                if origin <= t && t < end {
+                    let dt = t - origin;
+                    (angle + speed * dt + half_slope * dt * dt) * per_reference
+                } else {
+                    motion.kinematic_time(t)
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -350,6 +440,26 @@ mod tests {
             assert_eq!(motion.kinematic_time(t), t);
             assert_eq!(motion.time_at_kinematic(t), t);
         }
+    }
+
+    #[test]
+    fn a_step_clock_is_the_kinematic_time_bit_for_bit() {
+        // Clocks taken before, on and after every knot, read on their own
+        // segment and off it (a stage past a knot).
+        let motion = table();
+        let times: Vec<f64> = (0..=700).map(|i| -0.05 + 1e-3 * f64::from(i)).collect();
+        for &from in &times {
+            let clock = motion.clock_at(from);
+            for &t in &times {
+                assert_eq!(
+                    clock.kinematic_time(&motion, t).to_bits(),
+                    motion.kinematic_time(t).to_bits(),
+                    "clock at {from}, time {t}"
+                );
+            }
+        }
+        let constant = ShaftMotion::new(157.0, None, 157.0);
+        assert_eq!(constant.clock_at(0.2).kinematic_time(&constant, 0.3), 0.3);
     }
 
     #[test]

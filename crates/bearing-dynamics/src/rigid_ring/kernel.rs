@@ -18,6 +18,7 @@ use super::equations::{ContactForces, RigidRingModel};
 use super::lanes::{BallBlock, BallFrame, ForceSums, LANES};
 use crate::contact::hertz_load;
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
+use crate::speed::{KinematicClock, ShaftMotion};
 use crate::surface::MAX_WAVY_BALLS;
 
 /// What the evaluations of one integrator step share, worked out once at
@@ -37,6 +38,9 @@ pub struct StepContext {
     /// A slipping cage's time `c` at the step's start
     /// (`crate::slip::SlipProcess::cage_time`), 0 without slip.
     cage_time: f64,
+    /// The kinematic time on the step's speed segment (real time in,
+    /// `tau` out).
+    clock: KinematicClock,
 }
 
 impl StepContext {
@@ -44,12 +48,21 @@ impl StepContext {
     pub fn with_defects(&self) -> bool {
         self.with_defects
     }
+
+    /// The kinematic time of time `t` (s) inside the step, on `motion`
+    /// (the model's).
+    #[inline(always)]
+    pub fn kinematic_time(&self, motion: &ShaftMotion, t: f64) -> f64 {
+        self.clock.kinematic_time(motion, t)
+    }
 }
 
 impl RigidRingModel {
-    /// The [`StepContext`] of a step starting at `t`; `with_defects` false
-    /// for a step throughout which every defect is empty.
-    pub fn step_context(&self, t: f64, with_defects: bool) -> StepContext {
+    /// The [`StepContext`] of a step starting at kinematic time `t` on
+    /// `clock`; `with_defects` false for a step throughout which every
+    /// defect is empty.
+    #[inline(always)]
+    pub fn step_context(&self, t: f64, with_defects: bool, clock: KinematicClock) -> StepContext {
         let (cage_time, cage_angle) = match &self.orbit.slip {
             None => (0.0, self.ball_angle(0, t)),
             Some(slip) => {
@@ -64,6 +77,7 @@ impl RigidRingModel {
             sin_cage,
             cos_cage,
             cage_time,
+            clock,
         }
     }
 
@@ -522,8 +536,11 @@ mod tests {
                 // From a step starting at `t` itself, and from one that
                 // started 80 us earlier (the cage angle turned, not taken).
                 for start in [t, t - 8e-5] {
-                    let kernel =
-                        model.contact_forces(&model.step_context(start, true), t, relative);
+                    let kernel = model.contact_forces(
+                        &model.step_context(start, true, KinematicClock::Identity),
+                        t,
+                        relative,
+                    );
                     for (got, want) in [
                         (kernel.fx, reference.fx),
                         (kernel.fy, reference.fy),

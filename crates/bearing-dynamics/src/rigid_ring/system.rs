@@ -42,7 +42,7 @@ impl RigidRingSystem<'_> {
         ];
         // The contact sees the kinematics, which depend on time only
         // through the shaft angle (section 10).
-        let tau = self.model.kinematic_time(t);
+        let tau = step.kinematic_time(self.model.motion(), t);
         // Balls off their even spacing (section 11) the kernel does not
         // take: each ball's own angle, as section 3 writes it.
         let f = if !self.model.kernel_takes_the_balls() {
@@ -158,9 +158,12 @@ impl FastPath for RigidRingSystem<'_> {
     type Step = StepContext;
 
     fn step_context(&self, stretch: Stretch, t: f64) -> StepContext {
+        let motion = self.model.motion();
+        let clock = motion.clock_at(t);
         self.model.step_context(
-            self.model.kinematic_time(t),
+            clock.kinematic_time(motion, t),
             stretch == Stretch::MayTouchDefects,
+            clock,
         )
     }
 
