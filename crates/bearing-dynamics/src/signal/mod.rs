@@ -18,6 +18,7 @@ pub mod antialias;
 pub mod bands;
 pub mod diagnosis;
 pub mod envelope;
+pub mod features;
 pub mod mounting;
 pub mod orders;
 pub mod stats;
