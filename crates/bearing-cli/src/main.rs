@@ -45,6 +45,9 @@ enum Command {
     /// Analyse a measured or simulated record: statistics, the
     /// kurtogram's band, the envelope's fault lines and the slip.
     Analyze(commands::analyze::Args),
+    /// Fit the model to a record: a sweep scored by its features, refined
+    /// around the best case (docs/fit.md).
+    Fit(commands::fit::Args),
 }
 
 fn main() -> ExitCode {
@@ -58,6 +61,7 @@ fn main() -> ExitCode {
         Command::Slurm(args) => commands::slurm::run(args),
         Command::Dataset(args) => commands::dataset::run(args),
         Command::Analyze(args) => commands::analyze::run(args),
+        Command::Fit(args) => commands::fit::run(args),
     };
     let result = result.and_then(|code| Ok(output::flush().map(|()| code)?));
     match result {

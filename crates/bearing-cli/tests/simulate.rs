@@ -602,3 +602,75 @@ fn analyze_reads_a_run_up_in_orders_from_its_tachometer() {
     let slip = report["slip"]["found"].as_f64().unwrap();
     assert!((slip - 0.02).abs() <= 0.003, "{report}");
 }
+
+/// Issue 28: `bearing fit` says what it found, and refuses a record's
+/// channel the cases cannot record, a spec it cannot read and a table it
+/// would write over, each naming the file or the option.
+#[test]
+fn fit_prints_the_best_case_and_refuses_what_it_cannot_do() {
+    let dir = tempfile::tempdir().unwrap();
+    let case = slipping_outer_case(dir.path(), "speed_rpm = 1797");
+    let record = dir.path().join("record.parquet");
+    write_series(
+        &case,
+        "pedestal_y_acceleration,pedestal_x_velocity",
+        &record,
+    );
+    let spec = dir.path().join("fit.toml");
+    std::fs::write(
+        &spec,
+        "base = \"case.toml\"\n[[axes]]\npath = \"defects[0].width_mm\"\nvalues = [0.3, 0.5, 0.7]\n\
+         [[axes]]\npath = \"simulation.record_s\"\nvalues = [0.2]\n",
+    )
+    .unwrap();
+    let run = |args: &[&str]| {
+        bearing()
+            .arg("fit")
+            .arg(&record)
+            .arg("--spec")
+            .arg(&spec)
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let table = dir.path().join("fit.parquet");
+    let out = run(&["--refine-rounds", "1", "--out", table.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        text.contains("fitted with") && text.contains("defects[0].width_mm"),
+        "{text}"
+    );
+    assert!(text.contains("simulation.record_s"), "{text}");
+    assert!(table.exists());
+    let again = run(&["--out", table.to_str().unwrap()]);
+    assert!(!again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("never over a file"));
+    let velocity = run(&["--channel", "pedestal_x_velocity", "--refine-points", "0"]);
+    assert!(
+        velocity.status.success(),
+        "{}",
+        String::from_utf8_lossy(&velocity.stderr)
+    );
+    let unknown = run(&["--channel", "t_s"]);
+    let message = String::from_utf8_lossy(&unknown.stderr);
+    assert!(
+        !unknown.status.success() && message.contains("channel"),
+        "{message}"
+    );
+    std::fs::write(
+        &spec,
+        "base = \"case.toml\"\n[[axes]]\npath = \"defects[0].widht_mm\"\nvalues = [0.3]\n",
+    )
+    .unwrap();
+    let bad = run(&[]);
+    let message = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        !bad.status.success() && message.contains("fit.toml") && message.contains("widht_mm"),
+        "{message}"
+    );
+}

@@ -105,3 +105,52 @@ pub fn analyze(
         }
     })
 }
+
+/// `bearing fit RECORD --spec SPEC`: the JSON object of docs/fit.md.
+#[pyfunction]
+#[pyo3(signature = (record, spec, channel, fs, band_hz, tolerance, refine_points, refine_rounds, refine_starts, out, threads))]
+#[allow(clippy::too_many_arguments)]
+pub fn fit(
+    py: Python<'_>,
+    record: PathBuf,
+    spec: PathBuf,
+    channel: Option<String>,
+    fs: Option<f64>,
+    band_hz: Option<(f64, f64)>,
+    tolerance: f64,
+    refine_points: usize,
+    refine_rounds: u32,
+    refine_starts: usize,
+    out: Option<PathBuf>,
+    threads: Option<usize>,
+) -> PyResult<String> {
+    use bearing_fit::FitError;
+    guarded("fit", || {
+        let options = bearing_fit::FitOptions {
+            channel,
+            fs,
+            band_hz,
+            tolerance,
+            refine_points,
+            refine_rounds,
+            refine_starts,
+            table: out,
+        };
+        let fitted = py.detach(|| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads.unwrap_or(0))
+                .build()
+                .map_err(|e| FitError::Option(e.to_string()))?;
+            pool.install(|| bearing_fit::fit(&record, &spec, &options))
+        });
+        match fitted {
+            Ok(done) => Ok(done.json.to_string()),
+            Err(FitError::Record(e @ DatasetError::Invalid(..))) => {
+                Err(pyo3::exceptions::PyValueError::new_err(e.to_string()))
+            }
+            Err(FitError::Record(e)) => Err(dataset_error(py, &e)),
+            Err(FitError::Sweep(e)) => Err(crate::errors::sweep_error(py, &e)),
+            Err(e) => Err(pyo3::exceptions::PyValueError::new_err(e.to_string())),
+        }
+    })
+}

@@ -30,5 +30,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(dataset::export_dataset, m)?)?;
     m.add_function(wrap_pyfunction!(dataset::series_manifest, m)?)?;
     m.add_function(wrap_pyfunction!(dataset::analyze, m)?)?;
+    m.add_function(wrap_pyfunction!(dataset::fit, m)?)?;
     Ok(())
 }

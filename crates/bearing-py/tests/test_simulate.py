@@ -137,3 +137,40 @@ def test_analyze_is_the_cli_analyze(bearing, tmp_path):
     bad.write_text("t_s,a\n0,1\n0.1,x\n")
     with pytest.raises(ValueError, match="line 3"):
         bs.analyze(bad, "6205", 1797)
+
+
+def test_fit_is_the_cli_fit(bearing, tmp_path):
+    def case(width_mm):
+        return {
+            "bearing": {"name": "6205"},
+            "operating": {"speed_rpm": 1797, "radial_load_n": 500},
+            "defects": [{"kind": "outer", "width_mm": width_mm, "depth_mm": 0.1}],
+            "simulation": {"record_s": 0.2, "settle_s": 0.05, "sample_rate_hz": 20000},
+            "noise": {"acceleration_rms_m_per_s2": 0.5},
+        }
+
+    record = tmp_path / "record.parquet"
+    pq.write_table(bs.simulate(case(0.55), channels=["pedestal_y_acceleration"]).series, record)
+    (tmp_path / "base.json").write_text(json.dumps(case(0.5)))
+    spec = tmp_path / "fit.toml"
+    spec.write_text(
+        'base = "base.json"\n[[axes]]\npath = "defects[0].width_mm"\nvalues = [0.3, 0.5, 0.7]\n'
+    )
+    options = {"refine_points": 3, "refine_rounds": 2, "refine_starts": 1}
+    result = bs.fit(record, spec, out=tmp_path / "fit.parquet", threads=2, **options)
+    cli = run_cli(
+        bearing, "fit", str(record), "--spec", str(spec), "--refine-points", "3",
+        "--refine-rounds", "2", "--refine-starts", "1", "--json",
+    )
+    assert cli.returncode == 0, cli.stderr
+    from_cli = json.loads(cli.stdout)
+    assert from_cli.pop("table") is None
+    assert result.pop("table") == str(tmp_path / "fit.parquet")
+    assert result == from_cli
+    width = result["best"]["parameters"]["defects[0].width_mm"]
+    assert abs(width / 0.55 - 1) < 0.1, result
+    table = pq.read_table(tmp_path / "fit.parquet")
+    assert table.num_rows == result["cases"]
+    assert min(table["score"].to_pylist()) == result["best"]["score"]
+    with pytest.raises(ValueError, match="never over a file"):
+        bs.fit(record, spec, out=tmp_path / "fit.parquet")

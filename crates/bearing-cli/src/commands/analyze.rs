@@ -193,7 +193,7 @@ fn envelope_figure(analysis: &Analysis, title: &str) -> PanelFigure {
 }
 
 /// `LOW-HIGH` in Hz, `0 <= LOW < HIGH`.
-fn parse_band(text: &str) -> anyhow::Result<(f64, f64)> {
+pub(crate) fn parse_band(text: &str) -> anyhow::Result<(f64, f64)> {
     let (low, high) = text
         .split_once('-')
         .context("--band-hz: write the band as LOW-HIGH in Hz, e.g. 2000-6000")?;

@@ -1,6 +1,7 @@
 pub mod analyze;
 pub mod catalogue;
 pub mod dataset;
+pub mod fit;
 pub mod merge;
 pub mod report;
 pub mod simulate;

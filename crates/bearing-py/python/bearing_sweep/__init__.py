@@ -18,7 +18,7 @@ pandas and polars read their columns without a copy)::
 
 Functions: :func:`simulate`, :func:`sweep`, :func:`plan`,
 :func:`read_results`, :func:`export_dataset`, :func:`series_manifest`,
-:func:`analyze`, :func:`catalogue`, :func:`case_id`. Errors:
+:func:`analyze`, :func:`fit`, :func:`catalogue`, :func:`case_id`. Errors:
 :class:`CaseError` and :class:`SpecError` (``ValueError``, with ``file``,
 ``line`` and ``field``), :class:`SimulationError`, :class:`SweepError`,
 :class:`SweepInterrupted` (a ``KeyboardInterrupt``). The formats are the
@@ -58,6 +58,7 @@ __all__ = [
     "case_id",
     "catalogue",
     "export_dataset",
+    "fit",
     "plan",
     "read_results",
     "series_manifest",
@@ -502,6 +503,65 @@ def analyze(
             None if fs is None else float(fs),
             channel,
             None if band_hz is None else (float(band_hz[0]), float(band_hz[1])),
+        )
+    )
+
+
+def fit(
+    record: PathLike,
+    spec: PathLike,
+    *,
+    channel: str | None = None,
+    fs: float | None = None,
+    band_hz: tuple[float, float] | None = None,
+    tolerance: float = 0.5,
+    refine_points: int = 5,
+    refine_rounds: int = 3,
+    refine_starts: int = 3,
+    out: PathLike | None = None,
+    threads: int | None = None,
+) -> dict:
+    """Fit the model to a record, as ``bearing fit --json`` does: the
+    spec's sweep, each case scored by the distance between its features
+    and the record's (level, kurtosis, fault lines, the spectrum's shape
+    in twelfth-octave bands), refined around the best cases, with the
+    spread of the cases within ``tolerance`` of the best score.
+
+    Args:
+        record: the record, as :func:`analyze` reads it.
+        spec: a sweep spec file whose axes are the parameters to fit.
+        channel: the record's column; the cases record the same series.
+        fs: the sample rate (Hz) of a record without a ``t_s`` column.
+        band_hz: the envelope band ``(low, high)`` in Hz; the record's
+            kurtogram's by default.
+        tolerance: the score difference that makes the uncertainty.
+        refine_points: values of each swept axis in a refining sweep.
+        refine_rounds: refining sweeps at most from each start.
+        refine_starts: the best first-sweep cases refined on their own.
+        out: write the scored table here (a new Parquet file).
+        threads: worker threads; every core by default.
+
+    Returns:
+        The result as a dict (the repository's ``docs/fit.md``).
+
+    Raises:
+        ValueError: a bad option or spec, or a record that is not what it
+            should be.
+        OSError: the record cannot be read.
+    """
+    return json.loads(
+        _native.fit(
+            os.fspath(record),
+            os.fspath(spec),
+            channel,
+            None if fs is None else float(fs),
+            None if band_hz is None else (float(band_hz[0]), float(band_hz[1])),
+            float(tolerance),
+            int(refine_points),
+            int(refine_rounds),
+            int(refine_starts),
+            None if out is None else os.fspath(out),
+            threads,
         )
     )
 

@@ -46,5 +46,18 @@ def analyze(
     channel: str | None,
     band_hz: tuple[float, float] | None,
 ) -> str: ...
+def fit(
+    record: str,
+    spec: str,
+    channel: str | None,
+    fs: float | None,
+    band_hz: tuple[float, float] | None,
+    tolerance: float,
+    refine_points: int,
+    refine_rounds: int,
+    refine_starts: int,
+    out: str | None,
+    threads: int | None,
+) -> str: ...
 def catalogue() -> str: ...
 def case_id(kind: str, text: str) -> str: ...
