@@ -49,7 +49,7 @@ pub mod units;
 
 pub use catalogue::catalogue_json;
 pub use error::{FieldError, LoadError};
-pub use fields::{ColumnValue, flatten_user_columns};
+pub use fields::{ColumnValue, flatten_user_columns, user_columns_signature};
 pub use input::{MAX_INPUT_BYTES, read_input_file};
 pub use resolve::{CUSTOM_BEARING, CaseLabels, ResolvedCase};
 pub use schema::{

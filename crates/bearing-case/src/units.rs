@@ -138,10 +138,55 @@ impl Unit {
 }
 
 /// `x * 10^exp10`, on the decimal `x` prints as.
+///
+/// Printing and parsing cost a few hundred nanoseconds, about a sixth of
+/// planning a sweep case, and a sweep converts the same few values in every
+/// case (the base case's, the axes' own), so each thread remembers the
+/// last [`SHIFT_MEMO`] conversions it made, by the bits of `x`: the result
+/// is the printed one, bit for bit, whether remembered or not.
 fn shift_decimal(x: f64, exp10: i32) -> f64 {
     if !x.is_finite() || x == 0.0 {
         return x * 10f64.powi(exp10);
     }
+    let slot = memo_slot(x, exp10);
+    let key = (x.to_bits(), exp10);
+    if let Some(y) = SHIFTS.with(|memo| {
+        let memo = memo.borrow();
+        memo.get(slot)
+            .filter(|entry| entry.0 == key)
+            .map(|entry| entry.1)
+    }) {
+        return y;
+    }
+    let y = shift_decimal_printed(x, exp10);
+    SHIFTS.with(|memo| {
+        let mut memo = memo.borrow_mut();
+        if memo.is_empty() {
+            memo.resize(SHIFT_MEMO, ((0, i32::MIN), 0.0));
+        }
+        memo[slot] = (key, y);
+    });
+    y
+}
+
+/// Conversions each thread remembers: a direct-mapped table, a power of
+/// two.
+const SHIFT_MEMO: usize = 1024;
+
+type ShiftEntry = ((u64, i32), f64);
+
+thread_local! {
+    static SHIFTS: std::cell::RefCell<Vec<ShiftEntry>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// The memo slot of a conversion: a multiplicative hash of its bits.
+fn memo_slot(x: f64, exp10: i32) -> usize {
+    let bits = x.to_bits() ^ (exp10 as u64).rotate_left(32);
+    (bits.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - SHIFT_MEMO.trailing_zeros())) as usize
+}
+
+/// [`shift_decimal`] by printing `x` and reading it back.
+fn shift_decimal_printed(x: f64, exp10: i32) -> f64 {
     // `{:e}` prints the shortest representation that reads back as `x`,
     // such as `7.94e0`.
     let text = format!("{x:e}");
@@ -170,6 +215,28 @@ mod tests {
         assert!((RPM.to_si(60.0) - 2.0 * PI).abs() < 1e-15);
         assert_eq!(DEG.to_si(180.0), PI);
         assert_eq!(N.to_si(-500.0), -500.0);
+    }
+
+    #[test]
+    fn remembered_conversions_are_the_printed_ones() {
+        // More values than the memo has slots, twice over: every slot is
+        // taken, overwritten and read back under another value's key.
+        let values: Vec<f64> = (1..=4 * SHIFT_MEMO)
+            .map(|i| i as f64 * 0.013 + 1.0 / i as f64)
+            .collect();
+        for round in 0..2 {
+            for &x in &values {
+                for exp10 in [-9, -6, -3, 3, 9] {
+                    let (memo, printed) =
+                        (shift_decimal(x, exp10), shift_decimal_printed(x, exp10));
+                    assert_eq!(
+                        memo.to_bits(),
+                        printed.to_bits(),
+                        "{x} e{exp10}, round {round}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -13,7 +13,9 @@
 
 use bearing_case::CaseFile;
 use sha2::{Digest, Sha256};
+use std::cell::RefCell;
 use std::fmt;
+use std::hash::{BuildHasherDefault, Hasher};
 use std::str::FromStr;
 
 /// A case's id; shown as 16 lowercase hex digits.
@@ -23,8 +25,16 @@ pub struct CaseId(pub [u8; 8]);
 impl CaseId {
     /// The id of a resolved case.
     pub fn of_resolved(user: &CaseFile) -> CaseId {
-        let json = serde_json::to_string(user).expect("a case file serializes to JSON");
-        Self::of_bytes(json.as_bytes())
+        // Each thread writes its cases' JSON into one buffer.
+        thread_local! {
+            static JSON: RefCell<Vec<u8>> = const { RefCell::new(Vec::new()) };
+        }
+        JSON.with(|json| {
+            let mut json = json.borrow_mut();
+            json.clear();
+            serde_json::to_writer(&mut *json, user).expect("a case file serializes to JSON");
+            Self::of_bytes(&json)
+        })
     }
 
     /// The id of a case table that does not resolve.
@@ -40,6 +50,26 @@ impl CaseId {
         CaseId(id)
     }
 }
+
+/// Hashes a [`CaseId`] as its first 8 bytes: they are already a
+/// cryptographic hash, so a plan's set of ids needs no other.
+#[derive(Default)]
+pub(crate) struct IdHasher(u64);
+
+impl Hasher for IdHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        // The last 8 bytes written: an id's own, after its length.
+        for &b in bytes {
+            self.0 = (self.0 << 8) | u64::from(b);
+        }
+    }
+}
+
+pub(crate) type BuildIdHasher = BuildHasherDefault<IdHasher>;
 
 impl fmt::Display for CaseId {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -8,7 +8,8 @@ use crate::path::FieldPath;
 use crate::spec::SweepSpec;
 
 /// The base case with the axes' values set, and the companion rules applied
-/// (docs/sweep-spec.md, "How a case is built").
+/// (docs/sweep-spec.md, "How a case is built"). Every case of a plan comes
+/// through here, so the paths are compared as steps, never printed.
 pub(crate) fn build_case(
     spec: &SweepSpec,
     values: &[toml::Value],
@@ -19,13 +20,13 @@ pub(crate) fn build_case(
             .set(&mut case, value.clone())
             .map_err(|m| (i, m))?;
     }
-    let swept = |path: &str| spec.axes.iter().any(|a| a.path.to_string() == path);
+    let swept = |path: &FieldPath| spec.axes.iter().any(|a| &a.path == path);
     for axis in &spec.axes {
         if let Some((i, Some(key))) = axis.path.defect_field() {
             let drop = |case: &mut toml::Value, key: &str| {
-                let path = format!("defects[{i}].{key}");
+                let path = FieldPath::defect(i, key);
                 if !swept(&path) {
-                    FieldPath::parse(&path).expect("a valid path").remove(case);
+                    path.remove(case);
                 }
             };
             match key {
@@ -34,25 +35,20 @@ pub(crate) fn build_case(
                 "radius_mm" => drop(&mut case, "width_mm"),
                 // A kind takes only its own placement keys.
                 "kind" => {
-                    let kind = FieldPath::parse(&format!("defects[{i}].kind"))
-                        .ok()
-                        .and_then(|p| p.get(&case).and_then(|v| v.as_str()).map(str::to_string));
-                    let unused: &[&str] = match kind.as_deref() {
+                    let kind = axis.path.get(&case).and_then(|v| v.as_str());
+                    let unused: &[&str] = match kind {
                         Some("ball") => &["angle_deg"],
                         Some("outer") | Some("inner") => &["ball", "spin_phase_deg"],
                         _ => &[],
                     };
                     for key in unused {
-                        let path = format!("defects[{i}].{key}");
-                        FieldPath::parse(&path)
-                            .expect("a valid path")
-                            .remove(&mut case);
+                        FieldPath::defect(i, key).remove(&mut case);
                     }
                 }
                 _ => {}
             }
         }
-        if axis.path.to_string() == "bearing.name" {
+        if axis.path.is_key_of("bearing", "name") {
             // A swept name takes its geometry from the catalogue.
             for key in [
                 "ball_count",
@@ -60,11 +56,9 @@ pub(crate) fn build_case(
                 "pitch_diameter_mm",
                 "contact_angle_deg",
             ] {
-                let path = format!("bearing.{key}");
+                let path = FieldPath::key_of("bearing", key);
                 if !swept(&path) {
-                    FieldPath::parse(&path)
-                        .expect("a valid path")
-                        .remove(&mut case);
+                    path.remove(&mut case);
                 }
             }
         }

@@ -58,6 +58,29 @@ impl FieldPath {
         Ok(Self { steps })
     }
 
+    /// `defects[index].key`.
+    pub(crate) fn defect(index: usize, key: &str) -> Self {
+        Self {
+            steps: vec![
+                Step::Key("defects".into()),
+                Step::Index(index),
+                Step::Key(key.into()),
+            ],
+        }
+    }
+
+    /// `section.key`.
+    pub(crate) fn key_of(section: &str, key: &str) -> Self {
+        Self {
+            steps: vec![Step::Key(section.into()), Step::Key(key.into())],
+        }
+    }
+
+    /// Whether this path is `section.key`.
+    pub(crate) fn is_key_of(&self, section: &str, key: &str) -> bool {
+        matches!(self.steps.as_slice(), [Step::Key(s), Step::Key(k)] if s == section && k == key)
+    }
+
     pub fn steps(&self) -> &[Step] {
         &self.steps
     }

@@ -14,7 +14,7 @@
 //! bearing, a plan over the cap) stop the plan, with their line.
 
 use crate::axis::AxisValues;
-use crate::case_id::CaseId;
+use crate::case_id::{BuildIdHasher, CaseId};
 use crate::checks::check_fields;
 use crate::columns::{ColumnUnion, ParamColumn};
 use crate::compose::build_case;
@@ -25,7 +25,10 @@ use crate::shard::Shard;
 use crate::source::SpecSource;
 use crate::spec::{DesignKind, SweepSpec};
 use bearing_case::FieldError;
-use bearing_case::{CaseFile, ColumnValue, ResolvedCase, flatten_user_columns, resolve_case_value};
+use bearing_case::{
+    CaseFile, ColumnValue, ResolvedCase, flatten_user_columns, resolve_case_value,
+    user_columns_signature,
+};
 use bearing_table::{Metadata, keys};
 use rayon::prelude::*;
 use serde::Deserialize;
@@ -88,7 +91,11 @@ struct Inspected {
     velocity_bands: Vec<[f64; 2]>,
     /// Whether the case has an acquisition chain.
     acquired: bool,
-    params: Vec<(String, ColumnValue)>,
+    /// Its parameter columns, when its columns' signature was new to the
+    /// plan when its chunk began (`None`: the columns are known).
+    params: Option<Vec<(String, ColumnValue)>>,
+    /// Its columns' signature, if it resolves.
+    signature: Option<u64>,
     error: Option<String>,
 }
 
@@ -165,8 +172,10 @@ impl Plan {
     }
 
     fn lay_out(&mut self) {
-        let mut seen: HashSet<CaseId> = HashSet::new();
+        let mut seen: HashSet<CaseId, BuildIdHasher> = HashSet::default();
         let mut columns = ColumnUnion::default();
+        // The column signatures whose columns are in `columns`.
+        let mut shapes: HashSet<u64> = HashSet::new();
         let mut models: Vec<String> = Vec::new();
         let mut bands: Vec<[f64; 2]> = Vec::new();
         let mut cases = Vec::new();
@@ -175,32 +184,7 @@ impl Plan {
             let end = (start + CHUNK).min(self.combinations);
             let chunk: Vec<Inspected> = (start..end)
                 .into_par_iter()
-                .map(|combination| {
-                    let prepared = self.prepare_combination(combination);
-                    let (id, model, velocity_bands, acquired) = match &prepared.resolved {
-                        Ok(r) => (
-                            CaseId::of_resolved(&r.user),
-                            Some(r.case.model.name()),
-                            r.case.velocity_bands.clone(),
-                            r.case.acquisition.is_some(),
-                        ),
-                        Err(_) => (
-                            CaseId::of_unresolved(&prepared.value),
-                            None,
-                            Vec::new(),
-                            false,
-                        ),
-                    };
-                    Inspected {
-                        combination,
-                        id,
-                        model,
-                        velocity_bands,
-                        acquired,
-                        params: prepared.params,
-                        error: prepared.resolved.err(),
-                    }
-                })
+                .map(|combination| self.inspect(combination, &shapes))
                 .collect();
             for Inspected {
                 combination,
@@ -209,13 +193,17 @@ impl Plan {
                 velocity_bands,
                 acquired,
                 params,
+                signature,
                 error,
             } in chunk
             {
                 if !seen.insert(id) {
                     continue;
                 }
-                columns.add(&params);
+                if let Some(params) = params {
+                    columns.add(&params);
+                    shapes.extend(signature);
+                }
                 if let Some(model) = model
                     && !models.iter().any(|m| m == model)
                 {
@@ -242,6 +230,37 @@ impl Plan {
         self.columns = columns.finish();
         self.models = models;
         self.velocity_bands = bands;
+    }
+
+    /// What laying out the plan keeps of a combination; its columns only
+    /// when their signature is not among `shapes`.
+    fn inspect(&self, combination: u64, shapes: &HashSet<u64>) -> Inspected {
+        let value = self.case_value(combination);
+        match resolve_case_value(&value) {
+            Ok(r) => {
+                let signature = user_columns_signature(&r.user);
+                Inspected {
+                    combination,
+                    id: CaseId::of_resolved(&r.user),
+                    model: Some(r.case.model.name()),
+                    acquired: r.case.acquisition.is_some(),
+                    params: (!shapes.contains(&signature)).then(|| flatten_user_columns(&r.user)),
+                    signature: Some(signature),
+                    velocity_bands: r.case.velocity_bands,
+                    error: None,
+                }
+            }
+            Err(e) => Inspected {
+                combination,
+                id: CaseId::of_unresolved(&value),
+                model: None,
+                velocity_bands: Vec::new(),
+                acquired: false,
+                params: Some(unresolved_params(value)),
+                signature: None,
+                error: Some(e.to_string()),
+            },
+        }
     }
 
     fn check_series_ids(&self) -> Result<Option<HashSet<CaseId>>, FieldError> {
@@ -445,20 +464,11 @@ impl Plan {
                 value,
                 resolved: Ok(resolved),
             },
-            Err(e) => {
-                // The fields as given still identify the row.
-                let mut params = CaseFile::deserialize(value.clone())
-                    .map(|file| flatten_user_columns(&file))
-                    .unwrap_or_default();
-                params.retain(|(name, v)| {
-                    !(name == "model" && v == &ColumnValue::Str(String::new()))
-                });
-                PreparedCase {
-                    value,
-                    resolved: Err(e.to_string()),
-                    params,
-                }
-            }
+            Err(e) => PreparedCase {
+                params: unresolved_params(value.clone()),
+                value,
+                resolved: Err(e.to_string()),
+            },
         }
     }
 
@@ -480,6 +490,16 @@ impl Plan {
             })
             .collect()
     }
+}
+
+/// The parameter columns of a case that does not resolve: the fields as
+/// given, which still identify the row.
+fn unresolved_params(value: toml::Value) -> Vec<(String, ColumnValue)> {
+    let mut params = CaseFile::deserialize(value)
+        .map(|file| flatten_user_columns(&file))
+        .unwrap_or_default();
+    params.retain(|(name, v)| !(name == "model" && v == &ColumnValue::Str(String::new())));
+    params
 }
 
 /// The positions of the cases `every` picks, sorted. `indices[i]` holds,

@@ -69,3 +69,37 @@ fn parameter_columns_have_the_declared_type_and_unit() {
     }
     assert!(checked > 50, "only {checked} columns");
 }
+
+/// A plan takes the columns of a case only when their signature is new
+/// when its chunk of combinations begins: a column that first appears
+/// after the first chunk (4,096 combinations) is still in the table.
+#[test]
+fn a_column_first_met_late_in_a_large_plan_is_in_the_table() {
+    let plan = plan(
+        "",
+        r#"
+[[axes]]
+path = "noise"
+values = [{ snr_db = 10.0 }, { snr_db = 20.0 }, { snr_db = 30.0 }, { acceleration_rms_m_per_s2 = 0.5 }]
+
+[[axes]]
+path = "operating.speed_rpm"
+linspace = { start = 600, stop = 3000, num = 1500 }
+"#,
+    );
+    assert_eq!(plan.len(), 6000);
+    let first = plan
+        .cases()
+        .iter()
+        .position(|case| {
+            plan.prepare(case)
+                .params
+                .iter()
+                .any(|(name, _)| name == "acceleration_rms_m_per_s2")
+        })
+        .unwrap();
+    assert_eq!(first, 4500);
+    let names: Vec<&str> = plan.columns().iter().map(|c| c.name.as_str()).collect();
+    assert!(names.contains(&"acceleration_rms_m_per_s2"), "{names:?}");
+    assert!(names.contains(&"snr_db"), "{names:?}");
+}

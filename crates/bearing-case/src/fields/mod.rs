@@ -365,28 +365,76 @@ pub fn column(name: &str) -> Option<Column> {
 /// [`crate::ResolvedCase::user`], where every field is filled in; on a
 /// partial file the missing fields are simply absent.
 pub fn flatten_user_columns(user: &CaseFile) -> Vec<(String, ColumnValue)> {
-    fn push<S>(out: &mut Vec<(String, ColumnValue)>, prefix: &str, fields: &[Field<S>], s: &S) {
-        for field in fields {
-            if let Some(value) = field.value(s) {
-                out.push((format!("{prefix}{}", field.column), value));
+    struct Flatten(Vec<(String, ColumnValue)>);
+    impl Visit for Flatten {
+        fn section<S>(&mut self, defect: Option<usize>, fields: &[Field<S>], s: &S) {
+            let prefix = defect.map_or_else(String::new, |i| format!("defect{i}_"));
+            for field in fields {
+                if let Some(value) = field.value(s) {
+                    self.0.push((format!("{prefix}{}", field.column), value));
+                }
             }
         }
     }
-    let mut out = Vec::with_capacity(48);
-    push(&mut out, "", TOP, user);
-    push(&mut out, "", BEARING, &user.bearing);
-    push(&mut out, "", OPERATING, &user.operating);
-    push(&mut out, "", SUPPORT, &user.support);
-    for (i, defect) in user.defects.iter().enumerate() {
-        push::<DefectSpec>(&mut out, &format!("defect{i}_"), DEFECT, defect);
+    let mut out = Flatten(Vec::with_capacity(48));
+    walk_user_fields(user, &mut out);
+    out.0
+}
+
+/// What names the columns of a case file and their types, without them:
+/// two files with one signature have the same [`flatten_user_columns`]
+/// names and kinds (the signature hashes which fields are present, and how
+/// many defects there are). A sweep plan takes the columns of a case only
+/// when its signature is new.
+pub fn user_columns_signature(user: &CaseFile) -> u64 {
+    struct Signature(u64);
+    impl Visit for Signature {
+        fn section<S>(&mut self, defect: Option<usize>, fields: &[Field<S>], s: &S) {
+            // FNV-1a over the section's defect index and presence bits.
+            let mut mix = |x: u64| self.0 = (self.0 ^ x).wrapping_mul(0x0100_0000_01b3);
+            mix(defect.map_or(u64::MAX, |i| i as u64));
+            for (chunk, fields) in fields.chunks(64).enumerate() {
+                let mut bits = 0u64;
+                for (i, field) in fields.iter().enumerate() {
+                    let present = match field.read {
+                        Read::Float(read) => read(s).is_some(),
+                        Read::Int(read) => read(s).is_some(),
+                        Read::Text(read) => read(s).is_some(),
+                    };
+                    bits |= u64::from(present) << i;
+                }
+                mix(chunk as u64);
+                mix(bits);
+            }
+        }
     }
-    push(&mut out, "", SIMULATION, &user.simulation);
-    push(&mut out, "", SOLVER, &user.solver);
-    push(&mut out, "", ENVELOPE, &user.envelope);
-    push(&mut out, "", NOISE, &user.noise);
-    push(&mut out, "", SURFACE, &user.surface);
-    push(&mut out, "", ACQUISITION, &user.acquisition);
-    out
+    let mut signature = Signature(0xcbf2_9ce4_8422_2325);
+    walk_user_fields(user, &mut signature);
+    signature.0
+}
+
+/// A pass over the sections of a case file.
+trait Visit {
+    /// One section's fields; `defect` is the `[[defects]]` index of a
+    /// defect's.
+    fn section<S>(&mut self, defect: Option<usize>, fields: &[Field<S>], s: &S);
+}
+
+/// Every section of a case file, in the order of its columns.
+fn walk_user_fields(user: &CaseFile, v: &mut impl Visit) {
+    v.section(None, TOP, user);
+    v.section(None, BEARING, &user.bearing);
+    v.section(None, OPERATING, &user.operating);
+    v.section(None, SUPPORT, &user.support);
+    for (i, defect) in user.defects.iter().enumerate() {
+        v.section::<DefectSpec>(Some(i), DEFECT, defect);
+    }
+    v.section(None, SIMULATION, &user.simulation);
+    v.section(None, SOLVER, &user.solver);
+    v.section(None, ENVELOPE, &user.envelope);
+    v.section(None, NOISE, &user.noise);
+    v.section(None, SURFACE, &user.surface);
+    v.section(None, ACQUISITION, &user.acquisition);
 }
 
 /// The user's path of a field that the core's `Case::validate` names by
