@@ -127,6 +127,20 @@ pub fn resolve_case_value(value: &toml::Value) -> Result<ResolvedCase, FieldErro
     }
 }
 
+/// [`resolve_case_value`] of a table the caller gives up, deserialized as
+/// it is rather than from a copy: what a sweep plan does with each of its
+/// cases. `None` when the table is not a well-formed case file (an array
+/// where a section is expected, a value of the wrong type): then
+/// [`resolve_case_value`] of the same table gives the error, with its
+/// field.
+pub fn resolve_case_table(value: toml::Value) -> Option<Result<ResolvedCase, FieldError>> {
+    if !value.is_table() || strict::misplaced_array_in_value(&value) {
+        return None;
+    }
+    let file = CaseFile::deserialize(value).ok()?;
+    Some(resolve::resolve(&file))
+}
+
 /// Parses, resolves and validates a JSON case file (the TOML schema, as
 /// JSON). A `null` member counts as absent. The line of an error is known
 /// for JSON syntax errors, and for a field whose key occurs once in the

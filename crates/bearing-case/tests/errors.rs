@@ -1,7 +1,7 @@
 //! Bad cases: each is rejected with the user's field name and its line.
 
 use crate::util::shipped_case;
-use bearing_case::{FieldError, parse_case_toml, resolve_case_value};
+use bearing_case::{FieldError, parse_case_toml, resolve_case_table, resolve_case_value};
 
 fn cwru() -> String {
     std::fs::read_to_string(shipped_case("cwru-6205-outer.toml")).unwrap()
@@ -691,6 +691,17 @@ fn a_value_resolves_as_its_text_does() {
             (Ok(a), Ok(b)) => assert_eq!(a, b, "value {i}"),
             (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "value {i}"),
             _ => panic!("value {i}: {direct:?} against {text:?}"),
+        }
+        // A table given up resolves as its copy does, or is left to the
+        // path that names the field.
+        match resolve_case_table(value.clone()) {
+            Some(Ok(a)) => assert_eq!(Ok(&a), direct.as_ref(), "value {i}"),
+            Some(Err(a)) => assert_eq!(
+                Some(a.to_string()),
+                direct.as_ref().err().map(ToString::to_string),
+                "value {i}"
+            ),
+            None => assert!(direct.is_err() && i >= 3, "value {i}: {direct:?}"),
         }
     }
     let refused = |i: usize| resolve_case_value(&values[i]).unwrap_err().field;

@@ -26,8 +26,8 @@ use crate::source::SpecSource;
 use crate::spec::{DesignKind, SweepSpec};
 use bearing_case::FieldError;
 use bearing_case::{
-    CaseFile, ColumnValue, ResolvedCase, flatten_user_columns, resolve_case_value,
-    user_columns_signature,
+    CaseFile, ColumnValue, ResolvedCase, flatten_user_columns, resolve_case_table,
+    resolve_case_value, user_columns_signature,
 };
 use bearing_table::{Metadata, keys};
 use rayon::prelude::*;
@@ -226,6 +226,7 @@ impl Plan {
             }
             start = end;
         }
+        cases.shrink_to_fit();
         self.cases = cases;
         self.columns = columns.finish();
         self.models = models;
@@ -235,8 +236,9 @@ impl Plan {
     /// What laying out the plan keeps of a combination; its columns only
     /// when their signature is not among `shapes`.
     fn inspect(&self, combination: u64, shapes: &HashSet<u64>) -> Inspected {
-        let value = self.case_value(combination);
-        match resolve_case_value(&value) {
+        let resolved = resolve_case_table(self.case_value(combination))
+            .unwrap_or_else(|| resolve_case_value(&self.case_value(combination)));
+        match resolved {
             Ok(r) => {
                 let signature = user_columns_signature(&r.user);
                 Inspected {
@@ -250,16 +252,20 @@ impl Plan {
                     error: None,
                 }
             }
-            Err(e) => Inspected {
-                combination,
-                id: CaseId::of_unresolved(&value),
-                model: None,
-                velocity_bands: Vec::new(),
-                acquired: false,
-                params: Some(unresolved_params(value)),
-                signature: None,
-                error: Some(e.to_string()),
-            },
+            Err(e) => {
+                // Built again: resolving took the first.
+                let value = self.case_value(combination);
+                Inspected {
+                    combination,
+                    id: CaseId::of_unresolved(&value),
+                    model: None,
+                    velocity_bands: Vec::new(),
+                    acquired: false,
+                    params: Some(unresolved_params(value)),
+                    signature: None,
+                    error: Some(e.to_string()),
+                }
+            }
         }
     }
 
