@@ -1,31 +1,37 @@
 //! Sweep figures for the "Speed" issue, in one run: does a sweep scale to
-//! both cores, and does its memory stay flat however many cases it has?
+//! both cores, how fast is a plan built, and does its memory stay flat
+//! however many cases it has?
 //!
-//! Throughput is measured the way `bearing sweep` runs, with the indicatif
-//! bar and the Parquet writer on, so their cost is in the figure rather than
-//! assumed away. The machine's 2 cores are shared with other jobs, so every
-//! run is printed beside the best of 5, with the load average, the cores
-//! this process kept busy (CPU time over wall time) and its CPU time a
-//! case: few cores busy means other jobs took them, more CPU a case on 2
-//! threads means each core got slower. Each run's time is split into the
-//! cases (the progress reporter's start to finish) and the serial rest
-//! (setup, combining the parts into the table), which cannot scale.
-//! Between them, the same cases run on 1 and 2 bare threads (a loop of
-//! `simulate` each, nothing else): what the machine itself gives two
-//! workers, so the sweep's speed-up can be read against that ceiling
-//! rather than against an ideal 2x that a shared host may not offer.
+//! Throughput is measured on the shipped designs (`sweeps/lhs-6205.toml`,
+//! `sweeps/doe-6205.toml`) the way `bearing sweep` runs them, with the
+//! indicatif bar and the Parquet writer on, so their cost is in the figure
+//! rather than assumed away. The machine's 2 cores are shared with other
+//! jobs, so 1 and 2 threads take turns in pairs and every run is printed
+//! beside the best and the median of the paired ratios, with the load
+//! average, the cores this process kept busy (CPU time over wall time), its
+//! CPU time a case and its peak resident set: few cores busy means other
+//! jobs took them, more CPU a case on 2 threads means each core got slower.
+//! Each run's time is split into the cases (the progress reporter's start
+//! to finish) and the serial rest (setup, combining the parts into the
+//! table), which cannot scale. Between them, the same cases run on 1 and 2
+//! bare threads (a loop of `simulate` each, nothing else): what the machine
+//! itself gives two workers, so the sweep's speed-up can be read against
+//! that ceiling rather than against an ideal 2x that a shared host may not
+//! offer.
 //!
 //! Memory must not grow with the number of cases: a plan keeps a few words
 //! per case, and a worker reuses one workspace for the whole sweep. Building
-//! a 100,000-case plan shows the first; a 3,000-case sweep, its memory
-//! sampled every 300 cases, checks the second and fails the bench when the
-//! growth after warm-up passes a bound per worker. The resident set (from
-//! /proc, Linux; "n/a" elsewhere) is what a cluster's memory limit sees,
-//! but it also moves with memory the allocator keeps free, so a small leak
-//! can hide in it; the bytes allocated and not freed, counted by this
-//! binary's allocator, cannot hide one. Both are printed and bounded.
+//! a 1,000,000-case plan (on 1 and 2 threads) shows the first and how fast
+//! planning is; a 3,000-case sweep, its memory sampled every 300 cases,
+//! checks the second and fails the bench when the growth after warm-up
+//! passes a bound per worker. The resident set (from /proc, Linux; "n/a"
+//! elsewhere) is what a cluster's memory limit sees, but it also moves with
+//! memory the allocator keeps free, so a small leak can hide in it; the
+//! bytes allocated and not freed, counted by this binary's allocator,
+//! cannot hide one. Both are printed and bounded.
 //!
-//!     cargo bench -p bearing-sweep --bench throughput
+//!     cargo bench --workspace --bench throughput            # all of it
+//!     cargo bench --workspace --bench throughput -- plan    # or sweep, flatness
 
 use bearing_dynamics::{Case, NoSink, SimulationOptions, Workspace, simulate};
 use bearing_sweep::progress::{Bar, Progress};
@@ -52,31 +58,13 @@ depth_mm = 0.1
     };
 }
 
-/// 2 kinds x 2 widths x 160 speeds = 640 cases of 0.25 s: about 2.6 s on
-/// one idle core (4 ms a case). The serial rest (setup, the table combine)
-/// grows with the rows too, 65 to 90 ms here, 3 % of a 1-thread run: more
-/// cases would not shrink its share, only lengthen the bench.
-const THROUGHPUT_SPEC: &str = concat!(
-    base_case!(),
-    r#"[base.simulation]
-settle_s = 0.05
-record_s = 0.25
+/// The shipped designs whose cases per second the bench prints, with the
+/// pairs of 1- and 2-thread runs each gets: the 600-case Latin hypercube
+/// (about 2 s on one idle core) and the 3,000-case factorial (about 8 s).
+const THROUGHPUT_SPECS: [(&str, usize); 2] =
+    [("sweeps/lhs-6205.toml", 9), ("sweeps/doe-6205.toml", 3)];
 
-[[axes]]
-path = "defects[0].kind"
-values = ["outer", "inner"]
-
-[[axes]]
-path = "defects[0].width_mm"
-values = [0.3, 0.6]
-
-[[axes]]
-path = "operating.speed_rpm"
-linspace = { start = 600, stop = 3000, num = 160 }
-"#
-);
-
-/// 10 x 10 x 10 x 100 = 100,000 cases, planned and never run.
+/// 10 x 10 x 100 x 100 = 1,000,000 cases, planned and never run.
 const LARGE_PLAN_SPEC: &str = concat!(
     base_case!(),
     r#"
@@ -90,7 +78,7 @@ linspace = { start = 0.01, stop = 0.1, num = 10 }
 
 [[axes]]
 path = "operating.speed_rpm"
-linspace = { start = 600, stop = 3300, num = 10 }
+linspace = { start = 600, stop = 3300, num = 100 }
 
 [[axes]]
 path = "operating.radial_load_n"
@@ -98,12 +86,16 @@ linspace = { start = 100, stop = 2000, num = 100 }
 "#
 );
 
+/// What planning a million cases may take on 2 threads (issue 29): printed
+/// beside the time, not asserted (the host is shared).
+const LARGE_PLAN_TARGET_S: f64 = 2.0;
+
 /// The shipped 3,000-case design, relative to the workspace root.
 const FLATNESS_SPEC: &str = "sweeps/doe-6205.toml";
 
-/// Paired 1- and 2-thread runs: the host moves single runs by 20-40 %, and
-/// the median of five pairs still moved between 1.57x and 1.96x.
-const REPEATS: usize = 9;
+/// The speed-up 2 threads must give over 1 (issue 29), printed beside the
+/// median of the paired runs (the host moves single runs by 20-40 %).
+const TARGET_SPEED_UP: f64 = 1.85;
 const FLATNESS_THREADS: usize = 2;
 const SAMPLE_EVERY: u64 = 300;
 
@@ -184,18 +176,31 @@ fn main() {
     let dir = tempfile::tempdir().expect("a temporary folder");
     println!("bearing-sweep figures ({} cores)", cores());
     println!("  memory at start: {}", memory_line());
-    throughput(dir.path());
-    large_plan();
-    flatness(&workspace_root.join(FLATNESS_SPEC), dir.path());
+    // `-- plan` (or `-- sweep`, `-- flatness`) runs that part alone.
+    let only: Option<String> = std::env::args().skip(1).find(|a| !a.starts_with("--"));
+    let runs = |part: &str| only.as_deref().is_none_or(|o| o == part);
+    if runs("sweep") {
+        for (spec, repeats) in THROUGHPUT_SPECS {
+            throughput(&workspace_root.join(spec), spec, repeats, dir.path());
+        }
+    }
+    if runs("plan") {
+        large_plan();
+    }
+    if runs("flatness") {
+        flatness(&workspace_root.join(FLATNESS_SPEC), dir.path());
+    }
 }
 
-/// Part 1: cases per second on 1 and 2 threads, bar and Parquet on.
-fn throughput(dir: &Path) {
-    let plan = Plan::build(&SpecSource::toml(THROUGHPUT_SPEC)).expect("the bench spec is valid");
+/// Part 1: cases per second of a shipped spec on 1 and 2 threads, bar and
+/// Parquet on, in `repeats` pairs, with each run's peak resident set.
+fn throughput(spec: &Path, name: &str, repeats: usize, dir: &Path) {
+    let source = SpecSource::load(spec).expect("the shipped spec loads");
+    let plan = Plan::build(&source).expect("the shipped spec is valid");
     let cases = plan.len();
     println!();
     println!(
-        "1. sweep throughput: {cases} cases (6205, record 0.25 s at 50 kHz), progress bar and Parquet output on, best of {REPEATS}"
+        "1. sweep throughput of {name}: {cases} cases (6205, 0.2 s records at 50 kHz), progress bar and Parquet output on, {repeats} pairs"
     );
     println!("  load average before: {}", load_average());
     reset_peak();
@@ -221,7 +226,9 @@ fn throughput(dir: &Path) {
     let mut paired_bare = Vec::new();
     // 1 and 2 threads take turns, so that other jobs coming and going
     // weigh on both alike; so do the bare runs that measure the machine.
-    for repeat in 0..REPEATS {
+    // The highest peak resident set of a run, per thread count.
+    let mut peaks: [Option<f64>; 2] = [None, None];
+    for repeat in 0..repeats {
         let mut bare_seconds = [0.0; 2];
         let mut sweep_seconds = [0.0; 2];
         for (slot, threads) in THREADS.into_iter().enumerate() {
@@ -239,9 +246,11 @@ fn throughput(dir: &Path) {
         }
         paired_bare.push(bare_seconds[0] / bare_seconds[1]);
         for (slot, threads) in THREADS.into_iter().enumerate() {
+            reset_peak();
             let run = time_sweep(&plan, dir, threads, repeat);
+            let peak = vm_hwm();
             println!(
-                "    run {}, {}: {:.3} s = {:>5.1} cases/s, {} cores busy, {} CPU ms a case; cases {:.3} s, serial rest {:.3} s",
+                "    run {}, {}: {:.3} s = {:>5.1} cases/s, {} cores busy, {} CPU ms a case; cases {:.3} s, serial rest {:.3} s; peak {}",
                 repeat + 1,
                 threads_label(threads),
                 run.seconds,
@@ -250,7 +259,12 @@ fn throughput(dir: &Path) {
                 or_na(run.cpu_ms_per_case(cases), 1),
                 run.cases_seconds,
                 run.seconds - run.cases_seconds,
+                mib(peak),
             );
+            peaks[slot] = match (peaks[slot], peak) {
+                (Some(a), Some(b)) => Some(a.max(b)),
+                (a, b) => a.or(b),
+            };
             sweep_seconds[slot] = run.seconds;
             if best[slot].as_ref().is_none_or(|b| run.seconds < b.seconds) {
                 best[slot] = Some(run);
@@ -265,24 +279,25 @@ fn throughput(dir: &Path) {
         );
     }
     let [Some(one), Some(two)] = best else {
-        unreachable!("REPEATS is at least 1")
+        unreachable!("a spec runs at least one pair")
     };
-    for (threads, run) in THREADS.into_iter().zip([&one, &two]) {
+    for ((threads, run), peak) in THREADS.into_iter().zip([&one, &two]).zip(peaks) {
         println!(
-            "  best, {}: {cases} cases in {:.3} s = {:.1} cases/s, {} cores busy",
+            "  best, {}: {cases} cases in {:.3} s = {:.1} cases/s, {} cores busy; peak resident set {} (VmHWM, highest of the runs)",
             threads_label(threads),
             run.seconds,
             cases as f64 / run.seconds,
             or_na(run.busy, 2),
+            mib(peak),
         );
     }
     println!(
-        "  speed-up, 2 threads over 1: best over best {:.2}x, median of the paired runs {:.2}x (target 1.9x)",
+        "  speed-up, 2 threads over 1: best over best {:.2}x, median of the paired runs {:.2}x (target {TARGET_SPEED_UP}x)",
         one.seconds / two.seconds,
         median(&paired),
     );
     let Some(bare_one) = best_bare_one else {
-        unreachable!("REPEATS is at least 1")
+        unreachable!("a spec runs at least one pair")
     };
     println!(
         "  what the machine gives: the same cases on 2 bare threads (each simulating every other case: no bar, no table, no sweep) ran a median {:.2}x 1 bare thread in the same pairs, so the sweep keeps {:.0} % of the machine's own speed-up; on 1 thread the sweep takes {:+.1} % over bare (best over best)",
@@ -311,7 +326,7 @@ fn throughput(dir: &Path) {
 /// One run of the throughput sweep, which must not fail a case.
 fn time_sweep(plan: &Plan, dir: &Path, threads: usize, repeat: usize) -> Run {
     let options = RunOptions {
-        out: dir.join(format!("t{threads}-{repeat}.parquet")),
+        out: dir.join(format!("t{threads}-{repeat}-{}.parquet", plan.len())),
         threads,
         shard: Shard::ALL,
         resume: false,
@@ -377,34 +392,47 @@ fn threads_label(threads: usize) -> String {
 }
 
 /// Part 2a: a large plan is built (what `bearing sweep --dry-run` does),
-/// never run.
+/// never run, on 1 and 2 threads.
 fn large_plan() {
     println!();
     println!("2. memory flatness");
     let source = SpecSource::toml(LARGE_PLAN_SPEC);
-    reset_peak();
-    let (rss_before, heap_before) = (vm_rss(), heap_mib());
-    let start = Instant::now();
-    let plan = Plan::build_with_threads(&source, 2).expect("the large spec is valid");
-    let seconds = start.elapsed().as_secs_f64();
-    let (rss_after, heap_after) = (vm_rss(), heap_mib());
-    println!(
-        "  a. plan of {} cases ({} combinations, 10x10x10x100), built on 2 threads as --dry-run does, no simulation: {seconds:.2} s",
-        plan.len(),
-        plan.combinations()
-    );
-    println!(
-        "     resident set before {}, after {} ({}); heap in use before {heap_before:.1} MiB, after {heap_after:.1} MiB (+{:.1} MiB = {:.0} bytes a case, held by the plan)",
-        mib(rss_before),
-        mib(rss_after),
-        rss_after
-            .zip(rss_before)
-            .map_or("n/a".into(), |(a, b)| format!("{:+.1} MiB", a - b)),
-        heap_after - heap_before,
-        (heap_after - heap_before) * 1024.0 * 1024.0 / plan.len() as f64,
-    );
-    println!("     memory after the phase: {}", memory_line());
-    drop(plan);
+    for threads in [1, 2] {
+        reset_peak();
+        let (rss_before, heap_before) = (vm_rss(), heap_mib());
+        let cpu = cpu_seconds();
+        let start = Instant::now();
+        let plan = Plan::build_with_threads(&source, threads).expect("the large spec is valid");
+        let seconds = start.elapsed().as_secs_f64();
+        let cpu = cpu.zip(cpu_seconds()).map(|(a, b)| b - a);
+        let (rss_after, heap_after) = (vm_rss(), heap_mib());
+        println!(
+            "  a. plan of {} cases ({} combinations, 10x10x100x100), built on {} as --dry-run does, no simulation: {seconds:.2} s = {:.2} us a case, {} cores busy, {} CPU us a case{}",
+            plan.len(),
+            plan.combinations(),
+            threads_label(threads).trim_end(),
+            1e6 * seconds / plan.len() as f64,
+            or_na(cpu.map(|c| c / seconds), 2),
+            or_na(cpu.map(|c| 1e6 * c / plan.len() as f64), 2),
+            if threads == 2 {
+                format!(" (target {LARGE_PLAN_TARGET_S} s)")
+            } else {
+                String::new()
+            },
+        );
+        println!(
+            "     resident set before {}, after {} ({}); heap in use before {heap_before:.1} MiB, after {heap_after:.1} MiB (+{:.1} MiB = {:.0} bytes a case, held by the plan)",
+            mib(rss_before),
+            mib(rss_after),
+            rss_after
+                .zip(rss_before)
+                .map_or("n/a".into(), |(a, b)| format!("{:+.1} MiB", a - b)),
+            heap_after - heap_before,
+            (heap_after - heap_before) * 1024.0 * 1024.0 / plan.len() as f64,
+        );
+        println!("     memory after the phase: {}", memory_line());
+        drop(plan);
+    }
 }
 
 /// Part 2b: a 3,000-case sweep with the memory sampled as it runs.
