@@ -73,20 +73,63 @@ fn an_outer_and_an_inner_pit_give_their_slip_within_0_2_percent() {
             FaultLine::Bpfi,
         ),
     ] {
-        for slip in [0.01, 0.025] {
-            let case = slipping_case(location, slip);
+        // Two slips at the 0.5 mm pit, and two more sizes at 1 %.
+        for (slip, width_mm) in [(0.01, 0.5), (0.025, 0.5), (0.01, 0.25), (0.01, 0.9)] {
+            let mut case = slipping_case(location, slip);
+            case.defects[0].width = 1e-3 * width_mm;
             let (found, band) = found_slip(&case, line);
             println!(
-                "{}: slip {slip} found {found:.5} in the band {:.0}-{:.0} Hz",
+                "{} {width_mm} mm: slip {slip} found {found:.5} in the band {:.0}-{:.0} Hz",
                 location.kind_name(),
                 band.0,
                 band.1
             );
             assert!(
                 (found - slip).abs() <= 0.002,
-                "{}: slip {slip}, found {found}",
+                "{} {width_mm} mm: slip {slip}, found {found}",
                 location.kind_name()
             );
         }
+    }
+}
+
+/// A ball pit at two sizes: slip moves the cage, not the ball's spin, so
+/// the envelope's 2 x BSF line (the pit strikes both raceways once a spin)
+/// stays within a bin of its kinematic frequency and stands over the
+/// median.
+#[test]
+fn a_ball_pit_gives_its_two_bsf_line_at_two_sizes() {
+    for width_mm in [0.3, 0.7] {
+        let mut case = slipping_case(
+            DefectLocation::Ball {
+                ball: 0,
+                spin_phase: 0.0,
+            },
+            0.01,
+        );
+        case.defects[0].width = 1e-3 * width_mm;
+        let (_, samples) = run_keeping(&case);
+        let signal: Vec<f64> = samples
+            .iter()
+            .map(|s| s.get(Channel::PedestalY, Quantity::Acceleration))
+            .collect();
+        let rate = case.recording.sample_rate;
+        let kinematic = FaultFrequencies::new(&case.geometry, case.operating.shaft_speed);
+        let analysis =
+            bearing_dynamics::signal::diagnosis::analyze(&signal, rate, &kinematic, None, None);
+        let (_, line, over_median) = analysis
+            .lines
+            .iter()
+            .find(|l| l.0 == "bsf2")
+            .expect("the 2 x BSF line");
+        println!(
+            "ball {width_mm} mm: 2 x BSF {:.3} Hz found at {:.3} Hz, {over_median:.1}x the median",
+            line.kinematic_hz, line.found_hz
+        );
+        assert!(
+            (line.found_hz - line.kinematic_hz).abs() <= analysis.bin_width_hz,
+            "ball {width_mm} mm: {line:?}"
+        );
+        assert!(*over_median > 3.0, "ball {width_mm} mm: {over_median}");
     }
 }
