@@ -2,6 +2,7 @@
 
 mod acquisition;
 mod ball_resolved;
+mod ball_resolved_implicit;
 mod check_values;
 mod diagnosis;
 mod dynamics;

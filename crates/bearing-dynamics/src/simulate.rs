@@ -11,11 +11,14 @@
 //! whole series, so that record is kept and measured once it is complete
 //! (`simulate_measured`).
 
-use crate::ball_resolved::{BallResolvedModel, BallResolvedOptions, BallResolvedSystem};
+use crate::ball_resolved::{
+    BallResolvedIntegrator, BallResolvedModel, BallResolvedOptions, BallResolvedSystem,
+};
 use crate::case::{Case, CaseError, ModelKind, Recording};
 use crate::contact::ContactStiffness;
 use crate::integrate::{
     InstructionSet, Integrated, IntegrationError, Integrator, Plain, integrate,
+    integrate_linearly_implicit,
 };
 use crate::record::{
     AppliedNoise, BAND_SERIES, ChannelTable, ENVELOPE_SERIES, SERIES_COUNT, Sample, SampleSink,
@@ -244,15 +247,30 @@ fn integrate_model(
             let model = BallResolvedModel::new(case, options.ball_resolved);
             let statics = model.solve_static()?;
             let system = BallResolvedSystem::new(&model, &statics);
-            let integrated = integrate(
-                &Plain(&system),
-                case,
-                recording,
-                integrator,
-                instruction_set,
-                sink,
-                signal,
-            )?;
+            let linearly_implicit = integrator == Integrator::Adaptive
+                && options.ball_resolved.integrator == BallResolvedIntegrator::LinearlyImplicit;
+            let integrated = if linearly_implicit {
+                integrate_linearly_implicit(
+                    &Plain(&system),
+                    case,
+                    recording,
+                    system.passage_step(),
+                    instruction_set,
+                    sink,
+                    signal,
+                )?
+                .0
+            } else {
+                integrate(
+                    &Plain(&system),
+                    case,
+                    recording,
+                    integrator,
+                    instruction_set,
+                    sink,
+                    signal,
+                )?
+            };
             Ok((statics.solution, integrated))
         }
     }

@@ -29,6 +29,7 @@ use super::options::BallResolvedOptions;
 use crate::case::Case;
 use crate::contact::{ContactStiffness, hertz_load};
 use crate::defect::{MAX_DEFECTS, ResolvedDefect};
+use crate::integrate::StiffBlock;
 use crate::kinematics::{FaultFrequencies, Orbit, cage_speed};
 use crate::rigid_ring::RigidRingModel;
 use crate::speed::ShaftMotion;
@@ -108,6 +109,8 @@ pub(super) struct ContactEval {
     pub n: [f64; 2],
     /// `delta` (m); negative is a gap.
     pub deflection: f64,
+    /// `|B - C|` (m), the ball centre's distance from the curvature centre.
+    pub distance: f64,
     /// Elastic plus dashpot, never pulling (N).
     pub load: f64,
 }
@@ -181,6 +184,7 @@ fn contact(
         return ContactEval {
             n,
             deflection,
+            distance,
             load: 0.0,
         };
     }
@@ -194,7 +198,39 @@ fn contact(
     ContactEval {
         n,
         deflection,
+        distance,
         load,
+    }
+}
+
+/// The derivatives of a contact's force on the ball, `-Q n`, by the ball
+/// centre's position and velocity, added to `stiffness` and `damping`
+/// (N/m, N s/m): `-(dQ/d delta) n n^T - Q (I - n n^T) / |B - C|` and
+/// `-c delta^(1/4) n n^T`. The dashpot's dependence on the deflection and
+/// on the direction are left out: the integrator's matrix need not be the
+/// exact Jacobian (`crate::integrate::rosenbrock`).
+#[inline]
+fn add_contact_derivatives(
+    c: &ContactEval,
+    contact_stiffness: f64,
+    contact_damping: f64,
+    stiffness: &mut [[f64; 2]; 2],
+    damping: &mut [[f64; 2]; 2],
+) {
+    if c.load <= 0.0 {
+        return;
+    }
+    let root = c.deflection.sqrt();
+    let rate = 1.5 * contact_stiffness * root;
+    let transverse = c.load / c.distance;
+    let dashpot = contact_damping * root.sqrt();
+    for i in 0..2 {
+        for j in 0..2 {
+            let nn = c.n[i] * c.n[j];
+            let identity = if i == j { 1.0 } else { 0.0 };
+            stiffness[i][j] -= rate * nn + transverse * (identity - nn);
+            damping[i][j] -= dashpot * nn;
+        }
     }
 }
 
@@ -565,6 +601,45 @@ impl BallResolvedModel {
             self.subtract_midpoint_accelerations(t, &q, &v, &a, balls);
         }
         a
+    }
+
+    /// Each ball's stiff block at time `t`: the derivatives of its
+    /// acceleration `w_j''` by its own `w_j` and `w_j'`, rings held (its
+    /// contacts, restraint and centrifugal force; the rings' reaction
+    /// through `M_j''` is left out), into `blocks` (length `Z`).
+    pub fn ball_blocks(
+        &self,
+        t: f64,
+        pos: impl Fn(usize) -> f64,
+        vel: impl Fn(usize) -> f64,
+        blocks: &mut [StiffBlock],
+    ) {
+        let inverse_mass = 1.0 / self.ball_mass;
+        self.for_each_ball(t, &pos, &vel, true, |ball, b| {
+            let r = -self.restraint_stiffness;
+            let mut stiffness = [[r + b.centrifugal_rate, 0.0], [0.0, r]];
+            let d = -self.restraint_damping;
+            let mut damping = [[d, 0.0], [0.0, d]];
+            add_contact_derivatives(
+                &b.inner,
+                self.inner_stiffness,
+                self.inner_damping,
+                &mut stiffness,
+                &mut damping,
+            );
+            add_contact_derivatives(
+                &b.outer,
+                self.outer_stiffness,
+                self.outer_damping,
+                &mut stiffness,
+                &mut damping,
+            );
+            let scale = |m: [[f64; 2]; 2]| m.map(|row| row.map(|v| v * inverse_mass));
+            blocks[ball] = StiffBlock {
+                stiffness: scale(stiffness),
+                damping: scale(damping),
+            };
+        });
     }
 
     /// Turns the balls' accelerations `B''` into `w'' = B'' - M''`, with

@@ -36,6 +36,6 @@ mod system;
 
 pub use equations::BallResolvedModel;
 pub use observables::ContactLoads;
-pub use options::{BallResolvedOptions, STEEL_DENSITY};
+pub use options::{BallResolvedIntegrator, BallResolvedOptions, STEEL_DENSITY};
 pub use statics::BallResolvedStatics;
 pub use system::BallResolvedSystem;

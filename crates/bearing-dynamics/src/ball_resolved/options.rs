@@ -23,6 +23,24 @@ pub struct BallResolvedOptions {
     pub restraint_frequency: f64,
     /// Damping ratio of that restraint.
     pub restraint_damping_ratio: f64,
+    /// How the adaptive path integrates the model.
+    #[serde(default)]
+    pub integrator: BallResolvedIntegrator,
+}
+
+/// The adaptive integrators of the ball-resolved model
+/// (docs/ball-resolved-model.md section 8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BallResolvedIntegrator {
+    /// Dormand-Prince 5(4), every mode explicit, the step held under the
+    /// balls' contact modes' stability limit: the reference.
+    #[default]
+    Explicit,
+    /// The Rosenbrock-W method ROS34PW2 with each ball's contact dynamics
+    /// as an implicit block (`crate::integrate::rosenbrock`): the step is
+    /// no longer held by the balls' contact modes.
+    LinearlyImplicit,
 }
 
 /// Bearing steel (AISI 52100), kg/m^3.
@@ -35,6 +53,7 @@ impl Default for BallResolvedOptions {
             contact_damping_ratio: 0.05,
             restraint_frequency: 50.0,
             restraint_damping_ratio: 1.0,
+            integrator: BallResolvedIntegrator::Explicit,
         }
     }
 }

@@ -8,7 +8,7 @@ use super::equations::BallResolvedModel;
 use super::observables::ContactLoads;
 use super::statics::BallResolvedStatics;
 use crate::case::SolverOptions;
-use crate::integrate::{Dynamics, OdeSystem, stable_step};
+use crate::integrate::{Dynamics, OdeSystem, StiffBlock, StiffBlocks, stable_step};
 use crate::record::Sample;
 use crate::supports::DOF;
 
@@ -51,6 +51,29 @@ impl BallResolvedSystem {
             |k| velocities[k],
             ball_accelerations,
         )
+    }
+
+    /// A quarter of the shortest defect passage (s): the step limit of the
+    /// defects alone, without the explicit method's stability limit.
+    pub fn passage_step(&self) -> f64 {
+        let model = &self.model;
+        let passage = model
+            .defects()
+            .iter()
+            .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
+            .fold(f64::INFINITY, f64::min);
+        let motion = model.motion();
+        let passage = if motion.is_constant() {
+            passage
+        } else {
+            passage * motion.reference_speed() / motion.max_speed()
+        };
+        // A fluctuating cage can pass a defect faster.
+        let passage = match &model.orbit().slip {
+            None => passage,
+            Some(_) => passage / model.orbit().fastest_rate(),
+        };
+        passage / 4.0
     }
 
     /// [`BallResolvedModel::energy`] of deviation state `y`.
@@ -99,24 +122,7 @@ impl Dynamics for BallResolvedSystem {
     }
 
     fn max_step(&self) -> f64 {
-        let model = &self.model;
-        let passage = model
-            .defects()
-            .iter()
-            .map(|d| d.passage_time(model.shaft_speed(), model.cage_speed()))
-            .fold(f64::INFINITY, f64::min);
-        let motion = model.motion();
-        let passage = if motion.is_constant() {
-            passage
-        } else {
-            passage * motion.reference_speed() / motion.max_speed()
-        };
-        // A fluctuating cage can pass a defect faster.
-        let passage = match &model.orbit().slip {
-            None => passage,
-            Some(_) => passage / model.orbit().fastest_rate(),
-        };
-        (passage / 4.0).min(stable_step(self))
+        self.passage_step().min(stable_step(self))
     }
 
     /// The balls orbit with the cage as in the rigid-ring model, so a
@@ -144,5 +150,28 @@ impl Dynamics for BallResolvedSystem {
             sample.values[3 * c + 1] = y[n + c];
             sample.values[3 * c + 2] = a[c];
         }
+    }
+}
+
+/// Each ball is one stiff block: its `w_j` (radial, axial) and their rates.
+impl StiffBlocks for BallResolvedSystem {
+    fn block_count(&self) -> usize {
+        self.model.ball_count()
+    }
+
+    fn block_position(&self, block: usize) -> usize {
+        super::equations::ball_index(block)
+    }
+
+    fn stiff_blocks(&self, t: f64, y: &[f64], blocks: &mut [StiffBlock]) {
+        let n = self.equilibrium.len();
+        let (positions, velocities) = y.split_at(n);
+        let equilibrium = &self.equilibrium;
+        self.model.ball_blocks(
+            t,
+            |k| equilibrium[k] + positions[k],
+            |k| velocities[k],
+            blocks,
+        );
     }
 }

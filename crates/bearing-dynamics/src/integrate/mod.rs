@@ -5,7 +5,9 @@
 //! - [`ode`]: the integrator's view of a model, a first-order system on a
 //!   state vector;
 //! - [`dopri5`] (the production method, with error control and dense
-//!   output), [`rk4`] (the fixed-step reference) and [`stability`] (the
+//!   output), [`rosenbrock`] (a linearly implicit method with the same,
+//!   for a model whose stiffness is in small blocks: the ball-resolved
+//!   model's balls), [`rk4`] (the fixed-step reference) and [`stability`] (the
 //!   largest step a method stays stable at, from a model's linearised
 //!   eigenvalues);
 //! - [`Dynamics`], what a model must give the integrator, and
@@ -26,6 +28,7 @@ mod dynamics;
 mod instruction_set;
 pub mod ode;
 pub mod rk4;
+pub mod rosenbrock;
 mod sampling;
 pub mod stability;
 mod steppers;
@@ -35,6 +38,7 @@ pub use dynamics::{Dynamics, FastPath, Plain, Stretch};
 pub use instruction_set::InstructionSet;
 pub use ode::{OdeSystem, StateVector};
 pub use rk4::rk4_step;
+pub use rosenbrock::{BlockStats, RosenbrockW, StiffBlock, StiffBlocks};
 pub use stability::{dopri5_stable_step, linearised_eigenvalues, stable_step};
 
 pub use sampling::Integrated;
@@ -42,7 +46,7 @@ pub use steppers::IntegrationError;
 
 use crate::case::{Case, Recording};
 use crate::record::SampleSink;
-use steppers::{AdaptiveStepper, FixedStepper};
+use steppers::{AdaptiveStepper, FixedStepper, LinearlyImplicitStepper};
 
 /// How the equations of motion are integrated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -99,4 +103,31 @@ pub fn integrate<D: FastPath>(
             )
         }
     }
+}
+
+/// [`integrate`]'s adaptive path with the linearly implicit stepper
+/// ([`rosenbrock`]): the model's stiff blocks implicit, the rest
+/// explicit, steps at most `max_step` (the model's limit without its
+/// stiff blocks) and ending on every event; the block work done comes back
+/// beside the record.
+pub fn integrate_linearly_implicit<D: FastPath + StiffBlocks>(
+    dynamics: &D,
+    case: &Case,
+    recording: Recording,
+    max_step: f64,
+    instruction_set: InstructionSet,
+    sink: &mut dyn SampleSink,
+    envelope_signal: &mut Vec<f64>,
+) -> Result<(Integrated, BlockStats), IntegrationError> {
+    let t_last = recording.sample_time(recording.sample_count() - 1);
+    let mut stepper = LinearlyImplicitStepper::new(dynamics, &case.solver, t_last, max_step);
+    let integrated = sampling::record(
+        dynamics,
+        &mut stepper,
+        recording,
+        instruction_set,
+        sink,
+        envelope_signal,
+    )?;
+    Ok((integrated, stepper.block_stats()))
 }

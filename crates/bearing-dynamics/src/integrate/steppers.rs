@@ -1,12 +1,14 @@
-//! The two ways from one sample time to the next: the adaptive
+//! The ways from one sample time to the next: the adaptive
 //! Dormand-Prince stepper, which ends a step on every defect edge and
-//! restarts from its far side, and the fixed-step RK4 reference; both
-//! stop a run whose bodies leave the bearing's scale.
+//! restarts from its far side, the linearly implicit stepper that does
+//! the same for a model with stiff blocks, and the fixed-step RK4
+//! reference; all stop a run whose bodies leave the bearing's scale.
 
 use super::dopri5::{Dopri5, OdeError, OdeStats, StepLimits, Tolerances};
 use super::dynamics::{FastPath, Stretch};
 use super::ode::{OdeSystem, StateVector};
 use super::rk4::rk4_step;
+use super::rosenbrock::{BlockStats, RosenbrockW, StiffBlocks};
 use crate::case::SolverOptions;
 use crate::defect::EVENT_RESOLUTION;
 use crate::record::Channel;
@@ -124,6 +126,89 @@ impl<D: FastPath> Stepper<D> for AdaptiveStepper<D> {
     }
 }
 
+/// The linearly implicit stepper ([`RosenbrockW`]) with the adaptive
+/// stepper's events: a step ends on every defect edge and the next starts
+/// from its far side.
+pub(super) struct LinearlyImplicitStepper<D: FastPath> {
+    rosenbrock: RosenbrockW<D::State>,
+    t_last: f64,
+    next_event: f64,
+    stretch: Stretch,
+    last_step: D::Step,
+}
+
+impl<D: FastPath + StiffBlocks> LinearlyImplicitStepper<D> {
+    /// As [`AdaptiveStepper::new`], with `max_step` the largest step
+    /// before the solver's own.
+    pub(super) fn new(dynamics: &D, solver: &SolverOptions, t_last: f64, max_step: f64) -> Self {
+        let automatic = max_step.min(1e-3);
+        let max_step = solver.max_step.map_or(automatic, |h| h.min(automatic));
+        let rosenbrock = RosenbrockW::new(
+            dynamics,
+            0.0,
+            dynamics.initial_state(),
+            Tolerances {
+                relative: solver.relative_tolerance,
+                absolute: dynamics.absolute_tolerances(solver),
+            },
+            StepLimits {
+                max_step,
+                max_steps: solver.max_steps,
+            },
+        );
+        let next_event = dynamics.next_event(0.0);
+        let stretch = dynamics.stretch(0.0, next_event);
+        Self {
+            rosenbrock,
+            t_last,
+            next_event,
+            stretch,
+            last_step: dynamics.step_context(stretch, 0.0),
+        }
+    }
+
+    pub(super) fn block_stats(&self) -> BlockStats {
+        self.rosenbrock.block_stats()
+    }
+}
+
+impl<D: FastPath + StiffBlocks> Stepper<D> for LinearlyImplicitStepper<D> {
+    fn advance_to<const AVX2: bool>(
+        &mut self,
+        dynamics: &D,
+        t: f64,
+        y: &mut D::State,
+    ) -> Result<(), IntegrationError> {
+        while self.rosenbrock.time() < t {
+            let now = self.rosenbrock.time();
+            if now >= self.next_event - EVENT_RESOLUTION {
+                self.rosenbrock
+                    .restart_after(dynamics, now + EVENT_RESOLUTION);
+                self.next_event = dynamics.next_event(now);
+                self.stretch = dynamics.stretch(now, self.next_event);
+            }
+            let system = InStep::<D, AVX2> {
+                dynamics,
+                step: dynamics.step_context(self.stretch, now),
+            };
+            self.rosenbrock
+                .step(&system, self.t_last.min(self.next_event))?;
+            self.last_step = system.step;
+            check_divergence(self.rosenbrock.time(), self.rosenbrock.state().as_slice())?;
+        }
+        self.rosenbrock.interpolate(t, y);
+        Ok(())
+    }
+
+    fn stats(&self) -> OdeStats {
+        self.rosenbrock.stats()
+    }
+
+    fn sampling_context(&self, _dynamics: &D, _t: f64) -> D::Step {
+        self.last_step
+    }
+}
+
 pub(super) struct FixedStepper<V> {
     t: f64,
     y: V,
@@ -184,6 +269,18 @@ impl<D: FastPath> Stepper<D> for FixedStepper<D::State> {
 struct InStep<'d, D: FastPath, const AVX2: bool> {
     dynamics: &'d D,
     step: D::Step,
+}
+
+impl<D: FastPath + StiffBlocks, const AVX2: bool> StiffBlocks for InStep<'_, D, AVX2> {
+    fn block_count(&self) -> usize {
+        self.dynamics.block_count()
+    }
+    fn block_position(&self, block: usize) -> usize {
+        self.dynamics.block_position(block)
+    }
+    fn stiff_blocks(&self, t: f64, y: &[f64], blocks: &mut [super::rosenbrock::StiffBlock]) {
+        self.dynamics.stiff_blocks(t, y, blocks);
+    }
 }
 
 impl<D: FastPath, const AVX2: bool> OdeSystem<D::State> for InStep<'_, D, AVX2> {
