@@ -32,6 +32,7 @@
 //! both models (target at most 1.3x each). `-- surface` and `-- slip` run
 //! one of those comparisons alone, `-- cost` both.
 
+use bearing_dynamics::ball_resolved::{BallResolvedIntegrator, BallResolvedOptions};
 use bearing_dynamics::{
     Case, InstructionSet, Integrator, ModelKind, NoSink, PedestalStatistics, Raceway, Roughness,
     SimulationOptions, SimulationReport, Slip, SurfaceTerms, Waviness, WavySurface, Workspace,
@@ -150,6 +151,10 @@ const WARM_UP: Duration = Duration::from_millis(500);
 fn main() {
     let filters: Vec<String> = std::env::args().skip(1).collect();
     let only = |name: &str| filters.iter().any(|a| a == name);
+    if only("imex") {
+        compare_integrators();
+        return;
+    }
     if only("surface") || only("slip") || only("cost") {
         if only("surface") || only("cost") {
             compare_surface_terms();
@@ -206,11 +211,123 @@ fn main() {
         let row = measure(&case, &mut workspace, REPEATS);
         print_row(&label, ModelKind::RigidRing6Dof, &row, 1.0);
     }
+    compare_integrators();
     compare_instruction_sets();
     compare_surface_terms();
     compare_speed_and_slip();
     println!(
         "\nmedian_ms, min_ms: of {REPEATS} runs (3 for ball-resolved), one thread; ms/sim_s and x_rigid: from the fastest run, the one other jobs disturbed least (ms per simulated second; over the rigid-ring model's); rhs: right-hand-side evaluations, the per-sample accelerations included; tol10: docs/model.md's convergence rule (at most 0.5 %); noise: the same change for tolerances changed by a part in a million, the statistics' noise floor (tol10 is an integration error only where it is far above noise); vs_ref: largest deviation of any pedestal statistic from RK4 at 1/32 of the sample interval (target at most 0.5 %)."
+    );
+}
+
+/// The two docs/model.md cases in the rigid-ring model and in the
+/// ball-resolved one with each integrator (and the explicit one at looser
+/// tolerances: whether its step is held by accuracy or by stability), in
+/// one run: steps, evaluations, the linearly implicit path's block
+/// linearisations and 2x2 block solves, the fastest of `REPEATS` runs
+/// (runs of the rows alternating), and how far each ball-resolved row's
+/// pedestal statistics are from the explicit path's.
+fn compare_integrators() {
+    let implicit = SimulationOptions {
+        ball_resolved: BallResolvedOptions {
+            integrator: BallResolvedIntegrator::LinearlyImplicit,
+            ..BallResolvedOptions::default()
+        },
+        ..SimulationOptions::default()
+    };
+    println!(
+        "\nThe integrators on the docs/model.md cases, one thread, fastest of {REPEATS} alternating runs:"
+    );
+    println!(
+        "{:<16} {:<16} {:<22} {:>7} {:>8} {:>8} {:>6} {:>9} {:>8} {:>8} {:>8}",
+        "case",
+        "model",
+        "integrator",
+        "steps",
+        "rejected",
+        "rhs",
+        "lin",
+        "solves",
+        "min_ms",
+        "x_rigid",
+        "vs_expl"
+    );
+    for (name, base) in [
+        ("cwru-6205-outer", Case::cwru_6205_outer()),
+        ("paper-6307-ball", Case::paper_6307_ball()),
+    ] {
+        let ball = Case {
+            model: ModelKind::BallResolved,
+            ..base.clone()
+        };
+        let loose = |factor: f64| {
+            let mut case = ball.clone();
+            case.solver = case.solver.tightened(1.0 / factor);
+            case
+        };
+        let rows: Vec<(&str, Case, SimulationOptions)> = vec![
+            ("dopri5", base.clone(), SimulationOptions::default()),
+            ("dopri5", ball.clone(), SimulationOptions::default()),
+            ("dopri5, tol x10", loose(10.0), SimulationOptions::default()),
+            (
+                "dopri5, tol x100",
+                loose(100.0),
+                SimulationOptions::default(),
+            ),
+            ("ros34pw2", ball.clone(), implicit),
+        ];
+        let mut workspace = Workspace::new();
+        let run = |case: &Case, options: SimulationOptions, workspace: &mut Workspace| {
+            let start = Instant::now();
+            let report = simulate(case, options, workspace, &mut NoSink).expect("case runs");
+            (start.elapsed().as_secs_f64() * 1e3, report)
+        };
+        let mut fastest = vec![f64::INFINITY; rows.len()];
+        let mut reports = Vec::new();
+        for (_, case, options) in &rows {
+            reports.push(run(case, *options, &mut workspace).1);
+        }
+        for _ in 0..REPEATS {
+            for (k, (_, case, options)) in rows.iter().enumerate() {
+                fastest[k] = fastest[k].min(run(case, *options, &mut workspace).0);
+            }
+        }
+        let balls = base.geometry.ball_count;
+        for (k, (label, case, options)) in rows.iter().enumerate() {
+            let report = &reports[k];
+            let s = report.solver;
+            let (lin, solves) =
+                if options.ball_resolved.integrator == BallResolvedIntegrator::LinearlyImplicit {
+                    // One linearisation at the start and per accepted step; four
+                    // stages of one 2x2 solve per ball per try.
+                    (
+                        (s.steps + 1).to_string(),
+                        (4 * balls * (s.steps + s.rejected_steps)).to_string(),
+                    )
+                } else {
+                    ("-".to_string(), "-".to_string())
+                };
+            let versus = if case.model == ModelKind::BallResolved {
+                format!(
+                    "{:>7.3}%",
+                    100.0 * pedestal_deviation(report, &reports[1], PedestalStatistics::All).0
+                )
+            } else {
+                "-".to_string()
+            };
+            println!(
+                "{name:<16} {:<16} {label:<22} {:>7} {:>8} {:>8} {lin:>6} {solves:>9} {:>8.2} {:>8.2} {versus:>8}",
+                case.model.name(),
+                s.steps,
+                s.rejected_steps,
+                s.rhs_evals,
+                fastest[k],
+                fastest[k] / fastest[0],
+            );
+        }
+    }
+    println!(
+        "lin: block linearisations; solves: 2x2 block solves; vs_expl: largest deviation of any pedestal statistic from the explicit ball-resolved row (target at most 0.5 %)."
     );
 }
 
