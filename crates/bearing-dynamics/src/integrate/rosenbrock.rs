@@ -185,7 +185,7 @@ impl Transformed {
 pub struct BlockStats {
     /// Times every block was linearised ([`StiffBlocks::stiff_blocks`]).
     pub linearisations: usize,
-    /// 2x2 solves, one per block per stage.
+    /// 2x2 solves, one per block per stage and one for the error estimate.
     pub block_solves: usize,
 }
 
@@ -418,11 +418,10 @@ impl<V: StateVector> RosenbrockW<V> {
                 solve(&self.factors, &self.positions, x, g);
                 self.block_stats.block_solves += self.factors.len();
             }
-            // The solution, and the error of the embedded one, scaled.
-            let mut sum = 0.0;
+            // The solution, and the error of the embedded one.
             {
                 let (y, y_new) = (self.y.as_slice(), self.y_new.as_mut_slice());
-                let absolute = self.tolerances.absolute.as_slice();
+                let error = self.stage.as_mut_slice();
                 let [u0, u1, u2, u3] = &self.stages;
                 let (u0, u1, u2, u3) = (u0.as_slice(), u1.as_slice(), u2.as_slice(), u3.as_slice());
                 for k in 0..n {
@@ -431,11 +430,25 @@ impl<V: StateVector> RosenbrockW<V> {
                         + co.m[1] * u1[k]
                         + co.m[2] * u2[k]
                         + co.m[3] * u3[k];
-                    let error =
+                    error[k] =
                         co.e[0] * u0[k] + co.e[1] * u1[k] + co.e[2] * u2[k] + co.e[3] * u3[k];
+                }
+            }
+            // The estimate filtered through `W^-1` (Shampine 1982; Hairer &
+            // Wanner IV.8): a ball mode the step does not resolve is damped
+            // by the L-stable solution, and the raw estimate would call the
+            // damping an error; for small `h gamma` the filter is the identity.
+            solve(&self.factors, &self.positions, self.stage.as_mut_slice(), g);
+            self.block_stats.block_solves += self.factors.len();
+            let mut sum = 0.0;
+            {
+                let (y, y_new) = (self.y.as_slice(), self.y_new.as_slice());
+                let (error, absolute) =
+                    (self.stage.as_slice(), self.tolerances.absolute.as_slice());
+                for k in 0..n {
                     let scale =
                         absolute[k] + self.tolerances.relative * y[k].abs().max(y_new[k].abs());
-                    sum += (error / scale) * (error / scale);
+                    sum += (error[k] / scale) * (error[k] / scale);
                 }
             }
             let err = (sum / n as f64).sqrt();
