@@ -36,6 +36,8 @@
 //!    (the recorded series, the sink, the report and the comparisons of
 //!    section 6);
 //! 4. [`integrate`]: the Dormand-Prince stepper and the RK4 reference, the
+//!    linearly implicit Rosenbrock-W stepper for models with stiff blocks
+//!    (the ball-resolved model's balls), the
 //!    stability limits, the steppers that end on defect edges, the sampling
 //!    loop and its AVX2 copy. It sees a model only through its traits,
 //!    [`integrate::Dynamics`] and the optional [`integrate::FastPath`];

@@ -31,6 +31,13 @@
 //! their derivatives, the end's derivative being the next step's first
 //! stage (evaluated once, at acceptance). It is third-order, as the
 //! method.
+//!
+//! What then holds the step: accuracy. The explicit rows (the rings) have
+//! the stability region of the explicit method the tableau leaves when
+//! `J = 0`, far beyond the rings' modes at the steps taken, and no cap is
+//! set for it (the error control would find it); in the ball-resolved
+//! model the third-order error of the balls' own velocities sets most
+//! steps (docs/ball-resolved-model.md section 8).
 
 // The stage formulas combine several arrays component by component; index
 // loops read like the tableau they implement.
