@@ -33,6 +33,7 @@
 //! one of those comparisons alone, `-- cost` both.
 
 use bearing_dynamics::ball_resolved::{BallResolvedIntegrator, BallResolvedOptions};
+use bearing_dynamics::integrate::rosenbrock::RELINEARISE_EVERY;
 use bearing_dynamics::{
     Case, InstructionSet, Integrator, ModelKind, NoSink, PedestalStatistics, Raceway, Roughness,
     SimulationOptions, SimulationReport, Slip, SurfaceTerms, Waviness, WavySurface, Workspace,
@@ -298,11 +299,13 @@ fn compare_integrators() {
             let s = report.solver;
             let (lin, solves) =
                 if options.ball_resolved.integrator == BallResolvedIntegrator::LinearlyImplicit {
-                    // One linearisation at the start and per accepted step; four
-                    // stages of one 2x2 solve per ball per try.
+                    // One linearisation at the start and every
+                    // `RELINEARISE_EVERY` accepted steps; a 2x2 solve per
+                    // ball for each of four stages and for the error
+                    // estimate, per try.
                     (
-                        (s.steps + 1).to_string(),
-                        (4 * balls * (s.steps + s.rejected_steps)).to_string(),
+                        (s.steps / RELINEARISE_EVERY + 1).to_string(),
+                        (5 * balls * (s.steps + s.rejected_steps)).to_string(),
                     )
                 } else {
                     ("-".to_string(), "-".to_string())
