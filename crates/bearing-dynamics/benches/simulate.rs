@@ -30,7 +30,9 @@
 //! the same case at its mean speed, and slipping (mean slip, then a
 //! fluctuating cage, then jittering balls) against the same case without,
 //! both models (target at most 1.3x each). `-- surface` and `-- slip` run
-//! one of those comparisons alone, `-- cost` both.
+//! one of those comparisons alone, `-- cost` both. `-- imex` runs only the
+//! ball-resolved model's integrators against each other and the
+//! rigid-ring model (also part of the full run).
 
 use bearing_dynamics::ball_resolved::{BallResolvedIntegrator, BallResolvedOptions};
 use bearing_dynamics::integrate::rosenbrock::RELINEARISE_EVERY;
