@@ -38,6 +38,34 @@ pub struct StepLimits {
     pub max_steps: usize,
 }
 
+impl StepLimits {
+    /// The size of the next try from `t` with the proposed step `h`, never
+    /// past `t_end`, and whether it is the last; an error once `stats`
+    /// count `max_steps` tries, or when the step has shrunk to round-off.
+    #[inline(always)]
+    pub fn next_step(
+        &self,
+        t: f64,
+        h: f64,
+        t_end: f64,
+        stats: &OdeStats,
+    ) -> Result<(f64, bool), OdeError> {
+        let steps = stats.accepted_steps + stats.rejected_steps;
+        if steps >= self.max_steps {
+            return Err(OdeError::TooManySteps { time: t, steps });
+        }
+        let mut h = h.min(self.max_step);
+        let last = t + h >= t_end;
+        if last {
+            h = t_end - t;
+        }
+        if h <= 1e-14 * t.abs().max(1e-3) {
+            return Err(OdeError::StepSizeTooSmall { time: t, step: h });
+        }
+        Ok((h, last))
+    }
+}
+
 /// Work done, for reports and benchmarks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub struct OdeStats {
@@ -270,24 +298,7 @@ impl<V: StateVector> Dopri5<V> {
     pub fn step<S: OdeSystem<V>>(&mut self, system: &S, t_end: f64) -> Result<(), OdeError> {
         use tableau::*;
         loop {
-            let steps = self.stats.accepted_steps + self.stats.rejected_steps;
-            if steps >= self.limits.max_steps {
-                return Err(OdeError::TooManySteps {
-                    time: self.t,
-                    steps,
-                });
-            }
-            let mut h = self.h.min(self.limits.max_step);
-            let last = self.t + h >= t_end;
-            if last {
-                h = t_end - self.t;
-            }
-            if h <= 1e-14 * self.t.abs().max(1e-3) {
-                return Err(OdeError::StepSizeTooSmall {
-                    time: self.t,
-                    step: h,
-                });
-            }
+            let (h, last) = self.limits.next_step(self.t, self.h, t_end, &self.stats)?;
             let t = self.t;
             let t_new = if last { t_end } else { t + h };
             let [k2, k3, k4, k5, k6, k7] = &mut self.stages;

@@ -377,24 +377,7 @@ impl<V: StateVector> RosenbrockW<V> {
         use tableau::*;
         let co = self.coefficients;
         loop {
-            let steps = self.stats.accepted_steps + self.stats.rejected_steps;
-            if steps >= self.limits.max_steps {
-                return Err(OdeError::TooManySteps {
-                    time: self.t,
-                    steps,
-                });
-            }
-            let mut h = self.h.min(self.limits.max_step);
-            let last = self.t + h >= t_end;
-            if last {
-                h = t_end - self.t;
-            }
-            if h <= 1e-14 * self.t.abs().max(1e-3) {
-                return Err(OdeError::StepSizeTooSmall {
-                    time: self.t,
-                    step: h,
-                });
-            }
+            let (h, last) = self.limits.next_step(self.t, self.h, t_end, &self.stats)?;
             let t = self.t;
             let t_new = if last { t_end } else { t + h };
             let g = h * GAMMA;
