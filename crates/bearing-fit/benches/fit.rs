@@ -2,7 +2,7 @@
 //! synthetic-truth fits of `tests/fit.rs`, on one thread and on every
 //! core, in one run.
 //!
-//!     cargo bench -p bearing-fit --bench fit
+//!     cargo bench --workspace --locked --bench fit
 
 #[path = "../tests/synthetic/mod.rs"]
 mod synthetic;
