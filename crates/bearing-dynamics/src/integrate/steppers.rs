@@ -5,7 +5,7 @@
 //! reference; all stop a run whose bodies leave the bearing's scale.
 
 use super::dopri5::{Dopri5, OdeError, OdeStats, StepLimits, Tolerances};
-use super::dynamics::{FastPath, Stretch};
+use super::dynamics::{Dynamics, FastPath, Stretch};
 use super::ode::{OdeSystem, StateVector};
 use super::rk4::rk4_step;
 use super::rosenbrock::{BlockStats, RosenbrockW, StiffBlocks};
@@ -43,8 +43,83 @@ pub(super) trait Stepper<D: FastPath> {
     fn sampling_context(&self, dynamics: &D, t: f64) -> D::Step;
 }
 
-pub(super) struct AdaptiveStepper<D: FastPath> {
-    dopri5: Dopri5<D::State>,
+/// An integrator with dense output that [`EventStepper`] drives: the
+/// explicit [`Dopri5`] and the linearly implicit [`RosenbrockW`].
+pub(super) trait EventIntegrator<D: FastPath> {
+    fn time(&self) -> f64;
+    fn state(&self) -> &D::State;
+    /// Starts again at `t_after` from the state there, the derivative
+    /// taken on that side of an edge.
+    fn restart_after(&mut self, dynamics: &D, t_after: f64);
+    /// One accepted step of `system`, never past `t_end`.
+    fn step_in<const AVX2: bool>(
+        &mut self,
+        system: &InStep<'_, D, AVX2>,
+        t_end: f64,
+    ) -> Result<(), OdeError>;
+    fn interpolate(&self, t: f64, y: &mut D::State);
+    fn stats(&self) -> OdeStats;
+}
+
+impl<D: FastPath> EventIntegrator<D> for Dopri5<D::State> {
+    #[inline(always)]
+    fn time(&self) -> f64 {
+        Dopri5::time(self)
+    }
+    #[inline(always)]
+    fn state(&self) -> &D::State {
+        Dopri5::state(self)
+    }
+    #[inline(always)]
+    fn restart_after(&mut self, dynamics: &D, t_after: f64) {
+        Dopri5::restart_after(self, dynamics, t_after);
+    }
+    #[inline(always)]
+    fn step_in<const AVX2: bool>(
+        &mut self,
+        system: &InStep<'_, D, AVX2>,
+        t_end: f64,
+    ) -> Result<(), OdeError> {
+        self.step(system, t_end)
+    }
+    #[inline(always)]
+    fn interpolate(&self, t: f64, y: &mut D::State) {
+        Dopri5::interpolate(self, t, y);
+    }
+    fn stats(&self) -> OdeStats {
+        Dopri5::stats(self)
+    }
+}
+
+impl<D: FastPath + StiffBlocks> EventIntegrator<D> for RosenbrockW<D::State> {
+    fn time(&self) -> f64 {
+        RosenbrockW::time(self)
+    }
+    fn state(&self) -> &D::State {
+        RosenbrockW::state(self)
+    }
+    fn restart_after(&mut self, dynamics: &D, t_after: f64) {
+        RosenbrockW::restart_after(self, dynamics, t_after);
+    }
+    fn step_in<const AVX2: bool>(
+        &mut self,
+        system: &InStep<'_, D, AVX2>,
+        t_end: f64,
+    ) -> Result<(), OdeError> {
+        self.step(system, t_end)
+    }
+    fn interpolate(&self, t: f64, y: &mut D::State) {
+        RosenbrockW::interpolate(self, t, y);
+    }
+    fn stats(&self) -> OdeStats {
+        RosenbrockW::stats(self)
+    }
+}
+
+/// An integrator `I` with the model's events: a step ends on every defect
+/// edge and the next starts from its far side.
+pub(super) struct EventStepper<D: FastPath, I> {
+    integrator: I,
     t_last: f64,
     /// The next defect-edge event, where a step must end.
     next_event: f64,
@@ -55,30 +130,39 @@ pub(super) struct AdaptiveStepper<D: FastPath> {
     last_step: D::Step,
 }
 
-impl<D: FastPath> AdaptiveStepper<D> {
-    /// Starts from `dynamics`' initial state at `t = 0`, to integrate up to
-    /// `t_last` with `solver`'s error control. The largest step is the
-    /// model's own limit, the solver's if smaller, and at most 1 ms.
-    pub(super) fn new(dynamics: &D, solver: &SolverOptions, t_last: f64) -> Self {
-        let automatic = dynamics.max_step().min(1e-3);
-        let max_step = solver.max_step.map_or(automatic, |h| h.min(automatic));
-        let dopri5 = Dopri5::new(
-            dynamics,
-            0.0,
-            dynamics.initial_state(),
-            Tolerances {
-                relative: solver.relative_tolerance,
-                absolute: dynamics.absolute_tolerances(solver),
-            },
-            StepLimits {
-                max_step,
-                max_steps: solver.max_steps,
-            },
-        );
+/// The adaptive Dormand-Prince stepper.
+pub(super) type AdaptiveStepper<D> = EventStepper<D, Dopri5<<D as Dynamics>::State>>;
+/// The linearly implicit stepper ([`RosenbrockW`]).
+pub(super) type LinearlyImplicitStepper<D> = EventStepper<D, RosenbrockW<<D as Dynamics>::State>>;
+
+/// The error control of `solver` for `dynamics`, the largest step `max_step`
+/// or the solver's if smaller, and at most 1 ms.
+fn error_control<D: FastPath>(
+    dynamics: &D,
+    solver: &SolverOptions,
+    max_step: f64,
+) -> (Tolerances<D::State>, StepLimits) {
+    let automatic = max_step.min(1e-3);
+    let max_step = solver.max_step.map_or(automatic, |h| h.min(automatic));
+    (
+        Tolerances {
+            relative: solver.relative_tolerance,
+            absolute: dynamics.absolute_tolerances(solver),
+        },
+        StepLimits {
+            max_step,
+            max_steps: solver.max_steps,
+        },
+    )
+}
+
+impl<D: FastPath, I: EventIntegrator<D>> EventStepper<D, I> {
+    /// `integrator`, started at 0, up to `t_last`.
+    fn around(integrator: I, dynamics: &D, t_last: f64) -> Self {
         let next_event = dynamics.next_event(0.0);
         let stretch = dynamics.stretch(0.0, next_event);
         Self {
-            dopri5,
+            integrator,
             t_last,
             next_event,
             stretch,
@@ -87,7 +171,33 @@ impl<D: FastPath> AdaptiveStepper<D> {
     }
 }
 
-impl<D: FastPath> Stepper<D> for AdaptiveStepper<D> {
+impl<D: FastPath> AdaptiveStepper<D> {
+    /// A stepper from the equilibrium at `t = 0` (zero deviation) up to
+    /// `t_last` with `solver`'s error control. The largest step is the
+    /// model's own limit, the solver's if smaller, and at most 1 ms.
+    pub(super) fn new(dynamics: &D, solver: &SolverOptions, t_last: f64) -> Self {
+        let (tolerances, limits) = error_control(dynamics, solver, dynamics.max_step());
+        let dopri5 = Dopri5::new(dynamics, 0.0, dynamics.initial_state(), tolerances, limits);
+        Self::around(dopri5, dynamics, t_last)
+    }
+}
+
+impl<D: FastPath + StiffBlocks> LinearlyImplicitStepper<D> {
+    /// As [`AdaptiveStepper::new`], with `max_step` the largest step
+    /// before the solver's own.
+    pub(super) fn new(dynamics: &D, solver: &SolverOptions, t_last: f64, max_step: f64) -> Self {
+        let (tolerances, limits) = error_control(dynamics, solver, max_step);
+        let rosenbrock =
+            RosenbrockW::new(dynamics, 0.0, dynamics.initial_state(), tolerances, limits);
+        Self::around(rosenbrock, dynamics, t_last)
+    }
+
+    pub(super) fn block_stats(&self) -> BlockStats {
+        self.integrator.block_stats()
+    }
+}
+
+impl<D: FastPath, I: EventIntegrator<D>> Stepper<D> for EventStepper<D, I> {
     #[inline(always)]
     fn advance_to<const AVX2: bool>(
         &mut self,
@@ -95,94 +205,12 @@ impl<D: FastPath> Stepper<D> for AdaptiveStepper<D> {
         t: f64,
         y: &mut D::State,
     ) -> Result<(), IntegrationError> {
-        while self.dopri5.time() < t {
-            let now = self.dopri5.time();
+        while self.integrator.time() < t {
+            let now = self.integrator.time();
             if now >= self.next_event - EVENT_RESOLUTION {
                 // On a defect edge: take the derivative from the far side of
                 // it (a rectangular pit's force jumps here).
-                self.dopri5.restart_after(dynamics, now + EVENT_RESOLUTION);
-                self.next_event = dynamics.next_event(now);
-                self.stretch = dynamics.stretch(now, self.next_event);
-            }
-            let system = InStep::<D, AVX2> {
-                dynamics,
-                step: dynamics.step_context(self.stretch, now),
-            };
-            self.dopri5
-                .step(&system, self.t_last.min(self.next_event))?;
-            self.last_step = system.step;
-            check_divergence(self.dopri5.time(), self.dopri5.state().as_slice())?;
-        }
-        self.dopri5.interpolate(t, y);
-        Ok(())
-    }
-
-    fn stats(&self) -> OdeStats {
-        self.dopri5.stats()
-    }
-
-    fn sampling_context(&self, _dynamics: &D, _t: f64) -> D::Step {
-        self.last_step
-    }
-}
-
-/// The linearly implicit stepper ([`RosenbrockW`]) with the adaptive
-/// stepper's events: a step ends on every defect edge and the next starts
-/// from its far side.
-pub(super) struct LinearlyImplicitStepper<D: FastPath> {
-    rosenbrock: RosenbrockW<D::State>,
-    t_last: f64,
-    next_event: f64,
-    stretch: Stretch,
-    last_step: D::Step,
-}
-
-impl<D: FastPath + StiffBlocks> LinearlyImplicitStepper<D> {
-    /// As [`AdaptiveStepper::new`], with `max_step` the largest step
-    /// before the solver's own.
-    pub(super) fn new(dynamics: &D, solver: &SolverOptions, t_last: f64, max_step: f64) -> Self {
-        let automatic = max_step.min(1e-3);
-        let max_step = solver.max_step.map_or(automatic, |h| h.min(automatic));
-        let rosenbrock = RosenbrockW::new(
-            dynamics,
-            0.0,
-            dynamics.initial_state(),
-            Tolerances {
-                relative: solver.relative_tolerance,
-                absolute: dynamics.absolute_tolerances(solver),
-            },
-            StepLimits {
-                max_step,
-                max_steps: solver.max_steps,
-            },
-        );
-        let next_event = dynamics.next_event(0.0);
-        let stretch = dynamics.stretch(0.0, next_event);
-        Self {
-            rosenbrock,
-            t_last,
-            next_event,
-            stretch,
-            last_step: dynamics.step_context(stretch, 0.0),
-        }
-    }
-
-    pub(super) fn block_stats(&self) -> BlockStats {
-        self.rosenbrock.block_stats()
-    }
-}
-
-impl<D: FastPath + StiffBlocks> Stepper<D> for LinearlyImplicitStepper<D> {
-    fn advance_to<const AVX2: bool>(
-        &mut self,
-        dynamics: &D,
-        t: f64,
-        y: &mut D::State,
-    ) -> Result<(), IntegrationError> {
-        while self.rosenbrock.time() < t {
-            let now = self.rosenbrock.time();
-            if now >= self.next_event - EVENT_RESOLUTION {
-                self.rosenbrock
+                self.integrator
                     .restart_after(dynamics, now + EVENT_RESOLUTION);
                 self.next_event = dynamics.next_event(now);
                 self.stretch = dynamics.stretch(now, self.next_event);
@@ -191,17 +219,17 @@ impl<D: FastPath + StiffBlocks> Stepper<D> for LinearlyImplicitStepper<D> {
                 dynamics,
                 step: dynamics.step_context(self.stretch, now),
             };
-            self.rosenbrock
-                .step(&system, self.t_last.min(self.next_event))?;
+            self.integrator
+                .step_in(&system, self.t_last.min(self.next_event))?;
             self.last_step = system.step;
-            check_divergence(self.rosenbrock.time(), self.rosenbrock.state().as_slice())?;
+            check_divergence(self.integrator.time(), self.integrator.state().as_slice())?;
         }
-        self.rosenbrock.interpolate(t, y);
+        self.integrator.interpolate(t, y);
         Ok(())
     }
 
     fn stats(&self) -> OdeStats {
-        self.rosenbrock.stats()
+        self.integrator.stats()
     }
 
     fn sampling_context(&self, _dynamics: &D, _t: f64) -> D::Step {
@@ -266,7 +294,7 @@ impl<D: FastPath> Stepper<D> for FixedStepper<D::State> {
 
 /// A model seen inside one integrator step, as the integrator's system;
 /// `AVX2` as in [`FastPath::rhs_in`].
-struct InStep<'d, D: FastPath, const AVX2: bool> {
+pub(super) struct InStep<'d, D: FastPath, const AVX2: bool> {
     dynamics: &'d D,
     step: D::Step,
 }
